@@ -1,0 +1,247 @@
+//! The scenario flags shared by the subcommands, their parsers, and one-line usage errors.
+
+use std::path::PathBuf;
+
+use carausius_sim::scenario::{DURATION_RANGE, SPEED_RANGE};
+use carausius_sim::terrain::{MAX_HOLE_DEPTH, MAX_ROUGH_AMPLITUDE, MAX_STEP_HEIGHT};
+use carausius_sim::{Hold, LegId, Scenario, StartError, StartPosture, Terrain};
+
+/// A one-line error about the command line or its input.
+#[derive(Debug)]
+pub struct UsageError(pub String);
+
+impl std::fmt::Display for UsageError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl UsageError {
+    /// The first line of clap's message, without its own "error: " prefix.
+    pub fn from_clap(e: &clap::Error) -> Self {
+        let text = e.to_string();
+        let line = text.lines().next().unwrap_or("invalid arguments");
+        UsageError(line.trim_start_matches("error: ").to_string())
+    }
+
+    pub fn scenario(e: &StartError) -> Self {
+        UsageError(format!("invalid scenario: {e}"))
+    }
+}
+
+/// Flags that describe a scenario. Each overrides the scenario file.
+#[derive(clap::Args, Debug, Default)]
+pub struct ScenarioArgs {
+    /// Start from this scenario (JSON; fields left out take their defaults).
+    #[arg(long, value_name = "FILE.json")]
+    pub scenario: Option<PathBuf>,
+    /// Walking speed, mm/s (0 to 150).
+    #[arg(long, value_name = "MM_PER_S", value_parser = speed)]
+    pub speed: Option<f64>,
+    /// Simulated time, s (0 to 3600).
+    #[arg(long, value_name = "S", value_parser = duration)]
+    pub duration: Option<f64>,
+    /// Seed of the random start and of rough ground.
+    #[arg(long, value_name = "N")]
+    pub seed: Option<u64>,
+    /// Start posture: default, random or contralateral-equal.
+    #[arg(long, value_name = "POSTURE", value_parser = start)]
+    pub start: Option<StartPosture>,
+    /// Hold a leg: LEG:START_S:DURATION_S, e.g. R2:4.0:0.6 (repeatable).
+    #[arg(long, value_name = "LEG:START_S:DURATION_S", value_parser = hold)]
+    pub hold: Vec<Hold>,
+    /// Terrain: flat, obstacle:X0:LENGTH:HEIGHT, hole:X0:LENGTH:DEPTH or rough:AMPLITUDE
+    /// (mm; x world, ahead of the start).
+    #[arg(long, value_name = "TERRAIN", value_parser = terrain)]
+    pub terrain: Option<Terrain>,
+    /// Coordination rules that stay on: a comma-separated subset of 1,2,3,4, or none.
+    #[arg(long, value_name = "1,2,3,4|none", value_parser = rules)]
+    pub rules: Option<RuleSet>,
+}
+
+/// A set of rule numbers.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RuleSet(pub Vec<u8>);
+
+impl ScenarioArgs {
+    /// The scenario file (or the default) with the flags applied, validated.
+    pub fn build(&self) -> Result<Scenario, UsageError> {
+        let mut s = match &self.scenario {
+            Some(path) => {
+                let text = std::fs::read_to_string(path).map_err(|e| {
+                    UsageError(format!("--scenario: cannot read {}: {e}", path.display()))
+                })?;
+                serde_json::from_str(&text).map_err(|e| {
+                    UsageError(format!(
+                        "--scenario: {} is not a scenario: {e}",
+                        path.display()
+                    ))
+                })?
+            }
+            None => Scenario::default(),
+        };
+        if let Some(v) = self.speed {
+            s.speed = v;
+        }
+        if let Some(v) = self.duration {
+            s.duration = v;
+        }
+        if let Some(v) = self.seed {
+            s.seed = v;
+        }
+        if let Some(v) = &self.start {
+            s.start = v.clone();
+        }
+        if !self.hold.is_empty() {
+            s.holds = self.hold.clone();
+        }
+        if let Some(t) = &self.terrain {
+            s.terrain = match t {
+                Terrain::Rough {
+                    amplitude,
+                    wavelength,
+                    ..
+                } => Terrain::Rough {
+                    amplitude: *amplitude,
+                    wavelength: *wavelength,
+                    seed: s.seed,
+                },
+                other => other.clone(),
+            };
+        }
+        if let Some(RuleSet(rules)) = &self.rules {
+            s.coordination.enable_only(rules);
+        }
+        s.validate()
+            .map_err(|e| UsageError(format!("invalid scenario: {e}")))?;
+        Ok(s)
+    }
+}
+
+fn number(s: &str, what: &str) -> Result<f64, String> {
+    let v: f64 = s
+        .trim()
+        .parse()
+        .map_err(|_| format!("{what} must be a number"))?;
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(format!("{what} must be finite"))
+    }
+}
+
+fn in_range(s: &str, what: &str, (lo, hi): (f64, f64), unit: &str) -> Result<f64, String> {
+    let v = number(s, what)?;
+    if v >= lo && v <= hi {
+        Ok(v)
+    } else {
+        Err(format!("{what} must be between {lo} and {hi}{unit}"))
+    }
+}
+
+pub fn speed(s: &str) -> Result<f64, String> {
+    in_range(s, "speed", SPEED_RANGE, " mm/s")
+}
+
+pub fn duration(s: &str) -> Result<f64, String> {
+    in_range(s, "duration", DURATION_RANGE, " s")
+}
+
+pub fn sample_interval(s: &str) -> Result<f64, String> {
+    in_range(s, "sample interval", (0.001, 1.0), " s")
+}
+
+pub fn non_negative_seconds(s: &str) -> Result<f64, String> {
+    in_range(s, "time", (0.0, DURATION_RANGE.1), " s")
+}
+
+pub fn start(s: &str) -> Result<StartPosture, String> {
+    match s.trim() {
+        "default" => Ok(StartPosture::Default),
+        "random" => Ok(StartPosture::Random),
+        "contralateral-equal" => Ok(StartPosture::ContralateralEqual),
+        _ => Err("start must be default, random or contralateral-equal".into()),
+    }
+}
+
+pub fn hold(s: &str) -> Result<Hold, String> {
+    let form =
+        "hold must be LEG:START_S:DURATION_S with LEG one of L1 L2 L3 R1 R2 R3, e.g. R2:4.0:0.6";
+    let parts: Vec<&str> = s.split(':').collect();
+    let [leg, start, duration] = parts[..] else {
+        return Err(form.into());
+    };
+    let leg = LegId::parse(leg).ok_or_else(|| form.to_string())?;
+    Ok(Hold {
+        leg,
+        start: in_range(start, "hold start", DURATION_RANGE, " s")?,
+        duration: in_range(duration, "hold duration", (0.0, 60.0), " s")?,
+    })
+}
+
+pub fn terrain(s: &str) -> Result<Terrain, String> {
+    let form =
+        "terrain must be flat, obstacle:X0:LENGTH:HEIGHT, hole:X0:LENGTH:DEPTH or rough:AMPLITUDE";
+    let parts: Vec<&str> = s.trim().split(':').collect();
+    let x = |v: &str| in_range(v, "terrain x0", (-1e4, 1e4), " mm");
+    let length = |v: &str| in_range(v, "terrain length", (0.5, 1e4), " mm");
+    match parts[..] {
+        ["flat"] => Ok(Terrain::Flat),
+        ["obstacle", x0, l, h] => Ok(Terrain::Obstacle {
+            x0: x(x0)?,
+            length: length(l)?,
+            height: in_range(h, "obstacle height", (0.0, MAX_STEP_HEIGHT), " mm")?,
+        }),
+        ["hole", x0, l, d] => Ok(Terrain::Hole {
+            x0: x(x0)?,
+            length: length(l)?,
+            depth: in_range(d, "hole depth", (0.0, MAX_HOLE_DEPTH), " mm")?,
+        }),
+        ["rough", a] => Ok(Terrain::Rough {
+            amplitude: in_range(a, "rough amplitude", (0.0, MAX_ROUGH_AMPLITUDE), " mm")?,
+            wavelength: 12.0,
+            seed: 0,
+        }),
+        _ => Err(form.into()),
+    }
+}
+
+pub fn rules(s: &str) -> Result<RuleSet, String> {
+    let s = s.trim();
+    if s == "none" {
+        return Ok(RuleSet(Vec::new()));
+    }
+    let mut out = Vec::new();
+    for part in s.split(',') {
+        match part.trim() {
+            "1" => out.push(1),
+            "2" => out.push(2),
+            "3" => out.push(3),
+            "4" => out.push(4),
+            _ => return Err("rules must be a comma-separated subset of 1,2,3,4, or none".into()),
+        }
+    }
+    Ok(RuleSet(out))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn parsers_accept_good_and_name_bad_values() {
+        assert_eq!(speed("40").unwrap(), 40.0);
+        assert!(speed("400").unwrap_err().contains("between 0 and 150"));
+        assert!(speed("NaN").is_err());
+        assert_eq!(hold("R2:4.0:0.6").unwrap().leg, LegId::R2);
+        assert!(hold("R7:1:1").is_err());
+        assert!(matches!(
+            terrain("obstacle:30:20:4").unwrap(),
+            Terrain::Obstacle { height: 4.0, .. }
+        ));
+        assert!(terrain("obstacle:30:20:40").unwrap_err().contains("height"));
+        assert_eq!(rules("1,3").unwrap(), RuleSet(vec![1, 3]));
+        assert_eq!(rules("none").unwrap(), RuleSet(vec![]));
+        assert!(rules("5").is_err());
+    }
+}

@@ -1,0 +1,204 @@
+//! `carausius`: the stick-insect walking model from the command line.
+//!
+//! ```text
+//! carausius run [--scenario FILE.json] [--speed MM_PER_S] [--duration S] [--seed N]
+//!               [--start default|random|contralateral-equal]
+//!               [--hold LEG:START_S:DURATION_S]...
+//!               [--terrain flat|obstacle:X0:LENGTH:HEIGHT|hole:X0:LENGTH:DEPTH|rough:AMPLITUDE]
+//!               [--rules 1,2,3,4|none] [--csv PATH] [--sample S] [--svg-dir DIR] [--summary]
+//! ```
+//! Flags override the scenario file. Bad input gives a one-line error naming the flag and what
+//! is allowed, and exit status 2.
+
+mod args;
+
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+use carausius_plot::{Figure, PathFrame};
+use carausius_sim::{GaitMetrics, LegId, Scenario, Trace};
+
+use args::{ScenarioArgs, UsageError};
+
+#[derive(Parser)]
+#[command(
+    name = "carausius",
+    version,
+    about = "The walking stick insect of Müller-Wilm, Cruse, Dean et al. (1992), from the command line"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Run one scenario: CSV trace, SVG figures, gait metrics.
+    Run(RunArgs),
+}
+
+#[derive(clap::Args)]
+struct RunArgs {
+    #[command(flatten)]
+    scenario: ScenarioArgs,
+    /// Write the trace as CSV to PATH ("-" for standard output).
+    #[arg(long, value_name = "PATH")]
+    csv: Option<PathBuf>,
+    /// Time between trace samples, s (0.001 to 1).
+    #[arg(long, value_name = "S", default_value_t = 0.01, value_parser = args::sample_interval)]
+    sample: f64,
+    /// Write the figures (step pattern, podogram, tarsus paths, joint angles) as SVG into DIR.
+    #[arg(long, value_name = "DIR")]
+    svg_dir: Option<PathBuf>,
+    /// Print the gait metrics as JSON.
+    #[arg(long)]
+    summary: bool,
+    /// Start of the window the metrics are measured over, s (default: a quarter of the run,
+    /// at most 5 s), so that the start does not count.
+    #[arg(long, value_name = "S", value_parser = args::non_negative_seconds)]
+    settle: Option<f64>,
+}
+
+fn main() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => {
+            use clap::error::ErrorKind::*;
+            if matches!(e.kind(), DisplayHelp | DisplayVersion) {
+                let _ = e.print();
+                return ExitCode::SUCCESS;
+            }
+            return usage_error(&UsageError::from_clap(&e));
+        }
+    };
+    let result = match cli.command {
+        Command::Run(run_args) => run(run_args),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(Failure::Usage(e)) => usage_error(&e),
+        Err(Failure::Io(message)) => {
+            eprintln!("error: {message}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn usage_error(e: &UsageError) -> ExitCode {
+    eprintln!("error: {e}");
+    ExitCode::from(2)
+}
+
+enum Failure {
+    Usage(UsageError),
+    Io(String),
+}
+
+impl From<UsageError> for Failure {
+    fn from(e: UsageError) -> Self {
+        Failure::Usage(e)
+    }
+}
+
+fn write(path: &Path, contents: &str) -> Result<(), Failure> {
+    if path == Path::new("-") {
+        print!("{contents}");
+        return Ok(());
+    }
+    std::fs::write(path, contents)
+        .map_err(|e| Failure::Io(format!("cannot write {}: {e}", path.display())))
+}
+
+fn run(a: RunArgs) -> Result<(), Failure> {
+    let scenario = a.scenario.build()?;
+    let trace = Trace::record(&scenario, a.sample).map_err(|e| UsageError::scenario(&e))?;
+    let settle = a
+        .settle
+        .unwrap_or((scenario.duration / 4.0).min(5.0))
+        .min(scenario.duration);
+    let metrics = GaitMetrics::compute(&trace, settle);
+    if let Some(path) = &a.csv {
+        write(path, &trace.to_csv())?;
+    }
+    if let Some(dir) = &a.svg_dir {
+        write_figures(dir, &scenario, &trace)?;
+    }
+    if a.summary {
+        let json = serde_json::to_string_pretty(&metrics).expect("metrics serialise");
+        println!("{json}");
+    } else if a.csv.as_deref() != Some(Path::new("-")) {
+        eprintln!(
+            "{:.1} s at {} mm/s: {} gait, TCS {:.2}, swing {:.3} s, stance {:.3} s, digest {:016x}",
+            scenario.duration,
+            scenario.speed,
+            metrics.gait,
+            metrics.tcs,
+            metrics.swing_duration,
+            metrics.stance_duration,
+            trace.digest()
+        );
+    }
+    Ok(())
+}
+
+fn write_figures(dir: &Path, scenario: &Scenario, trace: &Trace) -> Result<(), Failure> {
+    std::fs::create_dir_all(dir)
+        .map_err(|e| Failure::Io(format!("cannot create {}: {e}", dir.display())))?;
+    let caption = format!(
+        "{} mm/s, {} terrain",
+        scenario.speed,
+        scenario.terrain.name()
+    );
+    let s = &trace.samples;
+    let figures = [
+        (
+            "step_pattern.svg",
+            carausius_plot::step_pattern(
+                s,
+                &scenario.step,
+                &Figure::new(900.0, 420.0, format!("Step pattern: {caption}")),
+            ),
+        ),
+        (
+            "podogram.svg",
+            carausius_plot::podogram(
+                s,
+                &Figure::new(900.0, 260.0, format!("Podogram: {caption}")),
+            ),
+        ),
+        (
+            "tarsus_path_R1.svg",
+            carausius_plot::tarsus_path(
+                s,
+                LegId::R1,
+                PathFrame::Body,
+                &scenario.terrain,
+                &Figure::new(520.0, 320.0, "R1 tarsus, side view, body frame"),
+            ),
+        ),
+        (
+            "tarsus_world_R1.svg",
+            carausius_plot::tarsus_path(
+                s,
+                LegId::R1,
+                PathFrame::World,
+                &scenario.terrain,
+                &Figure::new(900.0, 320.0, "R1 tarsus over the ground"),
+            ),
+        ),
+        (
+            "joint_angles_L3.svg",
+            carausius_plot::joint_angles(
+                s,
+                LegId::L3,
+                &Figure::new(900.0, 320.0, "L3 joint angles"),
+            ),
+        ),
+    ];
+    for (name, svg) in figures {
+        write(&dir.join(name), &svg)?;
+    }
+    Ok(())
+}

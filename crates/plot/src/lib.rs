@@ -1,0 +1,356 @@
+//! # carausius-plot: SVG figures of a run
+//!
+//! Pure functions from samples of a trace to SVG strings, in the style of the paper's figures:
+//! - [`step_pattern`]: leg-tip x against time, one trace per leg, the return stroke upward
+//!   (Müller-Wilm et al. 1992, Figs. 3 and 4);
+//! - [`podogram`]: stance as black bars, one row per leg;
+//! - [`tarsus_path`]: the tarsus path of one leg in side view (Fig. 2b; over terrain, Fig. 5);
+//! - [`joint_angles`]: α, β, γ of one leg against time (Fig. 6).
+//!
+//! They take a slice of samples, so the same functions draw a whole trace in the CLI and a
+//! scrolling window in the page.
+
+pub mod svg;
+
+use carausius_sim::step_generator::StepParams;
+use carausius_sim::{LegId, Sample, Terrain};
+
+use svg::{LEG_COLOURS, MARGINS, Scale, Svg};
+
+/// Size and title of a figure.
+#[derive(Clone, Debug)]
+pub struct Figure {
+    pub width: f64,
+    pub height: f64,
+    pub title: String,
+}
+
+impl Figure {
+    pub fn new(width: f64, height: f64, title: impl Into<String>) -> Self {
+        Figure {
+            width,
+            height,
+            title: title.into(),
+        }
+    }
+}
+
+fn time_scale(samples: &[Sample], fig: &Figure) -> Scale {
+    let t0 = samples.first().map_or(0.0, |s| s.t);
+    let t1 = samples.last().map_or(1.0, |s| s.t);
+    Scale::new((t0, t1), (MARGINS.left, fig.width - MARGINS.right))
+}
+
+fn heading(svg: &mut Svg, fig: &Figure) {
+    svg.text(MARGINS.left, 18.0, "start", 13.0, &fig.title);
+}
+
+/// Row order, top to bottom, as in the paper's step patterns: left legs front to back, then
+/// right legs.
+const ROWS: [LegId; 6] = LegId::ALL;
+
+/// The step pattern (Figs. 3, 4): for each leg the tarsus x in the body frame against time,
+/// scaled within its own band from its plan's thPEP − L/3 to thAEP + L/3, so that the return
+/// stroke is an upward deflection and the power stroke a downward one.
+pub fn step_pattern(samples: &[Sample], step: &StepParams, fig: &Figure) -> String {
+    let mut svg = Svg::new(fig.width, fig.height, &fig.title);
+    heading(&mut svg, fig);
+    let time = time_scale(samples, fig);
+    let top = MARGINS.top;
+    let band = (fig.height - MARGINS.top - MARGINS.bottom) / ROWS.len() as f64;
+    for (row, leg) in ROWS.iter().enumerate() {
+        let plan = step.plan(leg.segment());
+        let pad = plan.length() / 3.0;
+        let y0 = top + band * row as f64;
+        let y = Scale::new(
+            (plan.pep - pad, plan.aep + pad),
+            (y0 + band - 2.0, y0 + 2.0),
+        );
+        if row > 0 {
+            svg.line(
+                MARGINS.left,
+                y0,
+                fig.width - MARGINS.right,
+                y0,
+                r##"stroke="#ddd""##,
+            );
+        }
+        svg.text(
+            MARGINS.left - 8.0,
+            y0 + 0.5 * band + 4.0,
+            "end",
+            12.0,
+            leg.name(),
+        );
+        let colour = LEG_COLOURS[leg.index()];
+        svg.polyline(
+            samples
+                .iter()
+                .map(|s| (time.at(s.t), y.at(s.legs[leg.index()].pos[0]))),
+            &format!(r#"stroke="{colour}" stroke-width="1.5" class="leg-trace" data-leg="{leg}""#),
+        );
+    }
+    svg.x_axis(&time, fig.height - MARGINS.bottom, "time (s)");
+    svg.finish()
+}
+
+/// The podogram: one row per leg, a black bar while the tarsus is on the ground.
+pub fn podogram(samples: &[Sample], fig: &Figure) -> String {
+    let mut svg = Svg::new(fig.width, fig.height, &fig.title);
+    heading(&mut svg, fig);
+    let time = time_scale(samples, fig);
+    let band = (fig.height - MARGINS.top - MARGINS.bottom) / ROWS.len() as f64;
+    for (row, leg) in ROWS.iter().enumerate() {
+        let y0 = MARGINS.top + band * row as f64;
+        svg.text(
+            MARGINS.left - 8.0,
+            y0 + 0.5 * band + 4.0,
+            "end",
+            12.0,
+            leg.name(),
+        );
+        let mut start: Option<f64> = None;
+        let close = |svg: &mut Svg, a: f64, b: f64| {
+            svg.rect(
+                time.at(a),
+                y0 + 0.15 * band,
+                time.at(b) - time.at(a),
+                0.7 * band,
+                r#"fill="black""#,
+            );
+        };
+        for s in samples {
+            match (s.legs[leg.index()].contact, start) {
+                (true, None) => start = Some(s.t),
+                (false, Some(a)) => {
+                    close(&mut svg, a, s.t);
+                    start = None;
+                }
+                _ => {}
+            }
+        }
+        if let (Some(a), Some(last)) = (start, samples.last()) {
+            close(&mut svg, a, last.t);
+        }
+    }
+    svg.x_axis(&time, fig.height - MARGINS.bottom, "time (s)");
+    svg.finish()
+}
+
+/// Which frame a tarsus path is drawn in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PathFrame {
+    /// Relative to the body (Fig. 2b): the step cycle as a closed loop.
+    Body,
+    /// In the world, with the ground profile (Fig. 5): the tarsus stepping along the ground.
+    World,
+}
+
+/// The tarsus path of `leg` in side view (x against z). Lift-offs (PEP) are marked by open
+/// circles, touchdowns (AEP) by filled ones; in the body frame the mean thresholds thAEP and
+/// thPEP at the switches are dashed lines; in the world frame the ground is drawn from
+/// `terrain`.
+pub fn tarsus_path(
+    samples: &[Sample],
+    leg: LegId,
+    frame: PathFrame,
+    terrain: &Terrain,
+    fig: &Figure,
+) -> String {
+    let mut svg = Svg::new(fig.width, fig.height, &fig.title);
+    heading(&mut svg, fig);
+    let i = leg.index();
+    let point = |s: &Sample| match frame {
+        PathFrame::Body => (s.legs[i].pos[0], s.legs[i].pos[2]),
+        PathFrame::World => (s.legs[i].world[0], s.legs[i].world[2]),
+    };
+    let (mut x0, mut x1, mut z0, mut z1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
+    for s in samples {
+        let (x, z) = point(s);
+        x0 = x0.min(x);
+        x1 = x1.max(x);
+        z0 = z0.min(z);
+        z1 = z1.max(z);
+    }
+    if samples.is_empty() {
+        (x0, x1, z0, z1) = (0.0, 1.0, 0.0, 1.0);
+    }
+    if frame == PathFrame::World {
+        z0 = z0.min(terrain_min(terrain, x0, x1));
+        z1 = z1.max(0.0);
+    }
+    let (px, pz) = (0.05 * (x1 - x0) + 0.5, 0.1 * (z1 - z0) + 0.5);
+    let x = Scale::new(
+        (x0 - px, x1 + px),
+        (MARGINS.left, fig.width - MARGINS.right),
+    );
+    let z = Scale::new(
+        (z0 - pz, z1 + pz),
+        (fig.height - MARGINS.bottom, MARGINS.top),
+    );
+    if frame == PathFrame::World {
+        let n = 400;
+        svg.polyline(
+            (0..=n).map(|k| {
+                let wx = x.d0 + (x.d1 - x.d0) * k as f64 / n as f64;
+                (x.at(wx), z.at(terrain.height(wx, samples_y(samples, i))))
+            }),
+            r##"stroke="#8c6d31" stroke-width="2""##,
+        );
+    } else {
+        let mean_at = |k: usize, on_lift: bool| {
+            let v: Vec<f64> = samples
+                .windows(2)
+                .filter(|w| {
+                    let (a, b) = (w[0].legs[i].contact, w[1].legs[i].contact);
+                    if on_lift { a && !b } else { !a && b }
+                })
+                .map(|w| w[0].legs[i].thresholds[k])
+                .collect();
+            (!v.is_empty()).then(|| v.iter().sum::<f64>() / v.len() as f64)
+        };
+        for (value, name) in [(mean_at(0, false), "thAEP"), (mean_at(1, true), "thPEP")] {
+            if let Some(v) = value {
+                let px = x.at(v);
+                svg.line(
+                    px,
+                    z.p1,
+                    px,
+                    z.p0,
+                    r##"stroke="#777" stroke-dasharray="4 3""##,
+                );
+                svg.text(px, z.p1 + 10.0, "middle", 10.0, name);
+            }
+        }
+    }
+    let colour = LEG_COLOURS[i];
+    svg.polyline(
+        samples.iter().map(|s| {
+            let (a, b) = point(s);
+            (x.at(a), z.at(b))
+        }),
+        &format!(r#"stroke="{colour}" stroke-width="1.2""#),
+    );
+    for w in samples.windows(2) {
+        let (a, b) = (w[0].legs[i].contact, w[1].legs[i].contact);
+        let (px, pz) = point(&w[1]);
+        if a && !b {
+            svg.circle(
+                x.at(px),
+                z.at(pz),
+                3.0,
+                &format!(r#"fill="white" stroke="{colour}""#),
+            );
+        } else if !a && b {
+            svg.circle(x.at(px), z.at(pz), 3.0, &format!(r#"fill="{colour}""#));
+        }
+    }
+    let axis = match frame {
+        PathFrame::Body => ("x, body frame (mm)", "z, body frame (mm)"),
+        PathFrame::World => ("x, world (mm)", "z, world (mm)"),
+    };
+    svg.x_axis(&x, fig.height - MARGINS.bottom, axis.0);
+    svg.y_axis(&z, MARGINS.left, axis.1);
+    svg.finish()
+}
+
+fn samples_y(samples: &[Sample], leg: usize) -> f64 {
+    samples.first().map_or(0.0, |s| s.legs[leg].world[1])
+}
+
+fn terrain_min(terrain: &Terrain, x0: f64, x1: f64) -> f64 {
+    (0..=100)
+        .map(|k| terrain.height(x0 + (x1 - x0) * k as f64 / 100.0, 0.0))
+        .fold(0.0, f64::min)
+}
+
+/// The joint angles α, β, γ of `leg` against time, radians (Fig. 6).
+pub fn joint_angles(samples: &[Sample], leg: LegId, fig: &Figure) -> String {
+    let mut svg = Svg::new(fig.width, fig.height, &fig.title);
+    heading(&mut svg, fig);
+    let time = time_scale(samples, fig);
+    let i = leg.index();
+    let (mut lo, mut hi) = (f64::MAX, f64::MIN);
+    for s in samples {
+        for a in s.legs[i].angles {
+            lo = lo.min(a);
+            hi = hi.max(a);
+        }
+    }
+    if samples.is_empty() {
+        (lo, hi) = (-1.0, 1.0);
+    }
+    let pad = 0.05 * (hi - lo) + 0.05;
+    let y = Scale::new(
+        (lo - pad, hi + pad),
+        (fig.height - MARGINS.bottom, MARGINS.top),
+    );
+    let colours = ["#1b9e77", "#d95f02", "#7570b3"];
+    for (k, name) in ["α", "β", "γ"].iter().enumerate() {
+        svg.polyline(
+            samples
+                .iter()
+                .map(|s| (time.at(s.t), y.at(s.legs[i].angles[k]))),
+            &format!(r#"stroke="{}" stroke-width="1.5""#, colours[k]),
+        );
+        let lx = fig.width - MARGINS.right - 90.0 + 30.0 * k as f64;
+        svg.line(
+            lx,
+            12.0,
+            lx + 12.0,
+            12.0,
+            &format!(r#"stroke="{}" stroke-width="2""#, colours[k]),
+        );
+        svg.text(lx + 15.0, 16.0, "start", 12.0, name);
+    }
+    svg.x_axis(&time, fig.height - MARGINS.bottom, "time (s)");
+    svg.y_axis(&y, MARGINS.left, &format!("{leg} joint angle (rad)"));
+    svg.finish()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use carausius_sim::{Scenario, Trace};
+
+    fn trace() -> (Scenario, Trace) {
+        let s = Scenario {
+            duration: 3.0,
+            ..Scenario::default()
+        };
+        let t = Trace::record(&s, 0.01).unwrap();
+        (s, t)
+    }
+
+    #[test]
+    fn step_pattern_has_six_labelled_leg_traces() {
+        let (s, t) = trace();
+        let out = step_pattern(&t.samples, &s.step, &Figure::new(800.0, 400.0, "Fig. 3"));
+        assert_eq!(out.matches("class=\"leg-trace\"").count(), 6);
+        for leg in LegId::ALL {
+            assert!(out.contains(&format!(">{leg}</text>")));
+        }
+        assert!(!out.contains("NaN") && out.starts_with("<svg"));
+    }
+
+    #[test]
+    fn podogram_draws_stance_bars_for_every_leg() {
+        let (_, t) = trace();
+        let out = podogram(&t.samples, &Figure::new(800.0, 300.0, "podogram"));
+        // Every leg has at least two stance bars in 3 s of walking.
+        assert!(out.matches("fill=\"black\"").count() >= 12);
+    }
+
+    #[test]
+    fn paths_and_angles_render_without_nan_even_when_empty() {
+        let (_, t) = trace();
+        for samples in [&t.samples[..], &[][..]] {
+            let fig = Figure::new(400.0, 300.0, "x");
+            for frame in [PathFrame::Body, PathFrame::World] {
+                let out = tarsus_path(samples, LegId::R3, frame, &Terrain::Flat, &fig);
+                assert!(!out.contains("NaN"));
+            }
+            assert!(!joint_angles(samples, LegId::L3, &fig).contains("NaN"));
+        }
+    }
+}

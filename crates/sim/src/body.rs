@@ -1,0 +1,270 @@
+//! Body mechanics over irregular ground (paper, section 2; Cruse 1976a; Cruse, Riemenschneider
+//! & Stammer 1989).
+//!
+//! Body height is not commanded. Each leg in its power stroke controls the distance between body
+//! and ground like a spring: force k·(rest length − compression length) along the body's z axis.
+//! The body's pose (height, pitch, roll) is where those springs balance its weight. For small
+//! angles a stance tarsus at body (xᵢ, yᵢ) on ground of height gᵢ sits at body z
+//! zᵢ ≈ gᵢ − H − θ·xᵢ − ρ·yᵢ, so force and moment balance are a 3 × 3 linear system in
+//! (H, θ, ρ), solved afresh each time step (quasi-static: the model is kinematic).
+
+use glam::DVec3;
+use serde::{Deserialize, Serialize};
+
+/// Parameters of the height control.
+///
+/// The paper gives the form (a linear spring per stance leg), not the constants. Ours: rest
+/// length 10 mm, and a weight that compresses six springs by 2/3 mm each, so the insect stands
+/// 9.3 mm high on six legs and about 8.7 mm on three: a height the legs of the geometry table
+/// reach comfortably in the middle of their steps, stiff enough that a tripod sags by less
+/// than a tenth. The centre of mass lies between the middle and hind coxae (x = −5 mm), where
+/// the long abdomen puts it.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct BodyParams {
+    /// Rest length of each stance leg's spring, mm.
+    pub rest_length: f64,
+    /// Body weight over one leg's stiffness, mm: six legs in stance each compress by a sixth.
+    pub weight: f64,
+    /// Centre of mass along the long axis, body frame, mm.
+    pub centre_of_mass_x: f64,
+    /// A weak restoring stiffness of pitch and roll (mm² per leg stiffness), so that the pose
+    /// stays defined when the stance legs are collinear. Small against Σx² ≈ 10³ mm².
+    pub tilt_regularisation: f64,
+}
+
+impl Default for BodyParams {
+    fn default() -> Self {
+        BodyParams {
+            rest_length: 10.0,
+            weight: 4.0,
+            centre_of_mass_x: -5.0,
+            tilt_regularisation: 1.0,
+        }
+    }
+}
+
+impl BodyParams {
+    /// Body height standing on flat ground with all six legs.
+    pub fn nominal_height(&self) -> f64 {
+        self.rest_length - self.weight / 6.0
+    }
+}
+
+/// Where the body is in the world: x of its origin, height H of its origin, pitch θ (nose up
+/// positive) and roll ρ (left side up positive). The body walks straight along world x.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct Pose {
+    pub x: f64,
+    pub height: f64,
+    pub pitch: f64,
+    pub roll: f64,
+}
+
+/// A pose with its trigonometry evaluated once, for many transforms.
+#[derive(Clone, Copy, Debug)]
+pub struct Frame {
+    pub pose: Pose,
+    sp: f64,
+    cp: f64,
+    sr: f64,
+    cr: f64,
+}
+
+impl Frame {
+    pub fn new(pose: Pose) -> Self {
+        Frame {
+            pose,
+            sp: libm::sin(pose.pitch),
+            cp: libm::cos(pose.pitch),
+            sr: libm::sin(pose.roll),
+            cr: libm::cos(pose.roll),
+        }
+    }
+
+    /// Body frame → world: roll about x, then pitch about y, then translation.
+    pub fn to_world(&self, p: DVec3) -> DVec3 {
+        let (y, z) = (p.y * self.cr - p.z * self.sr, p.y * self.sr + p.z * self.cr);
+        let (x, z) = (p.x * self.cp - z * self.sp, p.x * self.sp + z * self.cp);
+        DVec3::new(self.pose.x + x, y, self.pose.height + z)
+    }
+
+    /// Body-frame z of the point at body (x, y, ·) whose world height is `world_z`.
+    pub fn body_z_at(&self, x: f64, y: f64, world_z: f64) -> f64 {
+        ((world_z - self.pose.height - x * self.sp) / self.cp - y * self.sr) / self.cr
+    }
+}
+
+/// A stance leg as the equilibrium sees it: body-frame tarsus (x, y) and the ground height
+/// under it.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Support {
+    pub x: f64,
+    pub y: f64,
+    pub ground: f64,
+}
+
+/// The pose (H, θ, ρ) where the stance springs balance the weight, or `None` without support.
+pub fn equilibrium(params: &BodyParams, supports: &[Support]) -> Option<(f64, f64, f64)> {
+    if supports.is_empty() {
+        return None;
+    }
+    // Σ (L0 + gᵢ − H − θxᵢ − ρyᵢ)·(1, xᵢ, yᵢ) = (W, W·x_c, 0), written as A·(H, θ, ρ) = b.
+    let mut a = [[0.0; 3]; 3];
+    let mut b = [0.0; 3];
+    for s in supports {
+        let v = [1.0, s.x, s.y];
+        let free = params.rest_length + s.ground;
+        for i in 0..3 {
+            for j in 0..3 {
+                a[i][j] += v[i] * v[j];
+            }
+            b[i] += v[i] * free;
+        }
+    }
+    b[0] -= params.weight;
+    b[1] -= params.weight * params.centre_of_mass_x;
+    a[1][1] += params.tilt_regularisation;
+    a[2][2] += params.tilt_regularisation;
+    solve3(a, b).map(|[h, pitch, roll]| (h, pitch, roll))
+}
+
+/// Solves a 3 × 3 system by Cramer's rule (fixed operation order: the same bits everywhere).
+fn solve3(a: [[f64; 3]; 3], b: [f64; 3]) -> Option<[f64; 3]> {
+    let det = |m: &[[f64; 3]; 3]| {
+        m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+            - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+            + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
+    };
+    let d = det(&a);
+    if !d.is_finite() || d.abs() < 1e-12 {
+        return None;
+    }
+    let mut out = [0.0; 3];
+    for (k, o) in out.iter_mut().enumerate() {
+        let mut m = a;
+        for i in 0..3 {
+            m[i][k] = b[i];
+        }
+        *o = det(&m) / d;
+    }
+    Some(out)
+}
+
+/// Static stability margin: the distance from the ground projection of the centre of mass to
+/// the nearest edge of the support polygon (the convex hull of the stance tarsi), positive
+/// inside, negative outside, `-inf` with fewer than three supports. Points are world (x, y).
+pub fn stability_margin(centre: (f64, f64), points: &[(f64, f64)]) -> f64 {
+    let mut hull = [(0.0, 0.0); 6];
+    let n = convex_hull(points, &mut hull);
+    if n < 3 {
+        return f64::NEG_INFINITY;
+    }
+    let mut margin = f64::INFINITY;
+    for i in 0..n {
+        let (a, b) = (hull[i], hull[(i + 1) % n]);
+        let (ex, ey) = (b.0 - a.0, b.1 - a.1);
+        let len = libm::sqrt(ex * ex + ey * ey);
+        if len < 1e-12 {
+            continue;
+        }
+        // Counter-clockwise hull: inside is to the left of each edge.
+        let d = (ex * (centre.1 - a.1) - ey * (centre.0 - a.0)) / len;
+        margin = margin.min(d);
+    }
+    margin
+}
+
+/// Monotone-chain convex hull of up to six points, counter-clockwise, into `out`; returns its
+/// size. No allocation.
+fn convex_hull(points: &[(f64, f64)], out: &mut [(f64, f64); 6]) -> usize {
+    let mut p = [(0.0, 0.0); 6];
+    let n = points.len().min(6);
+    p[..n].copy_from_slice(&points[..n]);
+    let p = &mut p[..n];
+    p.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
+    if n < 3 {
+        out[..n].copy_from_slice(p);
+        return n;
+    }
+    let cross = |o: (f64, f64), a: (f64, f64), b: (f64, f64)| {
+        (a.0 - o.0) * (b.1 - o.1) - (a.1 - o.1) * (b.0 - o.0)
+    };
+    let mut hull = [(0.0, 0.0); 12];
+    let mut k = 0;
+    for &q in p.iter() {
+        while k >= 2 && cross(hull[k - 2], hull[k - 1], q) <= 0.0 {
+            k -= 1;
+        }
+        hull[k] = q;
+        k += 1;
+    }
+    let lower = k + 1;
+    for &q in p.iter().rev().skip(1) {
+        while k >= lower && cross(hull[k - 2], hull[k - 1], q) <= 0.0 {
+            k -= 1;
+        }
+        hull[k] = q;
+        k += 1;
+    }
+    let size = (k - 1).min(6);
+    out[..size].copy_from_slice(&hull[..size]);
+    size
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn six(ground: f64) -> Vec<Support> {
+        [(25.0, 13.0), (0.0, 15.0), (-18.0, 14.0)]
+            .iter()
+            .flat_map(|&(x, y)| [Support { x, y, ground }, Support { x, y: -y, ground }])
+            .collect()
+    }
+
+    #[test]
+    fn six_legs_on_flat_ground_stand_level_at_nominal_height() {
+        let p = BodyParams::default();
+        let (h, pitch, roll) = equilibrium(&p, &six(0.0)).unwrap();
+        assert!((h - p.nominal_height()).abs() < 0.3, "h = {h}");
+        assert!(pitch.abs() < 0.02 && roll.abs() < 1e-12);
+    }
+
+    #[test]
+    fn raising_the_front_legs_pitches_the_body_up() {
+        let p = BodyParams::default();
+        let mut s = six(0.0);
+        s[0].ground = 4.0;
+        s[1].ground = 4.0;
+        let (_, pitch, _) = equilibrium(&p, &s).unwrap();
+        assert!(pitch > 0.03);
+    }
+
+    #[test]
+    fn frame_round_trip() {
+        let f = Frame::new(Pose {
+            x: 3.0,
+            height: 9.0,
+            pitch: 0.1,
+            roll: -0.05,
+        });
+        let p = DVec3::new(12.0, -5.0, -7.0);
+        let w = f.to_world(p);
+        assert!((f.body_z_at(p.x, p.y, w.z) - p.z).abs() < 1e-12);
+    }
+
+    #[test]
+    fn margin_is_positive_inside_and_negative_outside() {
+        let sq = [
+            (0.0, 0.0),
+            (10.0, 0.0),
+            (10.0, 10.0),
+            (0.0, 10.0),
+            (5.0, 5.0),
+        ];
+        assert!((stability_margin((5.0, 5.0), &sq) - 5.0).abs() < 1e-12);
+        assert!(stability_margin((12.0, 5.0), &sq) < 0.0);
+        assert_eq!(stability_margin((0.0, 0.0), &sq[..2]), f64::NEG_INFINITY);
+    }
+}

@@ -1,0 +1,322 @@
+//! Coordination between legs: Dean's model of Cruse's (1990) rules 1–4 (paper, section 2).
+//!
+//! There is no central pattern. Each leg's thresholds are shifted by signals from its
+//! neighbours; the gait emerges. A *sender* is the leg whose state is read, the *receiver* the
+//! leg whose threshold moves. Shifts are in units of the receiver's step length L; positive
+//! moves thPEP forward, so the power stroke ends earlier.
+//! - **Rule 1** (ipsilateral, rostrally directed): while the next caudal leg is in its return
+//!   stroke, the start of this leg's return stroke is inhibited (thPEP shifted back), with a
+//!   short decaying tail after the sender's touchdown.
+//! - **Rule 2** (ipsilateral rostrally directed, and contralateral): when the sender begins its
+//!   power stroke (touchdown), this leg's return stroke is excited (thPEP shifted forward) for a
+//!   short time.
+//! - **Rule 3** (ipsilateral caudally directed, and contralateral): thPEP shifted forward
+//!   according to the sender's position: once the sender's power stroke has progressed past an
+//!   onset point, this leg lifts earlier. Ipsilaterally the onset moves from late in the
+//!   sender's stance at slow walking to early at fast walking (Dean 1991c; Walknet): the
+//!   caudal leg then lifts about one return stroke before its rostral neighbour, which is the
+//!   back-to-front wave. Contralaterally the onset is mid-stance, which makes the two sides
+//!   alternate.
+//! - **Rule 4**, *targeting* (ipsilateral, caudally directed): this leg's thAEP follows the
+//!   next rostral leg's tarsus, moving by the sender's displacement from its own thPEP, so that
+//!   it steps where that leg stands.
+//!
+//! The shifted thPEP stays at least L/6 behind thAEP.
+
+use serde::{Deserialize, Serialize};
+
+use crate::geometry::LegId;
+use crate::step_generator::StepPlan;
+
+/// One path of one rule: on/off and its gain.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RulePath {
+    pub enabled: bool,
+    /// Shift in units of the receiver's step length L (rule 4: fraction of the sender's
+    /// displacement).
+    pub gain: f64,
+}
+
+impl RulePath {
+    pub const fn on(gain: f64) -> Self {
+        RulePath {
+            enabled: true,
+            gain,
+        }
+    }
+
+    /// The effective gain: zero when switched off.
+    pub fn value(&self) -> f64 {
+        if self.enabled { self.gain } else { 0.0 }
+    }
+}
+
+/// Which legs talk to which. Ipsilateral pairs are (rostral, caudal); contralateral pairs are
+/// symmetric, each leg being sender and receiver.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct NeighbourGraph {
+    pub ipsilateral: Vec<(LegId, LegId)>,
+    pub contralateral: Vec<(LegId, LegId)>,
+}
+
+impl Default for NeighbourGraph {
+    /// The paper's graph: adjacent legs on each side, and the two legs of each segment.
+    fn default() -> Self {
+        use LegId::*;
+        NeighbourGraph {
+            ipsilateral: vec![(L1, L2), (L2, L3), (R1, R2), (R2, R3)],
+            contralateral: vec![(L1, R1), (L2, R2), (L3, R3)],
+        }
+    }
+}
+
+/// Neighbour sets of each leg as bit masks over `LegId::index`, precomputed from the graph so
+/// that a time step needs no allocation.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Neighbours {
+    /// Ipsilateral neighbours behind the leg (senders of rules 1 and 2).
+    pub caudal: [u8; 6],
+    /// Ipsilateral neighbours ahead of the leg (senders of rules 3 and 4).
+    pub rostral: [u8; 6],
+    /// Contralateral neighbours (senders of rules 2 and 3).
+    pub contra: [u8; 6],
+}
+
+impl Neighbours {
+    pub fn new(graph: &NeighbourGraph) -> Self {
+        let mut n = Neighbours::default();
+        for &(rostral, caudal) in &graph.ipsilateral {
+            n.caudal[rostral.index()] |= 1 << caudal.index();
+            n.rostral[caudal.index()] |= 1 << rostral.index();
+        }
+        for &(a, b) in &graph.contralateral {
+            n.contra[a.index()] |= 1 << b.index();
+            n.contra[b.index()] |= 1 << a.index();
+        }
+        n
+    }
+
+    /// Every neighbour of `leg`, in any role.
+    pub fn all(&self, leg: usize) -> u8 {
+        self.caudal[leg] | self.rostral[leg] | self.contra[leg]
+    }
+}
+
+/// What a leg signals to its neighbours.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Signal {
+    /// In its return stroke: off the ground.
+    pub swinging: bool,
+    /// Time since its last touchdown, s (large when it has not touched down yet).
+    pub since_touchdown: f64,
+    /// Tarsus x, body frame.
+    pub x: f64,
+    /// Progress through its own power stroke, 0 at its unshifted thAEP, 1 at its thPEP.
+    pub progress: f64,
+    /// Its unshifted thPEP.
+    pub pep: f64,
+}
+
+/// Parameters of the coordination rules.
+///
+/// Starting point: the forms and magnitudes of public Walknet code (MODEL.md section 3). The
+/// times there are tuned to slower walking than the 10–100 mm/s range here, whose fastest
+/// power strokes last about 0.15 s; ours are shortened to fit and the gains then tuned so that
+/// the results of MODEL.md section 6 hold:
+/// - rule 1: −0.7 L while the sender swings (Walknet), tail 0.03 s;
+/// - rule 2: +0.5 L ipsilateral, +0.14 L contralateral (Walknet), from 0.005 s to 0.045 s after
+///   the sender's touchdown;
+/// - rule 3: +0.4 L ipsilateral, +0.3 L contralateral (Walknet). Ipsilateral onset at 0.95 of
+///   the sender's stance at rest, falling linearly to 0.05 at 100 mm/s: the point the sender
+///   reaches one return stroke (≈ 0.15 s) before the end of a 16 mm stance. Contralateral onset
+///   at mid-stance, 0.5;
+/// - rule 4: the receiver's thAEP moves by 0.4 of the sender's displacement from its thPEP,
+///   limited to ±L/4.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Coordination {
+    pub rule1: RulePath,
+    /// How long rule 1's inhibition lasts, decaying, after the sender's touchdown, s.
+    pub rule1_tail: f64,
+    pub rule2_ipsi: RulePath,
+    pub rule2_contra: RulePath,
+    /// Start of rule 2's excitation after the sender's touchdown, s.
+    pub rule2_delay: f64,
+    /// Duration of rule 2's excitation, s.
+    pub rule2_duration: f64,
+    pub rule3_ipsi: RulePath,
+    pub rule3_contra: RulePath,
+    /// Onset of ipsilateral rule 3 as progress through the sender's stance, at rest and at
+    /// `fast_speed`.
+    pub rule3_onset_slow: f64,
+    pub rule3_onset_fast: f64,
+    /// Onset of contralateral rule 3, progress through the sender's stance.
+    pub rule3_contra_onset: f64,
+    /// Walking speed at which rule 3's onset reaches `rule3_onset_fast`, mm/s.
+    pub fast_speed: f64,
+    pub rule4: RulePath,
+    /// The shifted thPEP stays at least this fraction of L behind thAEP.
+    pub min_stance: f64,
+    pub graph: NeighbourGraph,
+}
+
+impl Default for Coordination {
+    fn default() -> Self {
+        Coordination {
+            rule1: RulePath::on(0.7),
+            rule1_tail: 0.03,
+            rule2_ipsi: RulePath::on(0.5),
+            rule2_contra: RulePath::on(0.14),
+            rule2_delay: 0.005,
+            rule2_duration: 0.04,
+            rule3_ipsi: RulePath::on(0.4),
+            rule3_contra: RulePath::on(0.2),
+            rule3_onset_slow: 0.95,
+            rule3_onset_fast: 0.0,
+            rule3_contra_onset: 0.5,
+            fast_speed: 100.0,
+            rule4: RulePath::on(0.4),
+            min_stance: 1.0 / 6.0,
+            graph: NeighbourGraph::default(),
+        }
+    }
+}
+
+/// The rule paths by name, for switches in the CLI and the page.
+pub const RULE_NAMES: [&str; 4] = ["1", "2", "3", "4"];
+
+impl Coordination {
+    /// Switches rules on or off as a set: `rules` lists the rule numbers to keep on.
+    pub fn enable_only(&mut self, rules: &[u8]) {
+        let on = |n: u8| rules.contains(&n);
+        self.rule1.enabled = on(1);
+        self.rule2_ipsi.enabled = on(2);
+        self.rule2_contra.enabled = on(2);
+        self.rule3_ipsi.enabled = on(3);
+        self.rule3_contra.enabled = on(3);
+        self.rule4.enabled = on(4);
+    }
+
+    /// The onset of rule 3 at walking speed `v`.
+    pub fn rule3_onset(&self, v: f64) -> f64 {
+        let f = (v / self.fast_speed).clamp(0.0, 1.0);
+        self.rule3_onset_slow + (self.rule3_onset_fast - self.rule3_onset_slow) * f
+    }
+
+    /// The receiver's shifted thresholds (thAEP, thPEP), from its plan and its neighbours'
+    /// signals.
+    pub fn thresholds(
+        &self,
+        receiver: usize,
+        plan: &StepPlan,
+        neighbours: &Neighbours,
+        signals: &[Signal; 6],
+        onset: f64,
+    ) -> (f64, f64) {
+        let l = plan.length();
+        let mut pep_shift = 0.0;
+        let mut aep_shift = 0.0;
+        let each = |mask: u8| (0..6).filter(move |i| mask & (1 << i) != 0);
+
+        for s in each(neighbours.caudal[receiver]) {
+            let sig = &signals[s];
+            // Rule 1: inhibition during the sender's return stroke, and a decaying tail.
+            if sig.swinging {
+                pep_shift -= self.rule1.value() * l;
+            } else if sig.since_touchdown < self.rule1_tail {
+                pep_shift -= self.rule1.value() * l * (1.0 - sig.since_touchdown / self.rule1_tail);
+            }
+            pep_shift += self.rule2_ipsi.value() * l * self.rule2_window(sig);
+        }
+        for s in each(neighbours.contra[receiver]) {
+            let sig = &signals[s];
+            pep_shift += self.rule2_contra.value() * l * self.rule2_window(sig);
+            pep_shift += self.rule3_contra.value() * l * rule3_drive(sig, self.rule3_contra_onset);
+        }
+        for s in each(neighbours.rostral[receiver]) {
+            let sig = &signals[s];
+            pep_shift += self.rule3_ipsi.value() * l * rule3_drive(sig, onset);
+            // Rule 4, targeting: aim where the rostral leg stands.
+            if !sig.swinging {
+                aep_shift = (self.rule4.value() * (sig.x - sig.pep)).clamp(-l / 4.0, l / 4.0);
+            }
+        }
+        let aep = plan.aep + aep_shift;
+        let pep = (plan.pep + pep_shift).min(aep - self.min_stance * l);
+        (aep, pep)
+    }
+
+    /// 1 inside rule 2's excitation window after the sender's touchdown, else 0.
+    fn rule2_window(&self, sig: &Signal) -> f64 {
+        let t = sig.since_touchdown;
+        if !sig.swinging && t >= self.rule2_delay && t < self.rule2_delay + self.rule2_duration {
+            1.0
+        } else {
+            0.0
+        }
+    }
+}
+
+/// Rule 3's drive from a sender: 1 once its power stroke has progressed past the onset, else 0.
+fn rule3_drive(sig: &Signal, onset: f64) -> f64 {
+    if !sig.swinging && sig.progress >= onset {
+        1.0
+    } else {
+        0.0
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn standing(x: f64) -> Signal {
+        Signal {
+            swinging: false,
+            since_touchdown: 1.0,
+            x,
+            progress: 0.5,
+            pep: -8.0,
+        }
+    }
+
+    #[test]
+    fn rule1_inhibits_while_the_caudal_leg_swings() {
+        let c = Coordination::default();
+        let n = Neighbours::new(&c.graph);
+        let plan = StepPlan {
+            lateral: 15.0,
+            aep: 8.0,
+            pep: -8.0,
+        };
+        let mut s = [standing(0.0); 6];
+        let (_, pep_free) = c.thresholds(LegId::L2.index(), &plan, &n, &s, 0.9);
+        s[LegId::L3.index()].swinging = true;
+        let (_, pep_inhibited) = c.thresholds(LegId::L2.index(), &plan, &n, &s, 0.9);
+        assert!(pep_inhibited < pep_free - 10.0);
+        let mut off = c.clone();
+        off.rule1.enabled = false;
+        let (_, pep_off) = off.thresholds(LegId::L2.index(), &plan, &n, &s, 0.9);
+        assert_eq!(pep_off, pep_free);
+    }
+
+    #[test]
+    fn rule2_excites_after_touchdown_and_thpep_stays_behind_thaep() {
+        let c = Coordination::default();
+        let n = Neighbours::new(&c.graph);
+        let plan = StepPlan {
+            lateral: 15.0,
+            aep: 8.0,
+            pep: -8.0,
+        };
+        let mut s = [standing(0.0); 6];
+        s[LegId::L3.index()].since_touchdown = 0.02;
+        s[LegId::R2.index()].since_touchdown = 0.02;
+        s[LegId::R2.index()].progress = 1.0;
+        let (aep, pep) = c.thresholds(LegId::L2.index(), &plan, &n, &s, 0.5);
+        assert!(pep > plan.pep);
+        assert!(pep <= aep - plan.length() / 6.0 + 1e-12);
+    }
+}

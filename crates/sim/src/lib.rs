@@ -1,0 +1,34 @@
+//! # carausius-sim: the walking model of Müller-Wilm, Cruse, Dean et al. (1992)
+//!
+//! A six-legged stick insect (*Carausius morosus*) with three-joint legs of natural geometry.
+//! Its gait is not programmed: each leg has its own step generator, a relaxation oscillator in
+//! tarsus coordinates ([`step_generator`]), whose thresholds are shifted by signals from its
+//! neighbours ([`coordination`]); joint angles come from closed-form inverse kinematics of the
+//! tarsus ([`geometry`]); body height, pitch and roll result from spring-like height control in
+//! the stance legs ([`body`]) over the ground ([`terrain`]). A [`Scenario`] holds everything that
+//! determines a run, a [`Simulation`] steps it, a [`Trace`] records it and [`metrics`] measure it.
+//!
+//! U. Müller-Wilm, H. Cruse, J. Dean, H.-J. Weidemann, J. Eltze, F. Pfeiffer (1992). Kinematic
+//! model of a stick insect as an example of a six-legged walking system. *Adaptive Behavior*
+//! 1(2), 155–169.
+//!
+//! No I/O, no web, no GPU: the crate runs natively and in WebAssembly, and gives the same bits
+//! on both (fixed time step, seeded randomness, `libm` for every transcendental function).
+
+pub mod body;
+pub mod coordination;
+pub mod geometry;
+pub mod metrics;
+pub mod rng;
+pub mod scenario;
+pub mod simulation;
+pub mod step_generator;
+pub mod terrain;
+pub mod trace;
+
+pub use geometry::{Geometry, JointAngles, LegId};
+pub use metrics::GaitMetrics;
+pub use scenario::{Hold, Scenario, ScenarioError, StartPosture};
+pub use simulation::{EventKind, Simulation, StartError, StepEvent};
+pub use terrain::Terrain;
+pub use trace::{Sample, Trace};

@@ -1,0 +1,390 @@
+//! Gait measures that do not depend on the eye (MODEL.md section 6): step events per leg, swing
+//! and stance durations, the phase of each leg relative to a reference leg, how many legs swing
+//! at once, the tripod coordination strength and the static stability margin.
+//!
+//! - **Phase** of a leg: the time of its lift-off within the reference leg's step cycle
+//!   (lift-off to lift-off), as a fraction in [0, 1). Reference leg: L1.
+//! - **TCS**, tripod coordination strength (Wosnitza, Bockemühl, Dübbert, Scholz & Büschges
+//!   2013): for each step of a tripod (L1 R2 L3, or R1 L2 R3), the time all three of its legs
+//!   swing together divided by the time from the group's first lift-off to its last touchdown;
+//!   1 for a perfect tripod, 0 when the three never swing together.
+
+use serde::{Deserialize, Serialize};
+
+use crate::geometry::LegId;
+use crate::simulation::EventKind;
+use crate::trace::Trace;
+
+/// The reference leg for phases.
+pub const REFERENCE_LEG: LegId = LegId::L1;
+
+/// The two tripods, middle leg second.
+pub const TRIPODS: [[LegId; 3]; 2] = [
+    [LegId::L1, LegId::R2, LegId::L3],
+    [LegId::R1, LegId::L2, LegId::R3],
+];
+
+/// One return stroke: lift-off to touchdown, s.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Swing {
+    pub lift_off: f64,
+    pub touchdown: f64,
+}
+
+impl Swing {
+    pub fn duration(&self) -> f64 {
+        self.touchdown - self.lift_off
+    }
+
+    fn mid(&self) -> f64 {
+        0.5 * (self.lift_off + self.touchdown)
+    }
+}
+
+/// The complete return strokes of each leg, in time order.
+pub fn swings(trace: &Trace) -> [Vec<Swing>; 6] {
+    let mut out: [Vec<Swing>; 6] = Default::default();
+    let mut open: [Option<f64>; 6] = [None; 6];
+    for e in &trace.events {
+        let i = e.leg.index();
+        match e.kind {
+            EventKind::LiftOff | EventKind::ExtendedLiftOff => open[i] = Some(e.t),
+            EventKind::TouchDown => {
+                if let Some(lift_off) = open[i].take() {
+                    out[i].push(Swing {
+                        lift_off,
+                        touchdown: e.t,
+                    });
+                }
+            }
+            _ => {}
+        }
+    }
+    out
+}
+
+/// Lift-off times of each leg.
+pub fn lift_offs(trace: &Trace) -> [Vec<f64>; 6] {
+    let mut out: [Vec<f64>; 6] = Default::default();
+    for e in &trace.events {
+        if matches!(e.kind, EventKind::LiftOff | EventKind::ExtendedLiftOff) {
+            out[e.leg.index()].push(e.t);
+        }
+    }
+    out
+}
+
+/// The phase of every leg in each step cycle of the reference leg that starts at or after
+/// `from`: one row per cycle, `None` where a leg did not lift off in it.
+pub fn phases_per_cycle(trace: &Trace, from: f64) -> Vec<(f64, [Option<f64>; 6])> {
+    let lifts = lift_offs(trace);
+    let reference = &lifts[REFERENCE_LEG.index()];
+    let mut rows = Vec::new();
+    for w in reference.windows(2) {
+        let (t0, t1) = (w[0], w[1]);
+        if t0 < from {
+            continue;
+        }
+        let mut row = [None; 6];
+        for (i, l) in lifts.iter().enumerate() {
+            if let Some(&t) = l.iter().find(|&&t| t >= t0 && t < t1) {
+                row[i] = Some((t - t0) / (t1 - t0));
+            }
+        }
+        rows.push((t0, row));
+    }
+    rows
+}
+
+/// Circular mean of phases in [0, 1).
+pub fn circular_mean(phases: impl Iterator<Item = f64>) -> Option<f64> {
+    let (mut s, mut c, mut n) = (0.0, 0.0, 0);
+    for p in phases {
+        let a = 2.0 * std::f64::consts::PI * p;
+        s += libm::sin(a);
+        c += libm::cos(a);
+        n += 1;
+    }
+    if n == 0 {
+        return None;
+    }
+    let m = libm::atan2(s, c) / (2.0 * std::f64::consts::PI);
+    Some(if m < 0.0 { m + 1.0 } else { m })
+}
+
+/// Distance between two phases on the circle, in [0, 0.5].
+pub fn phase_distance(a: f64, b: f64) -> f64 {
+    let d = (a - b).rem_euclid(1.0);
+    d.min(1.0 - d)
+}
+
+/// Per-leg measures.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct LegMetrics {
+    pub leg: LegId,
+    /// Complete steps (return strokes) in the window.
+    pub steps: usize,
+    /// Mean durations, s.
+    pub swing_duration: f64,
+    pub stance_duration: f64,
+    pub period: f64,
+    /// Mean phase relative to the reference leg (circular mean).
+    pub phase: f64,
+    /// Mean lift-off (PEP) and touchdown (AEP) x, body frame, mm.
+    pub pep: f64,
+    pub aep: f64,
+}
+
+/// Measures of a whole run, over the window [from, to].
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct GaitMetrics {
+    pub from: f64,
+    pub to: f64,
+    pub legs: Vec<LegMetrics>,
+    /// Tripod coordination strength, mean over both tripods' steps.
+    pub tcs: f64,
+    /// Fraction of the time with k = 0 … 6 legs in their return stroke.
+    pub legs_in_swing: [f64; 7],
+    pub max_legs_in_swing: usize,
+    pub min_legs_in_contact: usize,
+    /// Mean over legs, s.
+    pub swing_duration: f64,
+    pub stance_duration: f64,
+    pub period: f64,
+    /// Lowest static stability margin over the window, mm.
+    pub min_stability_margin: f64,
+    pub body_height_min: f64,
+    pub body_height_max: f64,
+    pub body_height_mean: f64,
+    /// Pairs of ipsilateral neighbours swinging at the same time, counted once per overlap.
+    pub ipsilateral_overlaps: usize,
+    /// A name for the coordination: "tripod", "tetrapod", "wave" or "irregular".
+    pub gait: String,
+}
+
+fn mean(v: impl Iterator<Item = f64>) -> f64 {
+    let (mut s, mut n) = (0.0, 0usize);
+    for x in v {
+        s += x;
+        n += 1;
+    }
+    if n == 0 { 0.0 } else { s / n as f64 }
+}
+
+impl GaitMetrics {
+    /// Measures `trace` over [from, end].
+    pub fn compute(trace: &Trace, from: f64) -> GaitMetrics {
+        let to = trace.duration();
+        let all_swings = swings(trace);
+        let in_window = |s: &&Swing| s.lift_off >= from && s.touchdown <= to;
+        let lifts = lift_offs(trace);
+        let cycles = phases_per_cycle(trace, from);
+
+        let legs: Vec<LegMetrics> = LegId::ALL
+            .iter()
+            .map(|&leg| {
+                let i = leg.index();
+                let sw: Vec<&Swing> = all_swings[i].iter().filter(in_window).collect();
+                let stances = all_swings[i]
+                    .windows(2)
+                    .filter(|w| w[0].touchdown >= from)
+                    .map(|w| w[1].lift_off - w[0].touchdown);
+                let periods = lifts[i]
+                    .windows(2)
+                    .filter(|w| w[0] >= from)
+                    .map(|w| w[1] - w[0]);
+                let events = |kind: EventKind| {
+                    mean(
+                        trace
+                            .events_of(leg, kind)
+                            .filter(|e| e.t >= from)
+                            .map(|e| e.pos.x),
+                    )
+                };
+                LegMetrics {
+                    leg,
+                    steps: sw.len(),
+                    swing_duration: mean(sw.iter().map(|s| s.duration())),
+                    stance_duration: mean(stances),
+                    period: mean(periods),
+                    phase: circular_mean(cycles.iter().filter_map(|(_, r)| r[i])).unwrap_or(0.0),
+                    pep: events(EventKind::LiftOff),
+                    aep: events(EventKind::TouchDown),
+                }
+            })
+            .collect();
+
+        let (legs_in_swing, max_legs_in_swing) = swing_counts(&all_swings, from, to);
+        let window: Vec<_> = trace.samples.iter().filter(|s| s.t >= from).collect();
+        let min_legs_in_contact = window.iter().map(|s| s.contacts()).min().unwrap_or(6);
+        let heights = window.iter().map(|s| s.body_z);
+        let ipsilateral_overlaps = ipsilateral_overlaps(&all_swings, from);
+        let tcs = tcs(&all_swings, from, to);
+        let mut m = GaitMetrics {
+            from,
+            to,
+            swing_duration: mean(legs.iter().map(|l| l.swing_duration)),
+            stance_duration: mean(legs.iter().map(|l| l.stance_duration)),
+            period: mean(legs.iter().map(|l| l.period)),
+            legs,
+            tcs,
+            legs_in_swing,
+            max_legs_in_swing,
+            min_legs_in_contact,
+            min_stability_margin: window
+                .iter()
+                .map(|s| s.stability_margin)
+                .fold(f64::INFINITY, f64::min),
+            body_height_min: heights.clone().fold(f64::INFINITY, f64::min),
+            body_height_max: heights.clone().fold(f64::NEG_INFINITY, f64::max),
+            body_height_mean: mean(heights),
+            ipsilateral_overlaps,
+            gait: String::new(),
+        };
+        m.gait = m.name().to_string();
+        m
+    }
+
+    /// Names the coordination from the measures: a tripod when TCS ≥ 0.6; otherwise tetrapod
+    /// when two legs swinging together is commoner than one alone, else wave gait; irregular
+    /// when ipsilateral neighbours swing together or three legs or more swing at once for long.
+    pub fn name(&self) -> &'static str {
+        let swinging: f64 = self.legs_in_swing[1..].iter().sum();
+        if self.tcs >= 0.6 {
+            "tripod"
+        } else if swinging > 0.0 && self.legs_in_swing[3..].iter().sum::<f64>() > 0.2 * swinging {
+            "irregular"
+        } else if self.legs_in_swing[2] > self.legs_in_swing[1] {
+            "tetrapod"
+        } else {
+            "wave"
+        }
+    }
+}
+
+/// Fraction of [from, to] with k legs swinging, and the most at once.
+fn swing_counts(swings: &[Vec<Swing>; 6], from: f64, to: f64) -> ([f64; 7], usize) {
+    let mut edges: Vec<(f64, i32)> = Vec::new();
+    for s in swings.iter().flatten() {
+        let (a, b) = (s.lift_off.max(from), s.touchdown.min(to));
+        if b > a {
+            edges.push((a, 1));
+            edges.push((b, -1));
+        }
+    }
+    edges.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
+    let mut hist = [0.0; 7];
+    let (mut count, mut last, mut max) = (0i32, from, 0usize);
+    for (t, d) in edges {
+        hist[count.clamp(0, 6) as usize] += t - last;
+        last = t;
+        count += d;
+        max = max.max(count.max(0) as usize);
+    }
+    hist[count.clamp(0, 6) as usize] += to - last;
+    let span = (to - from).max(1e-12);
+    (hist.map(|h| h / span), max)
+}
+
+/// How often ipsilateral neighbours are in their return strokes at the same time.
+pub fn ipsilateral_overlaps(swings: &[Vec<Swing>; 6], from: f64) -> usize {
+    let mut n = 0;
+    for leg in LegId::ALL {
+        if let Some(c) = leg.caudal() {
+            for a in swings[leg.index()].iter().filter(|s| s.lift_off >= from) {
+                n += swings[c.index()]
+                    .iter()
+                    .filter(|b| b.lift_off < a.touchdown && a.lift_off < b.touchdown)
+                    .count();
+            }
+        }
+    }
+    n
+}
+
+/// Mean TCS over the steps of both tripods in [from, to].
+fn tcs(swings: &[Vec<Swing>; 6], from: f64, to: f64) -> f64 {
+    let mut values = Vec::new();
+    for tripod in TRIPODS {
+        let [a, m, b] = tripod.map(|l| &swings[l.index()]);
+        for s in m.iter().filter(|s| s.lift_off >= from && s.touchdown <= to) {
+            let nearest = |v: &Vec<Swing>| {
+                v.iter()
+                    .min_by(|x, y| {
+                        (x.mid() - s.mid())
+                            .abs()
+                            .total_cmp(&(y.mid() - s.mid()).abs())
+                    })
+                    .copied()
+            };
+            let (Some(x), Some(y)) = (nearest(a), nearest(b)) else {
+                continue;
+            };
+            let group = [x, *s, y];
+            let first = group
+                .iter()
+                .map(|g| g.lift_off)
+                .fold(f64::INFINITY, f64::min);
+            let last = group
+                .iter()
+                .map(|g| g.touchdown)
+                .fold(f64::NEG_INFINITY, f64::max);
+            let start = group
+                .iter()
+                .map(|g| g.lift_off)
+                .fold(f64::NEG_INFINITY, f64::max);
+            let end = group
+                .iter()
+                .map(|g| g.touchdown)
+                .fold(f64::INFINITY, f64::min);
+            values.push(((end - start).max(0.0)) / (last - first).max(1e-12));
+        }
+    }
+    mean(values.into_iter())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn circular_mean_wraps() {
+        let m = circular_mean([0.95, 0.05].into_iter()).unwrap();
+        assert!(phase_distance(m, 0.0) < 1e-9);
+        assert!((phase_distance(0.9, 0.1) - 0.2).abs() < 1e-12);
+    }
+
+    #[test]
+    fn swing_counts_measure_overlap() {
+        let mut s: [Vec<Swing>; 6] = Default::default();
+        s[0].push(Swing {
+            lift_off: 1.0,
+            touchdown: 2.0,
+        });
+        s[1].push(Swing {
+            lift_off: 1.5,
+            touchdown: 2.5,
+        });
+        let (h, max) = swing_counts(&s, 0.0, 4.0);
+        assert_eq!(max, 2);
+        assert!((h[2] - 0.125).abs() < 1e-12 && (h[0] - 0.5).abs() < 1e-12);
+        assert_eq!(ipsilateral_overlaps(&s, 0.0), 1);
+    }
+
+    #[test]
+    fn tcs_is_one_for_a_perfect_tripod_and_zero_for_none() {
+        let mut s: [Vec<Swing>; 6] = Default::default();
+        for leg in TRIPODS[0] {
+            s[leg.index()].push(Swing {
+                lift_off: 1.0,
+                touchdown: 1.1,
+            });
+        }
+        assert!((tcs(&s, 0.0, 2.0) - 1.0).abs() < 1e-12);
+        s[LegId::L3.index()][0] = Swing {
+            lift_off: 1.2,
+            touchdown: 1.3,
+        };
+        assert_eq!(tcs(&s, 0.0, 2.0), 0.0);
+    }
+}

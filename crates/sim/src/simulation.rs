@@ -1,0 +1,550 @@
+//! One time step of the whole insect, as a fixed pipeline of named stages:
+//!
+//! 1. **coordinate and step**: for each leg in the order L1 … R3, its thresholds are shifted by
+//!    its neighbours' signals (rules 1–4), then its step generator advances: state switches at
+//!    thPEP / thAEP, the filtered references, the new tarsus position in the body frame, and the
+//!    reach strategies. A leg reads the signals of the legs before it as they are *after* their
+//!    update in this step (a Gauss–Seidel sweep, as in sequential Walknet code). This fixed
+//!    order is the only asymmetry between left and right: it is what lets a perfectly
+//!    symmetric start (contralateral neighbours at the same x) break its symmetry.
+//! 2. **walk**: the body advances at the commanded speed.
+//! 3. **balance**: the stance springs set height, pitch and roll ([`crate::body`]); stance tarsi
+//!    stay on the surface.
+//! 4. **touch**: swing tarsi that meet the surface while descending touch down (the touchdown
+//!    signal); while rising they are kept above it. The body is kept above the ground.
+//!
+//! A step allocates nothing; events of the step are kept in a fixed buffer.
+
+use glam::DVec3;
+
+use crate::body::{self, Frame, Pose, Support};
+use crate::coordination::{Neighbours, Signal};
+use crate::geometry::{JointAngles, LegId, LegKinematics, all_legs};
+use crate::rng::SplitMix64;
+use crate::scenario::{Scenario, ScenarioError, StartPosture};
+use crate::step_generator::{Filters, Stroke};
+
+/// The state of one leg.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LegState {
+    pub stroke: Stroke,
+    /// Tarsus on the ground.
+    pub contact: bool,
+    /// Tarsus, body frame.
+    pub pos: DVec3,
+    /// Tarsus, world frame.
+    pub world: DVec3,
+    pub filters: Filters,
+    /// Body-frame height of the tarsus at the last lift-off: the return stroke's zero level.
+    pub lift_level: f64,
+    /// Current, shifted thresholds.
+    pub th_aep: f64,
+    pub th_pep: f64,
+    pub since_touchdown: f64,
+    pub since_lift_off: f64,
+    /// Fully extended in stance and waiting for a neighbour: dragged along the ground.
+    pub dragging: bool,
+    /// Held by a perturbation this step.
+    pub held: bool,
+}
+
+/// What happened to a leg during a step.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum EventKind {
+    /// The tarsus left the ground (PEP). `threshold` is the thPEP in force.
+    LiftOff,
+    /// The return stroke reached thAEP (or full extension): state → power stroke.
+    /// `threshold` is the thAEP in force.
+    AepReached,
+    /// The tarsus touched the ground (AEP).
+    TouchDown,
+    /// The x movement turned from backward to forward (aPEP).
+    PosteriorTurn,
+    /// The x movement turned from forward to backward (aAEP).
+    AnteriorTurn,
+    /// A stance leg reached full extension and started its return stroke.
+    ExtendedLiftOff,
+}
+
+/// One event of one leg.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StepEvent {
+    pub leg: LegId,
+    pub kind: EventKind,
+    pub t: f64,
+    /// Tarsus, body frame.
+    pub pos: DVec3,
+    /// Tarsus, world frame.
+    pub world: DVec3,
+    /// The threshold that applied (see [`EventKind`]); NaN-free: the leg's plan value otherwise.
+    pub threshold: f64,
+    /// Tarsus x velocity relative to the body, mm/s.
+    pub vx: f64,
+    /// Walking speed, mm/s.
+    pub speed: f64,
+}
+
+const MAX_EVENTS: usize = 36;
+
+/// Largest pitch or roll the small-angle balance is trusted for, radians (about 20°).
+const MAX_TILT: f64 = 0.35;
+
+/// A running simulation of one scenario.
+#[derive(Clone, Debug)]
+pub struct Simulation {
+    scenario: Scenario,
+    kinematics: [LegKinematics; 6],
+    neighbours: Neighbours,
+    gain_x: f64,
+    gain_z: f64,
+    step_index: u64,
+    pub t: f64,
+    pub pose: Pose,
+    pub legs: [LegState; 6],
+    events: [Option<StepEvent>; MAX_EVENTS],
+    n_events: usize,
+}
+
+/// Why a simulation cannot start.
+#[derive(Clone, Debug, PartialEq)]
+pub enum StartError {
+    Invalid(ScenarioError),
+    /// A leg's start position lies outside its reach.
+    OutOfReach(LegId),
+}
+
+impl std::fmt::Display for StartError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            StartError::Invalid(e) => e.fmt(f),
+            StartError::OutOfReach(leg) => {
+                write!(f, "start.x[{leg}] is out of the leg's reach")
+            }
+        }
+    }
+}
+
+impl std::error::Error for StartError {}
+
+impl From<ScenarioError> for StartError {
+    fn from(e: ScenarioError) -> Self {
+        StartError::Invalid(e)
+    }
+}
+
+/// Stance progress of each leg in the default start: an ongoing slow walk, each side a
+/// back-to-front wave, the sides half a cycle apart.
+const DEFAULT_START: [f64; 6] = [0.3, 0.6, 0.95, 0.8, 0.1, 0.45];
+
+impl Simulation {
+    /// Sets up the scenario at t = 0: every leg in its power stroke on the ground at its start
+    /// position, the body balanced on them.
+    pub fn new(scenario: &Scenario) -> Result<Self, StartError> {
+        scenario.validate()?;
+        let s = scenario.clone();
+        let kinematics = all_legs(&s.geometry);
+        let mut rng = SplitMix64::new(s.seed);
+        let start_x: [f64; 6] = match &s.start {
+            StartPosture::Default => LegId::ALL.map(|l| {
+                let p = s.step.plan(l.segment());
+                p.aep - DEFAULT_START[l.index()] * p.length()
+            }),
+            StartPosture::Explicit { x } => *x,
+            StartPosture::Random => LegId::ALL.map(|l| {
+                let p = s.step.plan(l.segment());
+                p.aep - rng.next_f64() * p.length()
+            }),
+            StartPosture::ContralateralEqual => {
+                let progress = [rng.next_f64(), rng.next_f64(), rng.next_f64()];
+                LegId::ALL.map(|l| {
+                    let p = s.step.plan(l.segment());
+                    p.aep - progress[l.segment() as usize] * p.length()
+                })
+            }
+        };
+        let h0 = s.body.nominal_height();
+        let legs = LegId::ALL.map(|l| {
+            let plan = s.step.plan(l.segment());
+            let pos = DVec3::new(start_x[l.index()], l.sign() * plan.lateral, -h0);
+            LegState {
+                stroke: Stroke::Power,
+                contact: true,
+                pos,
+                world: pos + DVec3::Z * h0,
+                filters: Filters { rx: -1.0, rz: -1.0 },
+                lift_level: -h0,
+                th_aep: plan.aep,
+                th_pep: plan.pep,
+                since_touchdown: 1e3,
+                since_lift_off: 1e3,
+                dragging: false,
+                held: false,
+            }
+        });
+        let mut sim = Simulation {
+            gain_x: 1.0 - libm::exp(-s.dt / s.step.tau_x),
+            gain_z: 1.0 - libm::exp(-s.dt / s.step.tau_z),
+            neighbours: Neighbours::new(&s.coordination.graph),
+            kinematics,
+            step_index: 0,
+            t: 0.0,
+            pose: Pose {
+                x: 0.0,
+                height: h0,
+                pitch: 0.0,
+                roll: 0.0,
+            },
+            legs,
+            events: [None; MAX_EVENTS],
+            n_events: 0,
+            scenario: s,
+        };
+        // Settle the body on its legs (the equilibrium depends on where the tarsi stand, which
+        // depends on the pose; two rounds converge to well below a micrometre).
+        for _ in 0..3 {
+            sim.balance();
+        }
+        for (i, leg) in sim.legs.iter().enumerate() {
+            if !sim.kinematics[i].within_reach(leg.pos) {
+                return Err(StartError::OutOfReach(LegId::from_index(i)));
+            }
+        }
+        Ok(sim)
+    }
+
+    pub fn scenario(&self) -> &Scenario {
+        &self.scenario
+    }
+
+    pub fn kinematics(&self) -> &[LegKinematics; 6] {
+        &self.kinematics
+    }
+
+    /// Number of steps taken.
+    pub fn step_index(&self) -> u64 {
+        self.step_index
+    }
+
+    /// True once the scenario's duration is simulated.
+    pub fn finished(&self) -> bool {
+        self.step_index >= self.scenario.steps()
+    }
+
+    /// Events of the last step.
+    pub fn events(&self) -> impl Iterator<Item = &StepEvent> {
+        self.events[..self.n_events].iter().flatten()
+    }
+
+    /// Walking speed now.
+    pub fn speed(&self) -> f64 {
+        self.scenario.speed_at(self.t)
+    }
+
+    /// Joint angles of a leg now, by inverse kinematics of its tarsus. Always finite: a
+    /// position the leg cannot reach exactly (a stance leg pulled by the body beyond its
+    /// extension for a step) gives the nearest extended or folded posture.
+    pub fn joint_angles(&self, leg: LegId) -> JointAngles {
+        let k = &self.kinematics[leg.index()];
+        let p = self.legs[leg.index()].pos;
+        k.inverse(p).unwrap_or_else(|_| k.inverse_nearest(p))
+    }
+
+    /// The body frame now.
+    pub fn frame(&self) -> Frame {
+        Frame::new(self.pose)
+    }
+
+    /// Static stability margin now (see [`body::stability_margin`]).
+    pub fn stability_margin(&self) -> f64 {
+        let mut pts = [(0.0, 0.0); 6];
+        let mut n = 0;
+        for leg in self.legs.iter().filter(|l| l.contact) {
+            pts[n] = (leg.world.x, leg.world.y);
+            n += 1;
+        }
+        let c = self
+            .frame()
+            .to_world(DVec3::new(self.scenario.body.centre_of_mass_x, 0.0, 0.0));
+        body::stability_margin((c.x, c.y), &pts[..n])
+    }
+
+    fn is_held(&self, leg: usize, t: f64) -> bool {
+        self.scenario
+            .holds
+            .iter()
+            .any(|h| h.leg.index() == leg && t >= h.start && t < h.start + h.duration)
+    }
+
+    fn signal(&self, i: usize) -> Signal {
+        let leg = &self.legs[i];
+        let plan = self.scenario.step.plan(LegId::from_index(i).segment());
+        Signal {
+            swinging: !leg.contact,
+            since_touchdown: leg.since_touchdown,
+            x: leg.pos.x,
+            progress: ((plan.aep - leg.pos.x) / plan.length()).clamp(0.0, 1.0),
+            pep: plan.pep,
+        }
+    }
+
+    /// Records an event of `leg` with its tarsus at body position `pos`.
+    fn push(
+        &mut self,
+        leg: usize,
+        kind: EventKind,
+        pos: DVec3,
+        threshold: f64,
+        vx: f64,
+        speed: f64,
+    ) {
+        if self.n_events < MAX_EVENTS {
+            self.events[self.n_events] = Some(StepEvent {
+                leg: LegId::from_index(leg),
+                kind,
+                t: self.t,
+                pos,
+                world: self.legs[leg].world,
+                threshold,
+                vx,
+                speed,
+            });
+            self.n_events += 1;
+        }
+    }
+
+    /// Advances the simulation by one fixed time step.
+    pub fn step(&mut self) {
+        self.n_events = 0;
+        let dt = self.scenario.dt;
+        let v = self.speed();
+        let onset = self.scenario.coordination.rule3_onset(v);
+        let mut signals = [Signal::default(); 6];
+        for (i, s) in signals.iter_mut().enumerate() {
+            *s = self.signal(i);
+        }
+        // 1. coordinate and step
+        for i in 0..6 {
+            let held = self.is_held(i, self.t);
+            self.legs[i].held = held;
+            if !held {
+                self.step_leg(i, v, &signals, onset);
+            }
+            signals[i] = self.signal(i);
+        }
+        // 2. walk
+        self.pose.x += v * dt;
+        // 3. balance
+        self.balance();
+        // 4. touch
+        self.touch(v);
+        self.keep_body_above_ground();
+        for leg in &mut self.legs {
+            leg.since_touchdown += dt;
+            leg.since_lift_off += dt;
+        }
+        self.step_index += 1;
+        self.t = self.step_index as f64 * dt;
+    }
+
+    /// Stage 1 for one leg: thresholds from the neighbours, state switches, filters, movement
+    /// in the body frame and the reach strategies.
+    fn step_leg(&mut self, i: usize, v: f64, signals: &[Signal; 6], onset: f64) {
+        let leg_id = LegId::from_index(i);
+        let plan = *self.scenario.step.plan(leg_id.segment());
+        let (aep, pep) =
+            self.scenario
+                .coordination
+                .thresholds(i, &plan, &self.neighbours, signals, onset);
+        let swing_speed = self.scenario.step.swing_speed;
+        let (gain_x, gain_z) = (self.gain_x, self.gain_z);
+        let dt = self.scenario.dt;
+        let neighbour_swinging = {
+            let mask = self.neighbours.all(i);
+            (0..6).any(|j| mask & (1 << j) != 0 && signals[j].swinging)
+        };
+        let kin = self.kinematics[i];
+        let mut leg = self.legs[i];
+        // Events of this leg in this step, with the tarsus position at the moment they happen.
+        let mut events: [Option<(EventKind, f64, DVec3)>; 3] = [None; 3];
+        let mut note = |kind, threshold, at| {
+            if let Some(slot) = events.iter_mut().find(|e| e.is_none()) {
+                *slot = Some((kind, threshold, at));
+            }
+        };
+        leg.th_aep = aep;
+        leg.th_pep = pep;
+        leg.dragging = false;
+        let vx_before = leg.filters.velocity(swing_speed, v);
+
+        // State switches at the thresholds.
+        match leg.stroke {
+            Stroke::Power if leg.pos.x <= pep => {
+                if lift_off(&mut leg) {
+                    note(EventKind::LiftOff, pep, leg.pos);
+                }
+            }
+            Stroke::Return if leg.pos.x >= aep => {
+                leg.stroke = Stroke::Power;
+                note(EventKind::AepReached, aep, leg.pos);
+            }
+            _ => {}
+        }
+
+        leg.filters.advance(leg.stroke, gain_x, gain_z);
+        let vx = leg.filters.velocity(swing_speed, v);
+        let mut next = leg.pos;
+        next.x += vx * dt;
+        if !leg.contact {
+            next.z = leg.lift_level + self.scenario.step.swing_height * leg.filters.rz;
+        }
+        if !kin.within_reach(next) {
+            if leg.contact {
+                // Full extension in stance: start the return stroke if no neighbour is in its
+                // return stroke; otherwise drag along the ground until it may.
+                if neighbour_swinging {
+                    leg.dragging = true;
+                } else {
+                    lift_off(&mut leg);
+                    note(EventKind::ExtendedLiftOff, leg.pos.x, leg.pos);
+                }
+            } else if leg.stroke == Stroke::Return {
+                // Full extension in the return stroke: thAEP is set to where the leg is.
+                leg.th_aep = leg.pos.x;
+                leg.stroke = Stroke::Power;
+                note(EventKind::AepReached, leg.pos.x, leg.pos);
+            }
+            next.x = leg.pos.x;
+            if !kin.within_reach(next) {
+                next = leg.pos;
+                if !leg.contact && !kin.within_reach(next) {
+                    // Lost outside the workspace (the body moved under a lifted leg): the leg
+                    // draws back towards the middle of its step.
+                    let home = DVec3::new(0.5 * (plan.aep + plan.pep), leg.pos.y, leg.lift_level);
+                    next += (home - next) * 0.1;
+                }
+            }
+        }
+        if vx_before < 0.0 && vx >= 0.0 {
+            note(EventKind::PosteriorTurn, pep, next);
+        }
+        if vx_before > 0.0 && vx <= 0.0 {
+            note(EventKind::AnteriorTurn, aep, next);
+        }
+        leg.pos = next;
+        self.legs[i] = leg;
+        for (kind, threshold, at) in events.into_iter().flatten() {
+            self.push(i, kind, at, threshold, vx, v);
+        }
+    }
+
+    /// Stage 3: the pose where the stance springs balance the weight; stance tarsi follow onto
+    /// the surface.
+    fn balance(&mut self) {
+        let terrain = &self.scenario.terrain;
+        let frame = Frame::new(self.pose);
+        let mut supports = [Support::default(); 6];
+        let mut n = 0;
+        for leg in self.legs.iter().filter(|l| l.contact) {
+            let w = frame.to_world(leg.pos);
+            supports[n] = Support {
+                x: leg.pos.x,
+                y: leg.pos.y,
+                ground: terrain.height(w.x, w.y),
+            };
+            n += 1;
+        }
+        // On fewer than three legs, or with the centre of mass so far outside the support that
+        // the springs would have to pull the body down, there is no standing pose: the insect
+        // would fall. The model is kinematic and cannot say how, so the body keeps its last
+        // pose until support returns.
+        let b = &self.scenario.body;
+        if n >= 3 {
+            if let Some((h, pitch, roll)) = body::equilibrium(b, &supports[..n]) {
+                let sane = (0.3 * b.rest_length..=1.5 * b.rest_length).contains(&h)
+                    && pitch.abs() <= MAX_TILT
+                    && roll.abs() <= MAX_TILT;
+                if sane {
+                    self.pose.height = h;
+                    self.pose.pitch = pitch;
+                    self.pose.roll = roll;
+                }
+            }
+        }
+        let frame = Frame::new(self.pose);
+        for leg in self.legs.iter_mut().filter(|l| l.contact) {
+            let w = frame.to_world(leg.pos);
+            let g = terrain.height(w.x, w.y);
+            leg.pos.z = frame.body_z_at(leg.pos.x, leg.pos.y, g);
+            leg.world = frame.to_world(leg.pos);
+        }
+    }
+
+    /// Stage 4: swing tarsi against the surface.
+    fn touch(&mut self, v: f64) {
+        let frame = Frame::new(self.pose);
+        let swing_speed = self.scenario.step.swing_speed;
+        for i in 0..6 {
+            let leg = &mut self.legs[i];
+            if leg.contact {
+                continue;
+            }
+            let w = frame.to_world(leg.pos);
+            let g = self.scenario.terrain.height(w.x, w.y);
+            if w.z <= g {
+                leg.pos.z = frame.body_z_at(leg.pos.x, leg.pos.y, g);
+                leg.world = frame.to_world(leg.pos);
+                if leg.stroke == Stroke::Power {
+                    leg.contact = true;
+                    leg.since_touchdown = 0.0;
+                    let vx = leg.filters.velocity(swing_speed, v);
+                    let (th, at) = (leg.th_aep, leg.pos);
+                    self.push(i, EventKind::TouchDown, at, th, vx, v);
+                }
+            } else {
+                leg.world = w;
+            }
+        }
+    }
+
+    /// The body never passes through the ground: if a point of its long axis would come within
+    /// its radius of the surface, the body rests on it (it is lifted just enough).
+    fn keep_body_above_ground(&mut self) {
+        let terrain = &self.scenario.terrain;
+        let morph = &self.scenario.geometry.body;
+        let (front, back) = morph.extent();
+        let frame = Frame::new(self.pose);
+        let mut deficit: f64 = 0.0;
+        const N: usize = 16;
+        for k in 0..=N {
+            let x = front + (back - front) * (k as f64 / N as f64);
+            let w = frame.to_world(DVec3::new(x, 0.0, 0.0));
+            let clearance = w.z - morph.radius - terrain.height(w.x, w.y);
+            deficit = deficit.max(-clearance);
+        }
+        if deficit > 0.0 {
+            self.pose.height += deficit;
+            let frame = Frame::new(self.pose);
+            for leg in self.legs.iter_mut() {
+                if leg.contact {
+                    let g = terrain.height(leg.world.x, leg.world.y);
+                    leg.pos.z = frame.body_z_at(leg.pos.x, leg.pos.y, g);
+                }
+                leg.world = frame.to_world(leg.pos);
+            }
+        }
+    }
+}
+
+/// The power → return change: the height filter is rectified and the tarsus leaves the ground.
+/// True if it was on the ground (a lift-off, PEP).
+fn lift_off(leg: &mut LegState) -> bool {
+    leg.stroke = Stroke::Return;
+    leg.filters.rectify_for_lift_off();
+    let was_down = leg.contact;
+    if was_down {
+        leg.contact = false;
+        leg.lift_level = leg.pos.z;
+        leg.since_lift_off = 0.0;
+    }
+    was_down
+}

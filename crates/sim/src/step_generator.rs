@@ -1,0 +1,193 @@
+//! The single leg's step generator: a relaxation oscillator in tarsus coordinates (paper,
+//! section 2; Cruse 1985a).
+//!
+//! Vocabulary, from the paper:
+//! - **power stroke** (stance, state s = −1): the tarsus is on the ground, supports the body and
+//!   moves backward relative to it; **return stroke** (swing, s = +1): lifted, moving forward.
+//! - **thPEP / thAEP**, threshold posterior / anterior extreme position: the x positions (body
+//!   frame) that, when reached, switch the state to return / power stroke.
+//! - **PEP / AEP**: where the tarsus actually leaves / touches the ground.
+//! - **aPEP / aAEP**: the absolute turning points of the x movement.
+//!
+//! The x movement is a velocity controller whose reference is a low-pass-filtered copy of the
+//! state, so direction changes are rounded (Fig. 2a) and aPEP, aAEP lie beyond thPEP, thAEP.
+//! The height during the return stroke follows another low-pass-filtered state. At the power →
+//! return change the filter starts from the rectified state (zero), so the tarsus lifts at
+//! once and PEP = thPEP. At return → power it is not rectified: the reference runs on below the
+//! lift-off level until a touchdown signal ends the descent. In the power stroke the height is
+//! a spring between body and ground (see [`crate::body`]).
+
+use serde::{Deserialize, Serialize};
+
+use crate::geometry::Segment;
+
+/// Stroke state of a step generator.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Stroke {
+    /// Return stroke, swing: s = +1.
+    Return,
+    /// Power stroke, stance: s = −1.
+    Power,
+}
+
+impl Stroke {
+    /// The paper's state value: +1 return stroke, −1 power stroke.
+    pub const fn value(self) -> f64 {
+        match self {
+            Stroke::Return => 1.0,
+            Stroke::Power => -1.0,
+        }
+    }
+}
+
+/// Where one leg pair steps, body frame, mm: the vertical plane the tarsus moves in, and the
+/// unshifted thresholds.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StepPlan {
+    /// Distance of the tarsus plane from the midline.
+    pub lateral: f64,
+    /// Unshifted thAEP.
+    pub aep: f64,
+    /// Unshifted thPEP.
+    pub pep: f64,
+}
+
+impl StepPlan {
+    /// The default step length L = thAEP − thPEP, the unit of the coordination shifts.
+    pub fn length(&self) -> f64 {
+        self.aep - self.pep
+    }
+}
+
+/// Parameters of the step generators.
+///
+/// The paper gives the form of the controller, not its constants; ours are chosen so that the
+/// results of MODEL.md section 6 come out of the dynamics:
+/// - Step plans: tarsus planes 13–15 mm from the midline and 16 mm steps placed around each
+///   leg's insertion, as in the walking animal (Cruse 1976b: middle-leg steps about 15–20 mm).
+///   Front legs step ahead of their insertion and hind legs behind it, leaving the rule-4 gaps.
+/// - Swing speed 300 mm/s: with the filters this gives return strokes of about 0.07–0.1 s,
+///   nearly independent of walking speed, as Graham (1972) found (swing duration about
+///   constant, stance duration falling with speed).
+/// - τx = 12 ms, τz = 14 ms: the turning points fall a millimetre or so beyond the thresholds
+///   and the velocity reference crosses zero just above the ground, as in Fig. 2b.
+/// - Swing height 5 mm above the lift-off level: clears the 4 mm obstacle of Fig. 5.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct StepParams {
+    /// Front, middle, hind.
+    pub plans: [StepPlan; 3],
+    /// Forward speed of the tarsus relative to the body in the return stroke, mm/s.
+    pub swing_speed: f64,
+    /// Time constant of the low-pass filter on the velocity reference, s.
+    pub tau_x: f64,
+    /// Time constant of the low-pass filter on the height reference, s.
+    pub tau_z: f64,
+    /// Height of the return stroke above the lift-off level, mm (the filtered reference's
+    /// scale: the tarsus approaches this height, and descends as far below it).
+    pub swing_height: f64,
+}
+
+impl Default for StepParams {
+    fn default() -> Self {
+        StepParams {
+            plans: [
+                StepPlan {
+                    lateral: 13.0,
+                    aep: 31.0,
+                    pep: 15.0,
+                },
+                StepPlan {
+                    lateral: 15.0,
+                    aep: 8.0,
+                    pep: -8.0,
+                },
+                StepPlan {
+                    lateral: 14.0,
+                    aep: -10.0,
+                    pep: -26.0,
+                },
+            ],
+            swing_speed: 160.0,
+            tau_x: 0.012,
+            tau_z: 0.014,
+            swing_height: 5.0,
+        }
+    }
+}
+
+impl StepParams {
+    pub fn plan(&self, segment: Segment) -> &StepPlan {
+        &self.plans[segment as usize]
+    }
+}
+
+/// The filters of one step generator, advanced by one time step.
+///
+/// `gain_x`, `gain_z` are the discrete first-order low-pass gains 1 − exp(−dt/τ).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Filters {
+    /// Filtered state for the velocity reference, in [−1, 1].
+    pub rx: f64,
+    /// Filtered (at lift-off rectified) state for the height reference.
+    pub rz: f64,
+}
+
+impl Filters {
+    /// The x velocity of the tarsus relative to the body: the filtered state scaled by the
+    /// swing speed when positive and by the walking speed when negative (power stroke: the
+    /// tarsus moves back as fast as the body moves forward). Continuous at rx = 0.
+    pub fn velocity(&self, swing_speed: f64, walking_speed: f64) -> f64 {
+        if self.rx > 0.0 {
+            self.rx * swing_speed
+        } else {
+            self.rx * walking_speed
+        }
+    }
+
+    pub fn advance(&mut self, stroke: Stroke, gain_x: f64, gain_z: f64) {
+        let s = stroke.value();
+        self.rx += (s - self.rx) * gain_x;
+        self.rz += (s - self.rz) * gain_z;
+    }
+
+    /// The power → return change: the height filter starts from the rectified state, zero.
+    pub fn rectify_for_lift_off(&mut self) {
+        self.rz = 0.0;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn velocity_reference_is_rounded_and_continuous() {
+        let mut f = Filters { rx: -1.0, rz: 0.0 };
+        let g = 1.0 - (-0.001f64 / 0.012).exp();
+        let mut last = f.velocity(300.0, 20.0);
+        for _ in 0..200 {
+            f.advance(Stroke::Return, g, g);
+            let v = f.velocity(300.0, 20.0);
+            assert!(v >= last && v - last < 300.0 * 0.1);
+            last = v;
+        }
+        assert!(last > 299.0);
+    }
+
+    #[test]
+    fn height_reference_rises_after_rectification_and_falls_below_zero_unrectified() {
+        let mut f = Filters { rx: -1.0, rz: -1.0 };
+        f.rectify_for_lift_off();
+        f.advance(Stroke::Return, 0.1, 0.1);
+        assert!(f.rz > 0.0, "lifts at once");
+        for _ in 0..50 {
+            f.advance(Stroke::Return, 0.1, 0.1);
+        }
+        for _ in 0..50 {
+            f.advance(Stroke::Power, 0.1, 0.1);
+        }
+        assert!(f.rz < -0.9, "descends below the lift-off level");
+    }
+}

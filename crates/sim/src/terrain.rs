@@ -1,0 +1,142 @@
+//! Terrain: the ground under the insect as a height field z = g(x, y) in world coordinates.
+//!
+//! The paper's insect walks on a horizontal plane, over an obstacle (Fig. 5) and, through the
+//! unrectified descent of its swing legs, into holes (Fig. 2). Rough ground is a seeded,
+//! smooth value noise. Positions are world mm; x = 0 is where the body's origin starts.
+
+use serde::{Deserialize, Serialize};
+
+use crate::rng::mix;
+
+/// The kind of ground, with its parameters.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize, Default)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+pub enum Terrain {
+    /// The horizontal plane z = 0.
+    #[default]
+    Flat,
+    /// A box across the whole path from `x0` to `x0 + length`, `height` mm high (Fig. 5).
+    Obstacle { x0: f64, length: f64, height: f64 },
+    /// A trench across the whole path from `x0` to `x0 + length`, `depth` mm deep.
+    Hole { x0: f64, length: f64, depth: f64 },
+    /// Smooth random ground: value noise on a square lattice of spacing `wavelength` mm, heights
+    /// within ±`amplitude` mm, from `seed`.
+    Rough {
+        amplitude: f64,
+        #[serde(default = "default_wavelength")]
+        wavelength: f64,
+        #[serde(default)]
+        seed: u64,
+    },
+}
+
+fn default_wavelength() -> f64 {
+    12.0
+}
+
+/// Limits that keep the terrain walkable by an insect of this size; `Scenario::validate`
+/// enforces them.
+pub const MAX_STEP_HEIGHT: f64 = 6.0;
+pub const MAX_HOLE_DEPTH: f64 = 20.0;
+pub const MAX_ROUGH_AMPLITUDE: f64 = 2.5;
+
+impl Terrain {
+    /// Ground height at world (x, y).
+    pub fn height(&self, x: f64, y: f64) -> f64 {
+        match *self {
+            Terrain::Flat => 0.0,
+            Terrain::Obstacle { x0, length, height } => {
+                if x >= x0 && x <= x0 + length {
+                    height
+                } else {
+                    0.0
+                }
+            }
+            Terrain::Hole { x0, length, depth } => {
+                if x > x0 && x < x0 + length {
+                    -depth
+                } else {
+                    0.0
+                }
+            }
+            Terrain::Rough {
+                amplitude,
+                wavelength,
+                seed,
+            } => amplitude * value_noise(x / wavelength, y / wavelength, seed),
+        }
+    }
+
+    /// A short name for captions and file names.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Terrain::Flat => "flat",
+            Terrain::Obstacle { .. } => "obstacle",
+            Terrain::Hole { .. } => "hole",
+            Terrain::Rough { .. } => "rough",
+        }
+    }
+}
+
+/// Value noise in [−1, 1]: a hashed random value at each lattice point, blended with a
+/// smoothstep so that the surface and its slope are continuous.
+fn value_noise(x: f64, y: f64, seed: u64) -> f64 {
+    let (ix, iy) = (libm::floor(x), libm::floor(y));
+    let (fx, fy) = (x - ix, y - iy);
+    let lattice = |i: f64, j: f64| {
+        let h = mix(seed ^ mix((i as i64 as u64) ^ mix(j as i64 as u64)));
+        (h >> 11) as f64 * (2.0 / (1u64 << 53) as f64) - 1.0
+    };
+    let smooth = |t: f64| t * t * (3.0 - 2.0 * t);
+    let (sx, sy) = (smooth(fx), smooth(fy));
+    let a = lattice(ix, iy) + (lattice(ix + 1.0, iy) - lattice(ix, iy)) * sx;
+    let b = lattice(ix, iy + 1.0) + (lattice(ix + 1.0, iy + 1.0) - lattice(ix, iy + 1.0)) * sx;
+    a + (b - a) * sy
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn obstacle_and_hole_have_their_shape() {
+        let o = Terrain::Obstacle {
+            x0: 10.0,
+            length: 20.0,
+            height: 4.0,
+        };
+        assert_eq!(o.height(5.0, 0.0), 0.0);
+        assert_eq!(o.height(15.0, 3.0), 4.0);
+        let h = Terrain::Hole {
+            x0: 10.0,
+            length: 5.0,
+            depth: 3.0,
+        };
+        assert_eq!(h.height(12.0, 0.0), -3.0);
+        assert_eq!(h.height(16.0, 0.0), 0.0);
+    }
+
+    #[test]
+    fn rough_ground_is_bounded_seeded_and_continuous() {
+        let r = Terrain::Rough {
+            amplitude: 2.0,
+            wavelength: 12.0,
+            seed: 3,
+        };
+        let mut prev = r.height(-100.0, 4.0);
+        let mut x = -100.0;
+        while x < 100.0 {
+            x += 0.05;
+            let z = r.height(x, 4.0);
+            assert!(z.abs() <= 2.0);
+            assert!((z - prev).abs() < 0.05, "jump at x = {x}");
+            prev = z;
+        }
+        let other = Terrain::Rough {
+            amplitude: 2.0,
+            wavelength: 12.0,
+            seed: 4,
+        };
+        assert_ne!(r.height(5.5, 5.5), other.height(5.5, 5.5));
+    }
+}
