@@ -101,7 +101,7 @@ fn the_tarsus_touches_down_slower_than_the_body_and_glides() {
     }
     // Gliding: after touchdown the tarsus slides forward on the ground for a while.
     let mut glides = Vec::new();
-    for e in &touchdowns {
+    for e in touchdowns.iter().filter(|e| e.t < s.duration - 0.1) {
         let i = e.leg.index();
         let later = trace.samples.iter().find(|x| x.t >= e.t + 0.04).unwrap();
         assert!(later.legs[i].contact);

@@ -14,7 +14,11 @@ fn main() {
         ..Scenario::default()
     };
     let tr = Trace::record(&sc, 0.01).unwrap();
-    for s in tr.samples.iter().step_by(2) {
+    let from: f64 = std::env::args()
+        .nth(3)
+        .map(|s| s.parse().unwrap())
+        .unwrap_or(0.0);
+    for s in tr.samples.iter().filter(|s| s.t >= from).step_by(1) {
         let st: String = s
             .legs
             .iter()

@@ -18,7 +18,8 @@ use serde::{Deserialize, Serialize};
 /// 9.3 mm high on six legs and about 8.7 mm on three: a height the legs of the geometry table
 /// reach comfortably in the middle of their steps, stiff enough that a tripod sags by less
 /// than a tenth. The centre of mass lies between the middle and hind coxae (x = −5 mm), where
-/// the long abdomen puts it.
+/// the long abdomen puts it. The body settles into the balance with a time constant of
+/// 20 ms, a tenth of the fastest power stroke.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct BodyParams {
@@ -28,6 +29,10 @@ pub struct BodyParams {
     pub weight: f64,
     /// Centre of mass along the long axis, body frame, mm.
     pub centre_of_mass_x: f64,
+    /// Time constant with which the body settles into the balance of its springs, s: the
+    /// damping of a body with mass, so that a change of support (a touchdown, a lift-off) moves
+    /// it smoothly rather than in one time step.
+    pub settling_time: f64,
     /// A weak restoring stiffness of pitch and roll (mm² per leg stiffness), so that the pose
     /// stays defined when the stance legs are collinear. Small against Σx² ≈ 10³ mm².
     pub tilt_regularisation: f64,
@@ -39,6 +44,7 @@ impl Default for BodyParams {
             rest_length: 10.0,
             weight: 4.0,
             centre_of_mass_x: -5.0,
+            settling_time: 0.02,
             tilt_regularisation: 1.0,
         }
     }
@@ -104,15 +110,39 @@ pub struct Support {
     pub ground: f64,
 }
 
-/// The pose (H, θ, ρ) where the stance springs balance the weight, or `None` without support.
+/// The pose (H, θ, ρ) where the stance springs balance the weight, or `None` where no standing
+/// pose exists.
+///
+/// A leg can push but not pull: where the balance of all stance legs would stretch a spring
+/// beyond its rest length (negative force), that leg is unloaded (it keeps its foothold but
+/// carries nothing) and the balance is found again without it. With fewer than three loaded
+/// legs the centre of mass lies outside the support and there is no standing pose.
 pub fn equilibrium(params: &BodyParams, supports: &[Support]) -> Option<(f64, f64, f64)> {
-    if supports.is_empty() {
-        return None;
+    let mut loaded = [false; 6];
+    let n = supports.len().min(6);
+    loaded[..n].fill(true);
+    loop {
+        if loaded.iter().filter(|l| **l).count() < 3 {
+            return None;
+        }
+        let [h, pitch, roll] = balance(params, supports, &loaded)?;
+        let force = |s: &Support| params.rest_length + s.ground - h - pitch * s.x - roll * s.y;
+        let weakest = (0..n)
+            .filter(|&i| loaded[i])
+            .min_by(|&i, &j| force(&supports[i]).total_cmp(&force(&supports[j])))?;
+        if force(&supports[weakest]) >= 0.0 {
+            return Some((h, pitch, roll));
+        }
+        loaded[weakest] = false;
     }
-    // Σ (L0 + gᵢ − H − θxᵢ − ρyᵢ)·(1, xᵢ, yᵢ) = (W, W·x_c, 0), written as A·(H, θ, ρ) = b.
+}
+
+/// Force and moment balance over the loaded supports:
+/// Σ (L0 + gᵢ − H − θxᵢ − ρyᵢ)·(1, xᵢ, yᵢ) = (W, W·x_c, 0), written as A·(H, θ, ρ) = b.
+fn balance(params: &BodyParams, supports: &[Support], loaded: &[bool; 6]) -> Option<[f64; 3]> {
     let mut a = [[0.0; 3]; 3];
     let mut b = [0.0; 3];
-    for s in supports {
+    for (s, _) in supports.iter().zip(loaded).filter(|(_, l)| **l) {
         let v = [1.0, s.x, s.y];
         let free = params.rest_length + s.ground;
         for i in 0..3 {
@@ -126,7 +156,7 @@ pub fn equilibrium(params: &BodyParams, supports: &[Support]) -> Option<(f64, f6
     b[1] -= params.weight * params.centre_of_mass_x;
     a[1][1] += params.tilt_regularisation;
     a[2][2] += params.tilt_regularisation;
-    solve3(a, b).map(|[h, pitch, roll]| (h, pitch, roll))
+    solve3(a, b)
 }
 
 /// Solves a 3 × 3 system by Cramer's rule (fixed operation order: the same bits everywhere).
@@ -239,6 +269,42 @@ mod tests {
         s[1].ground = 4.0;
         let (_, pitch, _) = equilibrium(&p, &s).unwrap();
         assert!(pitch > 0.03);
+    }
+
+    #[test]
+    fn an_unloaded_leg_carries_nothing_and_without_support_there_is_no_pose() {
+        let p = BodyParams::default();
+        let mut s = six(0.0);
+        // Raise a front pair high: the hind legs would have to pull, so they are unloaded and
+        // the body rests on the other four.
+        s[0].ground = 5.0;
+        s[1].ground = 5.0;
+        let (h, pitch, roll) = equilibrium(&p, &s).unwrap();
+        let force = |l: &Support| p.rest_length + l.ground - h - pitch * l.x - roll * l.y;
+        let pushing: Vec<(f64, &Support)> = s.iter().map(|l| (force(l).max(0.0), l)).collect();
+        let total: f64 = pushing.iter().map(|(f, _)| f).sum();
+        let moment: f64 = pushing.iter().map(|(f, l)| f * l.x).sum();
+        assert!(
+            (total - p.weight).abs() < 1e-9,
+            "the pushing legs carry the weight"
+        );
+        // Up to the weak tilt regularisation, which carries ε·θ of the moment.
+        let residual = (moment - p.weight * p.centre_of_mass_x).abs();
+        assert!(residual <= p.tilt_regularisation * pitch.abs() + 1e-9);
+        assert!(
+            pushing.iter().any(|(f, _)| *f == 0.0),
+            "some leg is unloaded"
+        );
+        // Centre of mass behind every support: no standing pose.
+        let front_only: Vec<_> = s.iter().copied().filter(|x| x.x > 10.0).collect();
+        let mut ahead = front_only.clone();
+        ahead.push(Support {
+            x: 20.0,
+            y: 0.0,
+            ground: 0.0,
+        });
+        assert_eq!(equilibrium(&p, &ahead), None);
+        assert_eq!(equilibrium(&p, &s[..2]), None);
     }
 
     #[test]

@@ -6,7 +6,11 @@
 //! moves thPEP forward, so the power stroke ends earlier.
 //! - **Rule 1** (ipsilateral, rostrally directed): while the next caudal leg is in its return
 //!   stroke, the start of this leg's return stroke is inhibited (thPEP shifted back), with a
-//!   short decaying tail after the sender's touchdown.
+//!   short decaying tail after the sender's touchdown. The 1992 paper names only rules 2 and 3
+//!   as contralateral; Cruse et al. (1995, Walknet) let rule 1 act between the two legs of a
+//!   segment too (Dürr 2005, Fig. 2), and so do we, as its own path: without it a hind leg may
+//!   lift while both its rostral and its contralateral neighbour swing, and the body is left on
+//!   legs that cannot hold it.
 //! - **Rule 2** (ipsilateral rostrally directed, and contralateral): when the sender begins its
 //!   power stroke (touchdown), this leg's return stroke is excited (thPEP shifted forward) for a
 //!   short time.
@@ -121,23 +125,28 @@ pub struct Signal {
 
 /// Parameters of the coordination rules.
 ///
-/// Starting point: the forms and magnitudes of public Walknet code (MODEL.md section 3). The
-/// times there are tuned to slower walking than the 10–100 mm/s range here, whose fastest
-/// power strokes last about 0.15 s; ours are shortened to fit and the gains then tuned so that
-/// the results of MODEL.md section 6 hold:
-/// - rule 1: −0.7 L while the sender swings (Walknet), tail 0.03 s;
-/// - rule 2: +0.5 L ipsilateral, +0.14 L contralateral (Walknet), from 0.005 s to 0.045 s after
-///   the sender's touchdown;
-/// - rule 3: +0.4 L ipsilateral, +0.3 L contralateral (Walknet). Ipsilateral onset at 0.95 of
-///   the sender's stance at rest, falling linearly to 0.05 at 100 mm/s: the point the sender
-///   reaches one return stroke (≈ 0.15 s) before the end of a 16 mm stance. Contralateral onset
-///   at mid-stance, 0.5;
+/// Starting point: the forms and magnitudes of public Walknet code (MODEL.md section 3). Its
+/// times suit slower walking than the 10–100 mm/s range here, whose fastest power strokes last
+/// about 0.15 s, so ours are shorter; the gains were then tuned by sweeps over speed, random
+/// starts and perturbations until the results of MODEL.md section 6 held (see the tests in
+/// `tests/`). Each value, and how it compares with Walknet's:
+/// - rule 1: −1.0 L while the sender swings (Walknet −0.7 L: a full step length makes the
+///   inhibition absolute, which random starts need to sort themselves out within five steps),
+///   decaying over 0.03 s after its touchdown; the contralateral path the same;
+/// - rule 2: +0.35 L ipsilateral (Walknet +0.5 L: larger gains trigger extra short steps in
+///   the slow wave gait), +0.14 L contralateral (Walknet), from 0.005 s to 0.085 s after the
+///   sender's touchdown;
+/// - rule 3: +0.25 L ipsilateral (Walknet +0.4 L), +0.3 L contralateral (Walknet). Ipsilateral
+///   onset at 0.85 of the sender's stance at rest, falling linearly to 0 at 100 mm/s: about
+///   the point the sender reaches one return stroke (≈ 0.12 s) before the end of its stance,
+///   so that the wave runs back to front at every speed. Contralateral onset at 0.4;
 /// - rule 4: the receiver's thAEP moves by 0.4 of the sender's displacement from its thPEP,
 ///   limited to ±L/4.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct Coordination {
     pub rule1: RulePath,
+    pub rule1_contra: RulePath,
     /// How long rule 1's inhibition lasts, decaying, after the sender's touchdown, s.
     pub rule1_tail: f64,
     pub rule2_ipsi: RulePath,
@@ -165,17 +174,18 @@ pub struct Coordination {
 impl Default for Coordination {
     fn default() -> Self {
         Coordination {
-            rule1: RulePath::on(0.7),
+            rule1: RulePath::on(1.0),
+            rule1_contra: RulePath::on(1.0),
             rule1_tail: 0.03,
-            rule2_ipsi: RulePath::on(0.5),
+            rule2_ipsi: RulePath::on(0.35),
             rule2_contra: RulePath::on(0.14),
             rule2_delay: 0.005,
-            rule2_duration: 0.04,
-            rule3_ipsi: RulePath::on(0.4),
-            rule3_contra: RulePath::on(0.2),
-            rule3_onset_slow: 0.95,
+            rule2_duration: 0.08,
+            rule3_ipsi: RulePath::on(0.25),
+            rule3_contra: RulePath::on(0.3),
+            rule3_onset_slow: 0.85,
             rule3_onset_fast: 0.0,
-            rule3_contra_onset: 0.5,
+            rule3_contra_onset: 0.4,
             fast_speed: 100.0,
             rule4: RulePath::on(0.4),
             min_stance: 1.0 / 6.0,
@@ -192,6 +202,7 @@ impl Coordination {
     pub fn enable_only(&mut self, rules: &[u8]) {
         let on = |n: u8| rules.contains(&n);
         self.rule1.enabled = on(1);
+        self.rule1_contra.enabled = on(1);
         self.rule2_ipsi.enabled = on(2);
         self.rule2_contra.enabled = on(2);
         self.rule3_ipsi.enabled = on(3);
@@ -222,16 +233,12 @@ impl Coordination {
 
         for s in each(neighbours.caudal[receiver]) {
             let sig = &signals[s];
-            // Rule 1: inhibition during the sender's return stroke, and a decaying tail.
-            if sig.swinging {
-                pep_shift -= self.rule1.value() * l;
-            } else if sig.since_touchdown < self.rule1_tail {
-                pep_shift -= self.rule1.value() * l * (1.0 - sig.since_touchdown / self.rule1_tail);
-            }
+            pep_shift -= self.rule1.value() * l * self.rule1_inhibition(sig);
             pep_shift += self.rule2_ipsi.value() * l * self.rule2_window(sig);
         }
         for s in each(neighbours.contra[receiver]) {
             let sig = &signals[s];
+            pep_shift -= self.rule1_contra.value() * l * self.rule1_inhibition(sig);
             pep_shift += self.rule2_contra.value() * l * self.rule2_window(sig);
             pep_shift += self.rule3_contra.value() * l * rule3_drive(sig, self.rule3_contra_onset);
         }
@@ -246,6 +253,18 @@ impl Coordination {
         let aep = plan.aep + aep_shift;
         let pep = (plan.pep + pep_shift).min(aep - self.min_stance * l);
         (aep, pep)
+    }
+
+    /// Rule 1's inhibition from a sender: 1 during its return stroke, decaying linearly to 0
+    /// over the tail after its touchdown.
+    fn rule1_inhibition(&self, sig: &Signal) -> f64 {
+        if sig.swinging {
+            1.0
+        } else if sig.since_touchdown < self.rule1_tail {
+            1.0 - sig.since_touchdown / self.rule1_tail
+        } else {
+            0.0
+        }
     }
 
     /// 1 inside rule 2's excitation window after the sender's touchdown, else 0.

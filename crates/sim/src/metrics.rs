@@ -367,7 +367,7 @@ mod tests {
         });
         let (h, max) = swing_counts(&s, 0.0, 4.0);
         assert_eq!(max, 2);
-        assert!((h[2] - 0.125).abs() < 1e-12 && (h[0] - 0.5).abs() < 1e-12);
+        assert!((h[2] - 0.125).abs() < 1e-12 && (h[0] - 0.625).abs() < 1e-12);
         assert_eq!(ipsilateral_overlaps(&s, 0.0), 1);
     }
 

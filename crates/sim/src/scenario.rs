@@ -226,6 +226,7 @@ impl Scenario {
         let c = &self.coordination;
         for (name, path) in [
             ("rule1", c.rule1),
+            ("rule1_contra", c.rule1_contra),
             ("rule2_ipsi", c.rule2_ipsi),
             ("rule2_contra", c.rule2_contra),
             ("rule3_ipsi", c.rule3_ipsi),

@@ -97,6 +97,8 @@ pub struct Simulation {
     neighbours: Neighbours,
     gain_x: f64,
     gain_z: f64,
+    /// Low-pass gain of the body's settling into its balance.
+    gain_body: f64,
     step_index: u64,
     pub t: f64,
     pub pose: Pose,
@@ -132,9 +134,10 @@ impl From<ScenarioError> for StartError {
     }
 }
 
-/// Stance progress of each leg in the default start: an ongoing slow walk, each side a
-/// back-to-front wave, the sides half a cycle apart.
-const DEFAULT_START: [f64; 6] = [0.3, 0.6, 0.95, 0.8, 0.1, 0.45];
+/// Stance progress of each leg in the default start (0 at thAEP, 1 at thPEP): the moment L1 is
+/// about to lift in the model's own slow wave gait, each side a back-to-front wave, the sides
+/// half a cycle apart.
+const DEFAULT_START: [f64; 6] = [0.98, 0.08, 0.15, 0.6, 0.68, 0.76];
 
 impl Simulation {
     /// Sets up the scenario at t = 0: every leg in its power stroke on the ground at its start
@@ -142,6 +145,7 @@ impl Simulation {
     pub fn new(scenario: &Scenario) -> Result<Self, StartError> {
         scenario.validate()?;
         let s = scenario.clone();
+        let s_dt = s.dt;
         let kinematics = all_legs(&s.geometry);
         let mut rng = SplitMix64::new(s.seed);
         let start_x: [f64; 6] = match &s.start {
@@ -184,6 +188,7 @@ impl Simulation {
         let mut sim = Simulation {
             gain_x: 1.0 - libm::exp(-s.dt / s.step.tau_x),
             gain_z: 1.0 - libm::exp(-s.dt / s.step.tau_z),
+            gain_body: 1.0,
             neighbours: Neighbours::new(&s.coordination.graph),
             kinematics,
             step_index: 0,
@@ -204,6 +209,7 @@ impl Simulation {
         for _ in 0..3 {
             sim.balance();
         }
+        sim.gain_body = 1.0 - libm::exp(-s_dt / sim.scenario.body.settling_time);
         for (i, leg) in sim.legs.iter().enumerate() {
             if !sim.kinematics[i].within_reach(leg.pos) {
                 return Err(StartError::OutOfReach(LegId::from_index(i)));
@@ -453,21 +459,20 @@ impl Simulation {
             };
             n += 1;
         }
-        // On fewer than three legs, or with the centre of mass so far outside the support that
-        // the springs would have to pull the body down, there is no standing pose: the insect
-        // would fall. The model is kinematic and cannot say how, so the body keeps its last
-        // pose until support returns.
+        // Where no standing pose exists (see `body::equilibrium`) the insect is statically
+        // unstable and would begin to fall. The model is kinematic and cannot say how; the
+        // body keeps its last pose, as its inertia would for the few milliseconds until the
+        // next touchdown restores support. Tilts beyond the small-angle range are not trusted.
         let b = &self.scenario.body;
-        if n >= 3 {
-            if let Some((h, pitch, roll)) = body::equilibrium(b, &supports[..n]) {
-                let sane = (0.3 * b.rest_length..=1.5 * b.rest_length).contains(&h)
-                    && pitch.abs() <= MAX_TILT
-                    && roll.abs() <= MAX_TILT;
-                if sane {
-                    self.pose.height = h;
-                    self.pose.pitch = pitch;
-                    self.pose.roll = roll;
-                }
+        if let Some((h, pitch, roll)) = body::equilibrium(b, &supports[..n]) {
+            let sane = (0.3 * b.rest_length..=1.5 * b.rest_length).contains(&h)
+                && pitch.abs() <= MAX_TILT
+                && roll.abs() <= MAX_TILT;
+            if sane {
+                let g = self.gain_body;
+                self.pose.height += (h - self.pose.height) * g;
+                self.pose.pitch += (pitch - self.pose.pitch) * g;
+                self.pose.roll += (roll - self.pose.roll) * g;
             }
         }
         let frame = Frame::new(self.pose);
