@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Installs, once, every tool the tests and the demo need, checking the version already there.
-#   scripts/install-tools.sh test   tools for the test suite (wasm target, wasm-bindgen, chromium)
-#   scripts/install-tools.sh serve  tools for building and serving the page (adds trunk, wasm-opt)
+#   scripts/install-tools.sh test     tools for the test suite (wasm target, wasm-bindgen)
+#   scripts/install-tools.sh browser  adds Debian chromium, chromium-driver and lavapipe
+#   scripts/install-tools.sh serve    adds trunk, for building and serving the page
+#   scripts/install-tools.sh all      everything
 set -euo pipefail
 cd "$(dirname "$0")/.."
 what=${1:-test}
@@ -29,8 +31,13 @@ if ! have_version wasm-bindgen-test-runner "$WASM_BINDGEN_VERSION"; then
   cargo_install wasm-bindgen-cli "$WASM_BINDGEN_VERSION"
 fi
 
+# Debian packages: only what the chosen stage uses.
+apt_packages=()
+case "$what" in
+  browser|all) apt_packages+=(chromium chromium-driver mesa-vulkan-drivers) ;;
+esac
 apt_need=()
-for pkg in chromium chromium-driver mesa-vulkan-drivers; do
+for pkg in "${apt_packages[@]}"; do
   dpkg -s "$pkg" >/dev/null 2>&1 || apt_need+=("$pkg")
 done
 if [ ${#apt_need[@]} -gt 0 ]; then

@@ -61,16 +61,12 @@ fn pep_equals_thpep_and_turning_points_lie_beyond_the_thresholds() {
                 .filter(move |e: &&StepEvent| e.leg == leg && e.kind == k && e.t > 2.0)
         };
         for turn in mine(EventKind::PosteriorTurn) {
-            let lift = mine(EventKind::LiftOff)
-                .filter(|l| l.t <= turn.t)
-                .last()
-                .unwrap();
+            let lift = mine(EventKind::LiftOff).rfind(|l| l.t <= turn.t).unwrap();
             behind.push(lift.threshold - turn.pos.x);
         }
         for turn in mine(EventKind::AnteriorTurn) {
             let switch = mine(EventKind::AepReached)
-                .filter(|a| a.t <= turn.t)
-                .last()
+                .rfind(|a| a.t <= turn.t)
                 .unwrap();
             ahead.push(turn.pos.x - switch.threshold);
         }
@@ -167,7 +163,7 @@ fn on_an_obstacle_the_tarsus_touches_down_early_and_high() {
                 if high != on || td.t < 1.0 {
                     continue;
                 }
-                if let Some(sw) = switches.iter().filter(|a| a.t <= td.t).last() {
+                if let Some(sw) = switches.iter().rfind(|a| a.t <= td.t) {
                     d.push(td.t - sw.t);
                 }
             }

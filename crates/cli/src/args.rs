@@ -36,10 +36,10 @@ pub struct ScenarioArgs {
     #[arg(long, value_name = "FILE.json")]
     pub scenario: Option<PathBuf>,
     /// Walking speed, mm/s (0 to 150).
-    #[arg(long, value_name = "MM_PER_S", value_parser = speed)]
+    #[arg(long, value_name = "MM_PER_S", value_parser = speed, allow_negative_numbers = true)]
     pub speed: Option<f64>,
     /// Simulated time, s (0 to 3600).
-    #[arg(long, value_name = "S", value_parser = duration)]
+    #[arg(long, value_name = "S", value_parser = duration, allow_negative_numbers = true)]
     pub duration: Option<f64>,
     /// Seed of the random start and of rough ground.
     #[arg(long, value_name = "N")]

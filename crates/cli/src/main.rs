@@ -47,7 +47,7 @@ struct RunArgs {
     #[arg(long, value_name = "PATH")]
     csv: Option<PathBuf>,
     /// Time between trace samples, s (0.001 to 1).
-    #[arg(long, value_name = "S", default_value_t = 0.01, value_parser = args::sample_interval)]
+    #[arg(long, value_name = "S", default_value_t = 0.01, value_parser = args::sample_interval, allow_negative_numbers = true)]
     sample: f64,
     /// Write the figures (step pattern, podogram, tarsus paths, joint angles) as SVG into DIR.
     #[arg(long, value_name = "DIR")]
@@ -57,7 +57,7 @@ struct RunArgs {
     summary: bool,
     /// Start of the window the metrics are measured over, s (default: a quarter of the run,
     /// at most 5 s), so that the start does not count.
-    #[arg(long, value_name = "S", value_parser = args::non_negative_seconds)]
+    #[arg(long, value_name = "S", value_parser = args::non_negative_seconds, allow_negative_numbers = true)]
     settle: Option<f64>,
 }
 

@@ -79,13 +79,29 @@ pub struct Frame {
 
 impl Frame {
     pub fn new(pose: Pose) -> Self {
+        let (sp, cp) = libm::sincos(pose.pitch);
+        let (sr, cr) = libm::sincos(pose.roll);
         Frame {
             pose,
-            sp: libm::sin(pose.pitch),
-            cp: libm::cos(pose.pitch),
-            sr: libm::sin(pose.roll),
-            cr: libm::cos(pose.roll),
+            sp,
+            cp,
+            sr,
+            cr,
         }
+    }
+
+    /// The same frame for a pose that differs only in position (x, height): no trigonometry.
+    /// Falls back to a new frame when the angles differ.
+    pub fn moved_to(&self, pose: Pose) -> Frame {
+        if pose.pitch == self.pose.pitch && pose.roll == self.pose.roll {
+            Frame { pose, ..*self }
+        } else {
+            Frame::new(pose)
+        }
+    }
+
+    pub fn cos_pitch(&self) -> f64 {
+        self.cp
     }
 
     /// Body frame → world: roll about x, then pitch about y, then translation.
@@ -245,6 +261,8 @@ fn convex_hull(points: &[(f64, f64)], out: &mut [(f64, f64); 6]) -> usize {
 #[cfg(test)]
 mod tests {
     use super::*;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
 
     fn six(ground: f64) -> Vec<Support> {
         [(25.0, 13.0), (0.0, 15.0), (-18.0, 14.0)]

@@ -290,6 +290,8 @@ fn rule3_drive(sig: &Signal, onset: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
 
     fn standing(x: f64) -> Signal {
         Signal {

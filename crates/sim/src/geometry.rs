@@ -471,6 +471,8 @@ pub fn all_legs(geometry: &Geometry) -> [LegKinematics; 6] {
 #[cfg(test)]
 mod tests {
     use super::*;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
 
     #[test]
     fn leg_naming_and_neighbours() {

@@ -346,6 +346,8 @@ fn tcs(swings: &[Vec<Swing>; 6], from: f64, to: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
 
     #[test]
     fn circular_mean_wraps() {

@@ -319,6 +319,8 @@ impl Scenario {
 #[cfg(test)]
 mod tests {
     use super::*;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
 
     #[test]
     fn default_is_valid_and_round_trips_through_json() {

@@ -23,6 +23,7 @@ use crate::geometry::{JointAngles, LegId, LegKinematics, all_legs};
 use crate::rng::SplitMix64;
 use crate::scenario::{Scenario, ScenarioError, StartPosture};
 use crate::step_generator::{Filters, Stroke};
+use crate::terrain::Terrain;
 
 /// The state of one leg.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -105,6 +106,9 @@ pub struct Simulation {
     pub legs: [LegState; 6],
     events: [Option<StepEvent>; MAX_EVENTS],
     n_events: usize,
+    /// The body frame of the last pose whose angles were evaluated (a cache: the
+    /// trigonometry of pitch and roll is the costliest part of a step).
+    frame: Frame,
 }
 
 /// Why a simulation cannot start.
@@ -202,6 +206,7 @@ impl Simulation {
             legs,
             events: [None; MAX_EVENTS],
             n_events: 0,
+            frame: Frame::new(Pose::default()),
             scenario: s,
         };
         // Settle the body on its legs (the equilibrium depends on where the tarsi stand, which
@@ -257,7 +262,7 @@ impl Simulation {
 
     /// The body frame now.
     pub fn frame(&self) -> Frame {
-        Frame::new(self.pose)
+        self.frame.moved_to(self.pose)
     }
 
     /// Static stability margin now (see [`body::stability_margin`]).
@@ -385,7 +390,8 @@ impl Simulation {
         // State switches at the thresholds.
         match leg.stroke {
             Stroke::Power if leg.pos.x <= pep => {
-                if lift_off(&mut leg) {
+                let was_down = lift_off(&mut leg);
+                if was_down {
                     note(EventKind::LiftOff, pep, leg.pos);
                 }
             }
@@ -446,8 +452,8 @@ impl Simulation {
     /// Stage 3: the pose where the stance springs balance the weight; stance tarsi follow onto
     /// the surface.
     fn balance(&mut self) {
+        let frame = self.frame();
         let terrain = &self.scenario.terrain;
-        let frame = Frame::new(self.pose);
         let mut supports = [Support::default(); 6];
         let mut n = 0;
         for leg in self.legs.iter().filter(|l| l.contact) {
@@ -475,18 +481,17 @@ impl Simulation {
                 self.pose.roll += (roll - self.pose.roll) * g;
             }
         }
-        let frame = Frame::new(self.pose);
+        self.frame = self.frame.moved_to(self.pose);
+        let frame = self.frame;
+        let terrain = &self.scenario.terrain;
         for leg in self.legs.iter_mut().filter(|l| l.contact) {
-            let w = frame.to_world(leg.pos);
-            let g = terrain.height(w.x, w.y);
-            leg.pos.z = frame.body_z_at(leg.pos.x, leg.pos.y, g);
-            leg.world = frame.to_world(leg.pos);
+            place_on_ground(terrain, &frame, leg);
         }
     }
 
     /// Stage 4: swing tarsi against the surface.
     fn touch(&mut self, v: f64) {
-        let frame = Frame::new(self.pose);
+        let frame = self.frame();
         let swing_speed = self.scenario.step.swing_speed;
         for i in 0..6 {
             let leg = &mut self.legs[i];
@@ -496,8 +501,7 @@ impl Simulation {
             let w = frame.to_world(leg.pos);
             let g = self.scenario.terrain.height(w.x, w.y);
             if w.z <= g {
-                leg.pos.z = frame.body_z_at(leg.pos.x, leg.pos.y, g);
-                leg.world = frame.to_world(leg.pos);
+                place_on_ground(&self.scenario.terrain, &frame, leg);
                 if leg.stroke == Stroke::Power {
                     leg.contact = true;
                     leg.since_touchdown = 0.0;
@@ -514,29 +518,66 @@ impl Simulation {
     /// The body never passes through the ground: if a point of its long axis would come within
     /// its radius of the surface, the body rests on it (it is lifted just enough).
     fn keep_body_above_ground(&mut self) {
+        let frame = self.frame();
         let terrain = &self.scenario.terrain;
         let morph = &self.scenario.geometry.body;
         let (front, back) = morph.extent();
-        let frame = Frame::new(self.pose);
-        let mut deficit: f64 = 0.0;
-        const N: usize = 16;
-        for k in 0..=N {
-            let x = front + (back - front) * (k as f64 / N as f64);
+        let clearance = |x: f64| {
             let w = frame.to_world(DVec3::new(x, 0.0, 0.0));
-            let clearance = w.z - morph.radius - terrain.height(w.x, w.y);
-            deficit = deficit.max(-clearance);
+            w.z - morph.radius - terrain.height(w.x, w.y)
+        };
+        // The body is a straight segment. Over ground that is flat in pieces its clearance is
+        // least at an end of the body or above an edge of the ground; rough ground is sampled.
+        let mut deficit = (-clearance(front)).max(-clearance(back));
+        let cos_pitch = frame.cos_pitch();
+        for edge in terrain.edges().into_iter().flatten() {
+            let x = (edge - self.pose.x) / cos_pitch;
+            if x > back && x < front {
+                deficit = deficit.max(-clearance(x));
+            }
+        }
+        if matches!(terrain, Terrain::Rough { .. }) {
+            const N: usize = 48;
+            for k in 1..N {
+                deficit = deficit.max(-clearance(front + (back - front) * (k as f64 / N as f64)));
+            }
         }
         if deficit > 0.0 {
             self.pose.height += deficit;
-            let frame = Frame::new(self.pose);
+            let frame = self.frame();
             for leg in self.legs.iter_mut() {
                 if leg.contact {
-                    let g = terrain.height(leg.world.x, leg.world.y);
-                    leg.pos.z = frame.body_z_at(leg.pos.x, leg.pos.y, g);
+                    place_on_ground(terrain, &frame, leg);
+                } else {
+                    leg.world = frame.to_world(leg.pos);
                 }
-                leg.world = frame.to_world(leg.pos);
             }
         }
+    }
+}
+
+/// Puts a tarsus on the surface below (or above) its body-frame x, y: finds its body-frame z
+/// such that its world height is the ground's at its world position. The world position moves
+/// a little with z when the body is tilted, so the search repeats; a last correction keeps the
+/// tarsus from ending a hair below the surface.
+fn place_on_ground(terrain: &Terrain, frame: &Frame, leg: &mut LegState) {
+    for _ in 0..3 {
+        let w = frame.to_world(leg.pos);
+        let z = frame.body_z_at(leg.pos.x, leg.pos.y, terrain.height(w.x, w.y));
+        let settled = z == leg.pos.z;
+        leg.pos.z = z;
+        if settled {
+            break;
+        }
+    }
+    leg.world = frame.to_world(leg.pos);
+    for _ in 0..3 {
+        let below = terrain.height(leg.world.x, leg.world.y) - leg.world.z;
+        if below <= 0.0 {
+            break;
+        }
+        leg.pos.z += 1.01 * below + 1e-12;
+        leg.world = frame.to_world(leg.pos);
     }
 }
 

@@ -161,6 +161,8 @@ impl Filters {
 #[cfg(test)]
 mod tests {
     use super::*;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
 
     #[test]
     fn velocity_reference_is_rounded_and_continuous() {

@@ -67,6 +67,16 @@ impl Terrain {
         }
     }
 
+    /// World x of the edges where the height jumps (box and trench walls).
+    pub fn edges(&self) -> [Option<f64>; 2] {
+        match *self {
+            Terrain::Obstacle { x0, length, .. } | Terrain::Hole { x0, length, .. } => {
+                [Some(x0), Some(x0 + length)]
+            }
+            _ => [None, None],
+        }
+    }
+
     /// A short name for captions and file names.
     pub fn name(&self) -> &'static str {
         match self {
@@ -97,6 +107,8 @@ fn value_noise(x: f64, y: f64, seed: u64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
 
     #[test]
     fn obstacle_and_hole_have_their_shape() {

@@ -1,0 +1,198 @@
+//! The `carausius` binary as a user runs it.
+
+use std::process::{Command, Output};
+
+fn carausius(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_carausius"))
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+fn temp_dir(name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("carausius-cli-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+#[test]
+fn run_writes_a_csv_with_the_documented_columns() {
+    let dir = temp_dir("csv");
+    let csv = dir.join("run.csv");
+    let o = carausius(&[
+        "run",
+        "--speed",
+        "40",
+        "--duration",
+        "2",
+        "--csv",
+        csv.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    assert_eq!(&header[..5], &["t", "body_x", "body_z", "pitch", "roll"]);
+    for leg in ["L1", "L2", "L3", "R1", "R2", "R3"] {
+        for col in [
+            "state", "contact", "x", "y", "z", "wx", "wz", "alpha", "beta", "gamma",
+        ] {
+            let name = format!("{leg}_{col}");
+            assert!(header.contains(&name.as_str()), "column {name}");
+        }
+    }
+    let legs_in_order: Vec<&&str> = header.iter().filter(|h| h.ends_with("_state")).collect();
+    assert_eq!(
+        legs_in_order,
+        [
+            &"L1_state",
+            &"L2_state",
+            &"L3_state",
+            &"R1_state",
+            &"R2_state",
+            &"R3_state"
+        ]
+    );
+    // Default sample interval 0.01 s: 2 s give 201 rows.
+    let rows: Vec<&str> = lines.collect();
+    assert_eq!(rows.len(), 201);
+    let last: Vec<&str> = rows[200].split(',').collect();
+    assert_eq!(last.len(), header.len());
+    assert_eq!(last[0].parse::<f64>().unwrap(), 2.0);
+    let state = header.iter().position(|h| *h == "R2_state").unwrap();
+    assert!(
+        rows.iter()
+            .all(|r| matches!(r.split(',').nth(state), Some("1") | Some("-1")))
+    );
+}
+
+#[test]
+fn summary_prints_gait_metrics_as_json_and_flags_change_the_run() {
+    let fast = carausius(&["run", "--speed", "100", "--duration", "12", "--summary"]);
+    assert!(fast.status.success(), "{}", stderr(&fast));
+    let m: serde_json::Value = serde_json::from_slice(&fast.stdout).unwrap();
+    assert!(m["tcs"].as_f64().unwrap() >= 0.7);
+    assert_eq!(m["gait"], "tripod");
+    assert_eq!(m["legs"].as_array().unwrap().len(), 6);
+    let slow = carausius(&[
+        "run",
+        "--speed",
+        "10",
+        "--duration",
+        "12",
+        "--summary",
+        "--rules",
+        "none",
+    ]);
+    let s: serde_json::Value = serde_json::from_slice(&slow.stdout).unwrap();
+    assert!(s["tcs"].as_f64().unwrap() < m["tcs"].as_f64().unwrap());
+}
+
+#[test]
+fn scenario_files_are_read_and_flags_override_them() {
+    let dir = temp_dir("scenario");
+    let file = dir.join("s.json");
+    std::fs::write(&file, r#"{"speed": 100, "duration": 1, "terrain": {"kind": "obstacle", "x0": 30, "length": 20, "height": 4}}"#).unwrap();
+    let csv = dir.join("out.csv");
+    let o = carausius(&[
+        "run",
+        "--scenario",
+        file.to_str().unwrap(),
+        "--speed",
+        "10",
+        "--csv",
+        csv.to_str().unwrap(),
+        "--sample",
+        "0.5",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let last = text.lines().last().unwrap();
+    let body_x: f64 = last.split(',').nth(1).unwrap().parse().unwrap();
+    assert!(
+        (body_x - 10.0).abs() < 1e-9,
+        "1 s at the flag's 10 mm/s, not the file's 100: {body_x}"
+    );
+}
+
+#[test]
+fn svg_dir_gets_the_figures() {
+    let dir = temp_dir("svg");
+    let o = carausius(&[
+        "run",
+        "--duration",
+        "3",
+        "--hold",
+        "R2:1.0:0.5",
+        "--svg-dir",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    for f in [
+        "step_pattern.svg",
+        "podogram.svg",
+        "tarsus_path_R1.svg",
+        "tarsus_world_R1.svg",
+        "joint_angles_L3.svg",
+    ] {
+        let svg = std::fs::read_to_string(dir.join(f)).unwrap();
+        assert!(
+            svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"),
+            "{f}"
+        );
+    }
+}
+
+#[test]
+fn bad_input_gives_one_line_naming_the_flag_and_exit_2() {
+    let cases: &[(&[&str], &str)] = &[
+        (&["run", "--speed", "400"], "--speed"),
+        (&["run", "--speed", "fast"], "--speed"),
+        (&["run", "--duration", "-1"], "--duration"),
+        (&["run", "--hold", "R9:1:1"], "--hold"),
+        (&["run", "--terrain", "obstacle:10:20:99"], "--terrain"),
+        (&["run", "--terrain", "lava"], "--terrain"),
+        (&["run", "--rules", "1,7"], "--rules"),
+        (&["run", "--start", "sideways"], "--start"),
+        (&["run", "--sample", "0"], "--sample"),
+        (&["run", "--scenario", "/nonexistent/x.json"], "--scenario"),
+        (&["run", "--bogus"], "--bogus"),
+    ];
+    for (args, flag) in cases {
+        let o = carausius(args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}");
+        let err = stderr(&o);
+        assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
+        assert!(err.contains(flag), "{args:?}: {err}");
+        assert!(!err.contains("panicked"));
+    }
+    // A range names the range.
+    assert!(stderr(&carausius(&["run", "--speed", "400"])).contains("between 0 and 150"));
+}
+
+#[test]
+fn a_scenario_file_out_of_range_names_the_field() {
+    let dir = temp_dir("bad");
+    let file = dir.join("s.json");
+    std::fs::write(
+        &file,
+        r#"{"coordination": {"rule1": {"enabled": true, "gain": 9}}}"#,
+    )
+    .unwrap();
+    let o = carausius(&["run", "--scenario", file.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("coordination.rule1.gain"),
+        "{}",
+        stderr(&o)
+    );
+    std::fs::write(&file, "{not json").unwrap();
+    let o = carausius(&["run", "--scenario", file.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    assert_eq!(stderr(&o).trim_end().lines().count(), 1);
+}
