@@ -8,8 +8,7 @@ fn main() {
     native::main();
 }
 
-/// The benchmark harness is native; in WebAssembly the step is timed by the page's
-/// benchmarks instead.
+/// The benchmark harness runs natively only.
 #[cfg(target_arch = "wasm32")]
 fn main() {}
 

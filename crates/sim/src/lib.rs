@@ -10,7 +10,7 @@
 //!
 //! U. Müller-Wilm, H. Cruse, J. Dean, H.-J. Weidemann, J. Eltze, F. Pfeiffer (1992). Kinematic
 //! model of a stick insect as an example of a six-legged walking system. *Adaptive Behavior*
-//! 1(2), 155–169.
+//! 1(2).
 //!
 //! No I/O, no web, no GPU: the crate runs natively and in WebAssembly, and gives the same bits
 //! on both (fixed time step, seeded randomness, `libm` for every transcendental function).
