@@ -18,7 +18,7 @@
 use glam::DVec3;
 
 use crate::body::{self, Frame, Pose, Support};
-use crate::coordination::{Neighbours, Signal};
+use crate::coordination::{Coordination, Neighbours, Signal};
 use crate::geometry::{JointAngles, LegId, LegKinematics, all_legs};
 use crate::rng::SplitMix64;
 use crate::scenario::{Scenario, ScenarioError, StartPosture};
@@ -225,6 +225,42 @@ impl Simulation {
 
     pub fn scenario(&self) -> &Scenario {
         &self.scenario
+    }
+
+    /// Changes the walking speed from now on (the speed schedule is dropped). Out-of-range
+    /// values are clamped to the allowed range.
+    pub fn set_speed(&mut self, speed: f64) {
+        let (lo, hi) = crate::scenario::SPEED_RANGE;
+        self.scenario.speed = if speed.is_finite() {
+            speed.clamp(lo, hi)
+        } else {
+            lo
+        };
+        self.scenario.speed_schedule.clear();
+    }
+
+    /// Replaces the coordination rules from now on. Returns the validation error, and keeps
+    /// the old rules, if the new ones are out of range.
+    pub fn set_coordination(&mut self, c: Coordination) -> Result<(), ScenarioError> {
+        let mut s = self.scenario.clone();
+        s.coordination = c;
+        s.validate()?;
+        self.neighbours = Neighbours::new(&s.coordination.graph);
+        self.scenario = s;
+        Ok(())
+    }
+
+    /// Holds a leg for `duration` s from now (a perturbation, as in Fig. 4a).
+    pub fn hold(&mut self, leg: LegId, duration: f64) {
+        self.scenario.holds.push(crate::scenario::Hold {
+            leg,
+            start: self.t,
+            duration: if duration.is_finite() {
+                duration.clamp(0.0, 60.0)
+            } else {
+                0.0
+            },
+        });
     }
 
     pub fn kinematics(&self) -> &[LegKinematics; 6] {
