@@ -1,0 +1,189 @@
+//! The camera the user drives: orbit, zoom and pan around a target, a follow mode that keeps
+//! the insect in view, and fixed side and top views like the paper's Fig. 5. World frame: x
+//! forward, y left, z up, millimetres.
+
+use glam::{Mat4, Vec2, Vec3, Vec4, Vec4Swizzles};
+
+/// How the camera is placed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum View {
+    /// Free orbit around the target.
+    Orbit,
+    /// From the insect's right side, looking along +y (Fig. 5, lower part).
+    Side,
+    /// From above, looking down (Fig. 5, upper part).
+    Top,
+}
+
+/// An orbit camera.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Camera {
+    pub view: View,
+    /// Point looked at, world mm.
+    pub target: Vec3,
+    /// Azimuth around z from the −y axis (0: looking from the right side), radians.
+    pub yaw: f32,
+    /// Elevation above the ground plane, radians.
+    pub pitch: f32,
+    /// Distance from the target, mm.
+    pub distance: f32,
+    /// Vertical field of view, radians.
+    pub fov: f32,
+    /// Keep the target on the insect as it walks.
+    pub follow: bool,
+}
+
+impl Default for Camera {
+    fn default() -> Self {
+        Camera {
+            view: View::Orbit,
+            target: Vec3::new(0.0, 0.0, 5.0),
+            yaw: -0.6,
+            pitch: 0.45,
+            distance: 140.0,
+            fov: 0.7,
+            follow: true,
+        }
+    }
+}
+
+pub const MIN_DISTANCE: f32 = 30.0;
+pub const MAX_DISTANCE: f32 = 600.0;
+
+impl Camera {
+    /// Where the eye is.
+    pub fn eye(&self) -> Vec3 {
+        let (yaw, pitch) = match self.view {
+            View::Orbit => (self.yaw, self.pitch),
+            View::Side => (0.0, 0.0),
+            View::Top => (0.0, std::f32::consts::FRAC_PI_2 - 1e-3),
+        };
+        let dir = Vec3::new(
+            libm::sinf(yaw) * libm::cosf(pitch),
+            -libm::cosf(yaw) * libm::cosf(pitch),
+            libm::sinf(pitch),
+        );
+        self.target + dir * self.distance
+    }
+
+    /// View-projection matrix for an image of the given aspect ratio (width / height).
+    pub fn view_projection(&self, aspect: f32) -> Mat4 {
+        let up = if self.view == View::Top {
+            Vec3::X
+        } else {
+            Vec3::Z
+        };
+        perspective(self.fov, aspect.max(0.1), 1.0, 4000.0) * look_at(self.eye(), self.target, up)
+    }
+
+    /// Turns the orbit by a drag of (dx, dy) pixels.
+    pub fn orbit(&mut self, dx: f32, dy: f32) {
+        self.view = View::Orbit;
+        self.yaw -= dx * 0.008;
+        self.pitch = (self.pitch + dy * 0.008).clamp(-0.1, 1.5);
+    }
+
+    /// Zooms by a factor (> 1 moves away).
+    pub fn zoom(&mut self, factor: f32) {
+        if factor.is_finite() && factor > 0.0 {
+            self.distance = (self.distance * factor).clamp(MIN_DISTANCE, MAX_DISTANCE);
+        }
+    }
+
+    /// Moves the target in the image plane by a drag of (dx, dy) pixels in an image `height`
+    /// pixels high; stops following.
+    pub fn pan(&mut self, dx: f32, dy: f32, height: f32) {
+        self.follow = false;
+        let eye = self.eye();
+        let forward = (self.target - eye).normalize_or_zero();
+        let up = if self.view == View::Top {
+            Vec3::X
+        } else {
+            Vec3::Z
+        };
+        let right = forward.cross(up).normalize_or_zero();
+        let true_up = right.cross(forward);
+        let scale = 2.0 * self.distance * libm::tanf(self.fov / 2.0) / height.max(1.0);
+        self.target += (-right * dx + true_up * dy) * scale;
+    }
+
+    /// Follows the insect: the target moves to `focus` (in follow mode only).
+    pub fn track(&mut self, focus: Vec3) {
+        if self.follow {
+            self.target = focus;
+        }
+    }
+
+    /// The pixel position of a world point in an image of `size` pixels, if it is in front of
+    /// the camera.
+    pub fn project(&self, p: Vec3, size: Vec2) -> Option<Vec2> {
+        let clip = self.view_projection(size.x / size.y) * p.extend(1.0);
+        if clip.w <= 0.0 {
+            return None;
+        }
+        let ndc = clip.xy() / clip.w;
+        Some(Vec2::new(
+            (ndc.x + 1.0) * 0.5 * size.x,
+            (1.0 - ndc.y) * 0.5 * size.y,
+        ))
+    }
+}
+
+/// Right-handed view matrix looking from `eye` at `target`.
+pub fn look_at(eye: Vec3, target: Vec3, up: Vec3) -> Mat4 {
+    let f = (target - eye).normalize_or_zero();
+    let s = f.cross(up).normalize_or_zero();
+    let u = s.cross(f);
+    Mat4::from_cols(
+        Vec4::new(s.x, u.x, -f.x, 0.0),
+        Vec4::new(s.y, u.y, -f.y, 0.0),
+        Vec4::new(s.z, u.z, -f.z, 0.0),
+        Vec4::new(-s.dot(eye), -u.dot(eye), f.dot(eye), 1.0),
+    )
+}
+
+/// Right-handed perspective projection with depth in [0, 1], as wgpu expects.
+pub fn perspective(fov_y: f32, aspect: f32, near: f32, far: f32) -> Mat4 {
+    let h = 1.0 / libm::tanf(0.5 * fov_y);
+    let w = h / aspect;
+    let r = far / (near - far);
+    Mat4::from_cols(
+        Vec4::new(w, 0.0, 0.0, 0.0),
+        Vec4::new(0.0, h, 0.0, 0.0),
+        Vec4::new(0.0, 0.0, r, -1.0),
+        Vec4::new(0.0, 0.0, r * near, 0.0),
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_target_projects_to_the_image_centre_in_every_view() {
+        for view in [View::Orbit, View::Side, View::Top] {
+            let c = Camera {
+                view,
+                ..Camera::default()
+            };
+            let p = c.project(c.target, Vec2::new(800.0, 600.0)).unwrap();
+            assert!((p - Vec2::new(400.0, 300.0)).length() < 0.5, "{view:?}: {p}");
+        }
+    }
+
+    #[test]
+    fn the_side_view_looks_along_y_and_zoom_is_bounded() {
+        let mut c = Camera {
+            view: View::Side,
+            ..Camera::default()
+        };
+        let e = c.eye() - c.target;
+        assert!(e.x.abs() < 1e-3 && e.z.abs() < 1e-3 && e.y < 0.0);
+        c.zoom(1e6);
+        assert_eq!(c.distance, MAX_DISTANCE);
+        c.zoom(f32::NAN);
+        assert_eq!(c.distance, MAX_DISTANCE);
+        c.pan(10.0, 0.0, 600.0);
+        assert!(!c.follow);
+    }
+}

@@ -1,0 +1,105 @@
+//! Golden image of the renderer, natively and offscreen (lavapipe in CI): a fixed pose and
+//! camera compared with `golden/insect.png` under a tolerance. On failure the actual image and
+//! a difference image are written beside the reference (`*.actual.png`, `*.difference.png`);
+//! a missing reference is written (and the test fails, so that it is looked at and committed).
+
+use std::path::{Path, PathBuf};
+
+use carausius_render::{Camera, Offscreen, Renderer, SceneOptions, View, scene};
+use carausius_sim::{Scenario, Simulation};
+use glam::Vec2;
+
+const W: u32 = 320;
+const H: u32 = 240;
+
+fn png_read(path: &Path) -> Option<Vec<u8>> {
+    let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(path).ok()?));
+    let mut reader = decoder.read_info().ok()?;
+    let mut buf = vec![0; reader.output_buffer_size()];
+    let info = reader.next_frame(&mut buf).ok()?;
+    (info.width == W && info.height == H && info.color_type == png::ColorType::Rgba)
+        .then(|| buf[..info.buffer_size()].to_vec())
+}
+
+fn png_write(path: &Path, rgba: &[u8]) {
+    let file = std::fs::File::create(path).unwrap();
+    let mut enc = png::Encoder::new(std::io::BufWriter::new(file), W, H);
+    enc.set_color(png::ColorType::Rgba);
+    enc.set_depth(png::BitDepth::Eight);
+    enc.write_header().unwrap().write_image_data(rgba).unwrap();
+}
+
+fn with_suffix(path: &Path, suffix: &str) -> PathBuf {
+    path.with_extension(format!("{suffix}.png"))
+}
+
+/// The insect after 2 s of walking at 40 mm/s, seen from the front right.
+fn render() -> (Vec<u8>, Camera, Simulation) {
+    let mut sim = Simulation::new(&Scenario::default()).unwrap();
+    for _ in 0..2000 {
+        sim.step();
+    }
+    let s = scene(&sim, &SceneOptions::default());
+    let camera = Camera {
+        view: View::Orbit,
+        target: s.focus,
+        distance: 120.0,
+        follow: false,
+        ..Camera::default()
+    };
+    let (device, queue, info) = pollster::block_on(carausius_render::headless(
+        wgpu::Backends::VULKAN | wgpu::Backends::GL,
+    ))
+    .expect("a graphics adapter (install mesa-vulkan-drivers for lavapipe)");
+    eprintln!("adapter: {} ({:?})", info.name, info.backend);
+    let mut renderer = Renderer::new(device, queue, carausius_render::OFFSCREEN_FORMAT);
+    let off = Offscreen::new(&renderer.device, W, H);
+    off.render(&mut renderer, &s, &camera);
+    let done = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
+    let flag = done.clone();
+    off.map(move |ok| flag.store(ok, std::sync::atomic::Ordering::SeqCst));
+    renderer
+        .device
+        .poll(wgpu::PollType::wait_indefinitely())
+        .unwrap();
+    assert!(done.load(std::sync::atomic::Ordering::SeqCst), "read-back mapped");
+    (off.pixels().unwrap(), camera, sim)
+}
+
+#[test]
+fn the_insect_is_drawn_where_it_stands_and_matches_the_golden_image() {
+    let (pixels, camera, sim) = render();
+    let px = |p: Vec2| {
+        let i = ((p.y as u32).min(H - 1) * W + (p.x as u32).min(W - 1)) as usize * 4;
+        [pixels[i], pixels[i + 1], pixels[i + 2]]
+    };
+    // The body's middle is drawn in the body's colour, a corner shows background or ground.
+    let size = Vec2::new(W as f32, H as f32);
+    let body = camera.project(sim.frame().to_world(glam::DVec3::new(-20.0, 0.0, 0.0)).as_vec3(), size).unwrap();
+    let [r, g, b] = px(body);
+    assert!(g > r && g > b && (g as i32 - b as i32) > 20, "greenish body at {body}: {r} {g} {b}");
+    let corner = px(Vec2::new(2.0, 2.0));
+    assert_ne!([r, g, b], corner);
+
+    let reference = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/golden/insect.png");
+    let Some(expected) = png_read(&reference) else {
+        png_write(&reference, &pixels);
+        panic!("no reference image: wrote {}; look at it and commit it", reference.display());
+    };
+    let mut differing = 0usize;
+    let mut diff = vec![0u8; pixels.len()];
+    for (i, (a, e)) in pixels.chunks(4).zip(expected.chunks(4)).enumerate() {
+        let d = (0..3).map(|k| (a[k] as i32 - e[k] as i32).unsigned_abs()).max().unwrap();
+        if d > 48 {
+            differing += 1;
+        }
+        let v = (d * 4).min(255) as u8;
+        diff[i * 4..i * 4 + 4].copy_from_slice(&[v, v, v, 255]);
+    }
+    let share = differing as f64 / (W * H) as f64;
+    if share > 0.01 {
+        png_write(&with_suffix(&reference, "actual"), &pixels);
+        png_write(&with_suffix(&reference, "difference"), &diff);
+        panic!("{:.2} % of pixels differ from the golden image; see insect.actual.png", 100.0 * share);
+    }
+}
