@@ -167,7 +167,10 @@ mod tests {
                 ..Camera::default()
             };
             let p = c.project(c.target, Vec2::new(800.0, 600.0)).unwrap();
-            assert!((p - Vec2::new(400.0, 300.0)).length() < 0.5, "{view:?}: {p}");
+            assert!(
+                (p - Vec2::new(400.0, 300.0)).length() < 0.5,
+                "{view:?}: {p}"
+            );
         }
     }
 

@@ -5,7 +5,6 @@
 use bytemuck::{Pod, Zeroable};
 use carausius_sim::Terrain;
 use glam::{Mat4, Vec3};
-use wgpu::util::DeviceExt;
 
 use crate::camera::Camera;
 use crate::mesh::{self, MeshData, Vertex};
@@ -35,18 +34,32 @@ struct Mesh {
 }
 
 impl Mesh {
-    fn new(device: &wgpu::Device, data: &MeshData, label: &str) -> Mesh {
+    /// Uploads with `write_buffer` rather than mapped-at-creation buffers: some WebGPU
+    /// implementations refuse large mapped-at-creation buffers.
+    fn new(device: &wgpu::Device, queue: &wgpu::Queue, data: &MeshData, label: &str) -> Mesh {
+        let upload = |bytes: &[u8], usage: wgpu::BufferUsages| {
+            let size = (bytes.len() as u64).div_ceil(wgpu::COPY_BUFFER_ALIGNMENT)
+                * wgpu::COPY_BUFFER_ALIGNMENT;
+            let buffer = device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some(label),
+                size,
+                usage: usage | wgpu::BufferUsages::COPY_DST,
+                mapped_at_creation: false,
+            });
+            let mut padded = bytes.to_vec();
+            padded.resize(size as usize, 0);
+            queue.write_buffer(&buffer, 0, &padded);
+            buffer
+        };
         Mesh {
-            vertices: device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                label: Some(label),
-                contents: bytemuck::cast_slice(&data.vertices),
-                usage: wgpu::BufferUsages::VERTEX,
-            }),
-            indices: device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                label: Some(label),
-                contents: bytemuck::cast_slice(&data.indices),
-                usage: wgpu::BufferUsages::INDEX,
-            }),
+            vertices: upload(
+                bytemuck::cast_slice(&data.vertices),
+                wgpu::BufferUsages::VERTEX,
+            ),
+            indices: upload(
+                bytemuck::cast_slice(&data.indices),
+                wgpu::BufferUsages::INDEX,
+            ),
             count: data.indices.len() as u32,
         }
     }
@@ -159,8 +172,8 @@ impl Renderer {
         let capacity = 128;
         let instances = Self::instance_buffer(&device, capacity);
         Renderer {
-            cylinder: Mesh::new(&device, &mesh::cylinder(16), "cylinder"),
-            sphere: Mesh::new(&device, &mesh::sphere(10, 16), "sphere"),
+            cylinder: Mesh::new(&device, &queue, &mesh::cylinder(16), "cylinder"),
+            sphere: Mesh::new(&device, &queue, &mesh::sphere(10, 16), "sphere"),
             ground: None,
             instances,
             capacity,
@@ -242,7 +255,9 @@ impl Renderer {
 
         let mut encoder = self
             .device
-            .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("frame") });
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                label: Some("frame"),
+            });
         {
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some("scene"),
@@ -304,7 +319,12 @@ impl Renderer {
         if stale {
             let centre = (focus_x / 10.0).round() * 10.0;
             self.ground = Some(Ground {
-                mesh: Mesh::new(&self.device, &mesh::ground(terrain, centre), "ground"),
+                mesh: Mesh::new(
+                    &self.device,
+                    &self.queue,
+                    &mesh::ground(terrain, centre),
+                    "ground",
+                ),
                 centre,
                 terrain: terrain.clone(),
             });
@@ -388,7 +408,9 @@ impl Offscreen {
         renderer.render(&view, self.width, self.height, scene, camera);
         let mut encoder = renderer
             .device
-            .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("copy") });
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                label: Some("copy"),
+            });
         encoder.copy_texture_to_buffer(
             self.texture.as_image_copy(),
             wgpu::TexelCopyBufferInfo {

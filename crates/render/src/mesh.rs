@@ -26,8 +26,14 @@ pub fn cylinder(sides: u32) -> MeshData {
     for i in 0..=sides {
         let a = tau * i as f32 / sides as f32;
         let (s, c) = (libm::sinf(a), libm::cosf(a));
-        vertices.push(Vertex { position: [c, s, 0.0], normal: [c, s, 0.0] });
-        vertices.push(Vertex { position: [c, s, 1.0], normal: [c, s, 0.0] });
+        vertices.push(Vertex {
+            position: [c, s, 0.0],
+            normal: [c, s, 0.0],
+        });
+        vertices.push(Vertex {
+            position: [c, s, 1.0],
+            normal: [c, s, 0.0],
+        });
     }
     for i in 0..sides {
         let b = 2 * i;
@@ -35,7 +41,10 @@ pub fn cylinder(sides: u32) -> MeshData {
     }
     for (z, nz) in [(0.0, -1.0), (1.0, 1.0)] {
         let centre = vertices.len() as u32;
-        vertices.push(Vertex { position: [0.0, 0.0, z], normal: [0.0, 0.0, nz] });
+        vertices.push(Vertex {
+            position: [0.0, 0.0, z],
+            normal: [0.0, 0.0, nz],
+        });
         for i in 0..=sides {
             let a = tau * i as f32 / sides as f32;
             vertices.push(Vertex {
@@ -63,7 +72,10 @@ pub fn sphere(rings: u32, segments: u32) -> MeshData {
                 libm::sinf(phi) * libm::sinf(theta),
                 libm::cosf(phi),
             ];
-            vertices.push(Vertex { position: p, normal: p });
+            vertices.push(Vertex {
+                position: p,
+                normal: p,
+            });
         }
     }
     let w = segments + 1;
@@ -98,7 +110,10 @@ pub fn ground(terrain: &Terrain, centre_x: f32) -> MeshData {
                 (h(x, y + 0.5) - h(x, y - 0.5)) / 1.0,
             );
             let n = glam::Vec3::new(-gx, -gy, 1.0).normalize();
-            vertices.push(Vertex { position: [x, y, h(x, y)], normal: n.to_array() });
+            vertices.push(Vertex {
+                position: [x, y, h(x, y)],
+                normal: n.to_array(),
+            });
         }
     }
     let w = nx + 1;
@@ -126,10 +141,18 @@ mod tests {
 
     #[test]
     fn the_ground_follows_the_terrain() {
-        let t = Terrain::Obstacle { x0: 10.0, length: 20.0, height: 4.0 };
+        let t = Terrain::Obstacle {
+            x0: 10.0,
+            length: 20.0,
+            height: 4.0,
+        };
         let m = ground(&t, 0.0);
         let on_box = m.vertices.iter().filter(|v| v.position[2] == 4.0).count();
         assert!(on_box > 0);
-        assert!(m.vertices.iter().all(|v| v.position[2] == 0.0 || v.position[2] == 4.0));
+        assert!(
+            m.vertices
+                .iter()
+                .all(|v| v.position[2] == 0.0 || v.position[2] == 4.0)
+        );
     }
 }

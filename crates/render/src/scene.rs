@@ -202,7 +202,13 @@ mod tests {
         let project = |p: Vec3| Some(glam::Vec2::new(10.0 * p.x, -10.0 * p.y));
         let r3 = joints[LegId::R3.index()];
         let mid = (r3[2] + r3[3]) * 0.5;
-        assert_eq!(pick_leg(&joints, project, project(mid).unwrap(), 8.0), Some(LegId::R3));
-        assert_eq!(pick_leg(&joints, project, glam::Vec2::new(1e4, 1e4), 8.0), None);
+        assert_eq!(
+            pick_leg(&joints, project, project(mid).unwrap(), 8.0),
+            Some(LegId::R3)
+        );
+        assert_eq!(
+            pick_leg(&joints, project, glam::Vec2::new(1e4, 1e4), 8.0),
+            None
+        );
     }
 }

@@ -47,11 +47,12 @@ fn fs_main(in: VertexOut) -> @location(0) vec4<f32> {
     let l = normalize(camera.light.xyz);
     let diffuse = abs(dot(n, l));
     var base = in.colour.rgb;
+    // Derivatives only in uniform control flow: taken before the branch.
+    let w = fwidth(in.world.xy) * 0.8;
     if (in.colour.a < 0.5) {
         // Grid lines every 10 mm, a stronger one every 50 mm.
         let fine = abs(fract(in.world.xy / 10.0 + 0.5) - 0.5) * 10.0;
         let coarse = abs(fract(in.world.xy / 50.0 + 0.5) - 0.5) * 50.0;
-        let w = fwidth(in.world.xy) * 0.8;
         let line_fine = 1.0 - min(smoothstep(vec2<f32>(0.0), w + 0.05, fine).x, smoothstep(vec2<f32>(0.0), w + 0.05, fine).y);
         let line_coarse = 1.0 - min(smoothstep(vec2<f32>(0.0), w + 0.15, coarse).x, smoothstep(vec2<f32>(0.0), w + 0.15, coarse).y);
         base = base * (1.0 - 0.18 * line_fine - 0.25 * line_coarse);

@@ -62,7 +62,10 @@ fn render() -> (Vec<u8>, Camera, Simulation) {
         .device
         .poll(wgpu::PollType::wait_indefinitely())
         .unwrap();
-    assert!(done.load(std::sync::atomic::Ordering::SeqCst), "read-back mapped");
+    assert!(
+        done.load(std::sync::atomic::Ordering::SeqCst),
+        "read-back mapped"
+    );
     (off.pixels().unwrap(), camera, sim)
 }
 
@@ -75,21 +78,37 @@ fn the_insect_is_drawn_where_it_stands_and_matches_the_golden_image() {
     };
     // The body's middle is drawn in the body's colour, a corner shows background or ground.
     let size = Vec2::new(W as f32, H as f32);
-    let body = camera.project(sim.frame().to_world(glam::DVec3::new(-20.0, 0.0, 0.0)).as_vec3(), size).unwrap();
+    let body = camera
+        .project(
+            sim.frame()
+                .to_world(glam::DVec3::new(-20.0, 0.0, 0.0))
+                .as_vec3(),
+            size,
+        )
+        .unwrap();
     let [r, g, b] = px(body);
-    assert!(g > r && g > b && (g as i32 - b as i32) > 20, "greenish body at {body}: {r} {g} {b}");
+    assert!(
+        g > r && g > b && (g as i32 - b as i32) > 20,
+        "greenish body at {body}: {r} {g} {b}"
+    );
     let corner = px(Vec2::new(2.0, 2.0));
     assert_ne!([r, g, b], corner);
 
     let reference = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/golden/insect.png");
     let Some(expected) = png_read(&reference) else {
         png_write(&reference, &pixels);
-        panic!("no reference image: wrote {}; look at it and commit it", reference.display());
+        panic!(
+            "no reference image: wrote {}; look at it and commit it",
+            reference.display()
+        );
     };
     let mut differing = 0usize;
     let mut diff = vec![0u8; pixels.len()];
     for (i, (a, e)) in pixels.chunks(4).zip(expected.chunks(4)).enumerate() {
-        let d = (0..3).map(|k| (a[k] as i32 - e[k] as i32).unsigned_abs()).max().unwrap();
+        let d = (0..3)
+            .map(|k| (a[k] as i32 - e[k] as i32).unsigned_abs())
+            .max()
+            .unwrap();
         if d > 48 {
             differing += 1;
         }
@@ -100,6 +119,9 @@ fn the_insect_is_drawn_where_it_stands_and_matches_the_golden_image() {
     if share > 0.01 {
         png_write(&with_suffix(&reference, "actual"), &pixels);
         png_write(&with_suffix(&reference, "difference"), &diff);
-        panic!("{:.2} % of pixels differ from the golden image; see insect.actual.png", 100.0 * share);
+        panic!(
+            "{:.2} % of pixels differ from the golden image; see insect.actual.png",
+            100.0 * share
+        );
     }
 }

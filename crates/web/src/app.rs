@@ -1,0 +1,484 @@
+//! The page's state: the running simulation, the bounded windows the plots draw from, the
+//! controls, and the 3D view. The app owns time; the model knows nothing of it.
+
+use std::collections::VecDeque;
+
+use carausius_plot::{Figure, PathFrame};
+use carausius_render::{SceneOptions, View};
+use carausius_sim::coordination::{Coordination, RulePath};
+use carausius_sim::scenario::GAIN_RANGE;
+use carausius_sim::{
+    GaitMetrics, LegId, Sample, Scenario, Simulation, StartPosture, StepEvent, Terrain, Trace,
+};
+use web_sys::Document;
+
+use crate::dom::*;
+use crate::presets::{self, Preset};
+use crate::view3d::View3d;
+
+/// Seconds of walking the live plots show.
+pub const WINDOW: f64 = 6.0;
+/// Seconds of the run kept for the CSV download.
+pub const CSV_WINDOW: f64 = 60.0;
+/// Time between plotted samples, s.
+pub const SAMPLE: f64 = 0.01;
+/// At most this much simulated time per animation frame, s: a slow machine or a hidden tab
+/// falls behind real time instead of freezing the page.
+const MAX_PER_FRAME: f64 = 0.25;
+
+/// The rule paths with their control ids: (checkbox id, gain input id).
+pub const PATHS: [(&str, &str); 7] = [
+    ("rule1", "gain-rule1"),
+    ("rule1-contra", "gain-rule1-contra"),
+    ("rule2", "gain-rule2"),
+    ("rule2-contra", "gain-rule2-contra"),
+    ("rule3", "gain-rule3"),
+    ("rule3-contra", "gain-rule3-contra"),
+    ("rule4", "gain-rule4"),
+];
+
+fn paths(c: &mut Coordination) -> [&mut RulePath; 7] {
+    [
+        &mut c.rule1,
+        &mut c.rule1_contra,
+        &mut c.rule2_ipsi,
+        &mut c.rule2_contra,
+        &mut c.rule3_ipsi,
+        &mut c.rule3_contra,
+        &mut c.rule4,
+    ]
+}
+
+pub struct App {
+    pub doc: Document,
+    pub sim: Simulation,
+    samples: VecDeque<Sample>,
+    history: VecDeque<Sample>,
+    events: VecDeque<StepEvent>,
+    pub playing: bool,
+    last_frame: Option<f64>,
+    owed: f64,
+    since_sample: f64,
+    since_plots: f64,
+    since_metrics: f64,
+    pub leg: LegId,
+    pub view: Option<View3d>,
+    /// Main-thread milliseconds of the last frames (for the page's own figures).
+    pub frame_ms: VecDeque<f64>,
+    /// `performance.now()` when the first frame with the insect was drawn.
+    pub first_insect_frame: Option<f64>,
+    pub metrics: Option<GaitMetrics>,
+    warnings: Vec<String>,
+}
+
+impl App {
+    pub fn new(doc: Document) -> App {
+        let sim =
+            Simulation::new(&Self::default_scenario()).expect("the default scenario is valid");
+        let mut app = App {
+            doc,
+            sim,
+            samples: VecDeque::new(),
+            history: VecDeque::new(),
+            events: VecDeque::new(),
+            playing: true,
+            last_frame: None,
+            owed: 0.0,
+            since_sample: 0.0,
+            since_plots: 0.0,
+            since_metrics: 0.0,
+            leg: LegId::R1,
+            view: None,
+            frame_ms: VecDeque::new(),
+            first_insect_frame: None,
+            metrics: None,
+            warnings: Vec::new(),
+        };
+        app.reset();
+        app
+    }
+
+    fn default_scenario() -> Scenario {
+        Scenario {
+            duration: 3600.0,
+            ..Scenario::default()
+        }
+    }
+
+    /// The number in `id`, clamped to `range`; a warning names the field when it was not
+    /// usable as given.
+    fn read(&mut self, id: &str, range: (f64, f64), default: f64) -> f64 {
+        match number(&self.doc, id) {
+            Some(v) if v >= range.0 && v <= range.1 => v,
+            Some(v) => {
+                let c = v.clamp(range.0, range.1);
+                self.warnings.push(format!(
+                    "{id}: {v} is outside {}–{}, using {c}",
+                    range.0, range.1
+                ));
+                set_number(&self.doc, id, c);
+                c
+            }
+            None => {
+                self.warnings
+                    .push(format!("{id}: not a number, using {default}"));
+                set_number(&self.doc, id, default);
+                default
+            }
+        }
+    }
+
+    pub fn coordination_from_controls(&mut self) -> Coordination {
+        let mut c = Coordination::default();
+        let defaults: Vec<f64> = paths(&mut c.clone()).iter().map(|p| p.gain).collect();
+        let values: Vec<(bool, f64)> = PATHS
+            .iter()
+            .zip(&defaults)
+            .map(|((on, gain), d)| (checked(&self.doc, on), self.read(gain, GAIN_RANGE, *d)))
+            .collect();
+        for (p, (on, gain)) in paths(&mut c).into_iter().zip(values) {
+            p.enabled = on;
+            p.gain = gain;
+        }
+        c
+    }
+
+    /// The scenario the controls describe.
+    pub fn scenario_from_controls(&mut self) -> Scenario {
+        let mut s = Self::default_scenario();
+        s.speed = self.read("speed", carausius_sim::scenario::SPEED_RANGE, 40.0);
+        s.start = match select_value(&self.doc, "start").as_str() {
+            "random" => StartPosture::Random,
+            "contralateral-equal" => StartPosture::ContralateralEqual,
+            _ => StartPosture::Default,
+        };
+        s.seed = self.read("seed", (0.0, 1e9), 1.0) as u64;
+        let x0 = self.read("terrain-x0", (-1e3, 1e4), 60.0);
+        let length = self.read("terrain-length", (0.5, 1e4), 20.0);
+        s.terrain = match select_value(&self.doc, "terrain").as_str() {
+            "obstacle" => Terrain::Obstacle {
+                x0,
+                length,
+                height: self.read(
+                    "terrain-size",
+                    (0.0, carausius_sim::terrain::MAX_STEP_HEIGHT),
+                    4.0,
+                ),
+            },
+            "hole" => Terrain::Hole {
+                x0,
+                length,
+                depth: self.read(
+                    "terrain-size",
+                    (0.0, carausius_sim::terrain::MAX_HOLE_DEPTH),
+                    3.0,
+                ),
+            },
+            "rough" => Terrain::Rough {
+                amplitude: self.read(
+                    "terrain-size",
+                    (0.0, carausius_sim::terrain::MAX_ROUGH_AMPLITUDE),
+                    1.5,
+                ),
+                wavelength: 12.0,
+                seed: s.seed,
+            },
+            _ => Terrain::Flat,
+        };
+        s.coordination = self.coordination_from_controls();
+        s
+    }
+
+    /// Sets the controls to show `s`.
+    fn show_scenario(&self, s: &Scenario) {
+        let d = &self.doc;
+        set_number(d, "speed", s.speed);
+        set_text(d, "speed-value", &format!("{:.0} mm/s", s.speed));
+        set_select(
+            d,
+            "start",
+            match s.start {
+                StartPosture::Random => "random",
+                StartPosture::ContralateralEqual => "contralateral-equal",
+                _ => "default",
+            },
+        );
+        set_number(d, "seed", s.seed as f64);
+        let (kind, x0, length, size) = match s.terrain {
+            Terrain::Flat => ("flat", 60.0, 20.0, 4.0),
+            Terrain::Obstacle { x0, length, height } => ("obstacle", x0, length, height),
+            Terrain::Hole { x0, length, depth } => ("hole", x0, length, depth),
+            Terrain::Rough { amplitude, .. } => ("rough", 60.0, 20.0, amplitude),
+        };
+        set_select(d, "terrain", kind);
+        set_number(d, "terrain-x0", x0);
+        set_number(d, "terrain-length", length);
+        set_number(d, "terrain-size", size);
+        let mut c = s.coordination.clone();
+        for ((on, gain), p) in PATHS.iter().zip(paths(&mut c)) {
+            set_checked(d, on, p.enabled);
+            set_number(d, gain, p.gain);
+        }
+        set_select(d, "leg", self.leg.name());
+    }
+
+    /// Restarts from the controls.
+    pub fn reset(&mut self) {
+        self.warnings.clear();
+        let s = self.scenario_from_controls();
+        self.start(s);
+    }
+
+    /// Starts `scenario`; an invalid one gives a warning and the default walk.
+    pub fn start(&mut self, scenario: Scenario) {
+        match Simulation::new(&scenario) {
+            Ok(sim) => self.sim = sim,
+            Err(e) => {
+                self.warnings.push(format!("{e}: using the default walk"));
+                self.sim = Simulation::new(&Self::default_scenario()).expect("valid default");
+            }
+        }
+        self.show_scenario(&self.sim.scenario().clone());
+        self.samples.clear();
+        self.history.clear();
+        self.events.clear();
+        let first = Sample::of(&self.sim);
+        self.samples.push_back(first);
+        self.history.push_back(first);
+        self.owed = 0.0;
+        self.since_sample = 0.0;
+        self.since_plots = f64::INFINITY;
+        self.since_metrics = f64::INFINITY;
+        set_text(&self.doc, "status", &self.warnings.join("; "));
+        self.draw_plots();
+    }
+
+    pub fn apply_preset(&mut self, preset: &Preset) {
+        self.warnings.clear();
+        self.leg = preset.leg;
+        if let Some(v) = self.view.as_mut() {
+            v.camera.view = preset.view;
+            v.camera.follow = true;
+        }
+        set_text(&self.doc, "caption", preset.caption);
+        set_select(&self.doc, "preset", preset.id);
+        self.start((preset.scenario)());
+    }
+
+    pub fn apply_preset_id(&mut self, id: &str) {
+        if let Some(p) = presets::find(id) {
+            self.apply_preset(p);
+        } else {
+            set_text(&self.doc, "caption", "");
+        }
+    }
+
+    /// Steps the simulation through `seconds` of simulated time (at most `MAX_PER_FRAME` unless
+    /// `unbounded`).
+    pub fn advance(&mut self, seconds: f64, unbounded: bool) {
+        let dt = self.sim.scenario().dt;
+        self.owed += if unbounded {
+            seconds
+        } else {
+            seconds.min(MAX_PER_FRAME)
+        };
+        while self.owed >= dt {
+            self.owed -= dt;
+            self.sim.step();
+            self.events.extend(self.sim.events().copied());
+            self.since_sample += dt;
+            self.since_plots += dt;
+            self.since_metrics += dt;
+            if self.since_sample >= SAMPLE - 1e-9 {
+                self.since_sample = 0.0;
+                let s = Sample::of(&self.sim);
+                self.samples.push_back(s);
+                self.history.push_back(s);
+            }
+            let t = self.sim.t;
+            while self.samples.front().is_some_and(|s| s.t < t - WINDOW) {
+                self.samples.pop_front();
+            }
+            while self.history.front().is_some_and(|s| s.t < t - CSV_WINDOW) {
+                self.history.pop_front();
+            }
+            while self.events.front().is_some_and(|e| e.t < t - WINDOW) {
+                self.events.pop_front();
+            }
+        }
+    }
+
+    /// One animation frame at `now_ms`.
+    pub fn frame(&mut self, now_ms: f64) {
+        let rate = number(&self.doc, "rate").unwrap_or(1.0).clamp(0.1, 4.0);
+        if let (true, Some(last)) = (self.playing, self.last_frame) {
+            self.advance(((now_ms - last) / 1000.0).max(0.0) * rate, false);
+        }
+        self.last_frame = Some(now_ms);
+        self.draw_3d();
+        if self.since_plots >= 0.1 {
+            self.since_plots = 0.0;
+            self.draw_plots();
+        }
+    }
+
+    pub fn draw_3d(&mut self) {
+        let options = SceneOptions {
+            contacts: checked(&self.doc, "contacts"),
+            highlight: Some(self.leg),
+        };
+        if let Some(view) = self.view.as_mut() {
+            let scene = carausius_render::scene(&self.sim, &options);
+            view.draw(&scene);
+            if self.first_insect_frame.is_none() {
+                self.first_insect_frame = web_sys::window()
+                    .and_then(|w| w.performance())
+                    .map(|p| p.now());
+            }
+        }
+    }
+
+    fn window_samples(&self) -> Vec<Sample> {
+        self.samples.iter().copied().collect()
+    }
+
+    pub fn step_pattern_svg(&self) -> String {
+        carausius_plot::step_pattern(
+            &self.window_samples(),
+            &self.sim.scenario().step,
+            &Figure::new(720.0, 330.0, "Step pattern: leg-tip x, return stroke up"),
+        )
+    }
+
+    pub fn tarsus_svg(&self) -> String {
+        carausius_plot::tarsus_path(
+            &self.window_samples(),
+            self.leg,
+            PathFrame::Body,
+            &self.sim.scenario().terrain,
+            &Figure::new(360.0, 260.0, format!("{} tarsus, side view", self.leg)),
+        )
+    }
+
+    pub fn angles_svg(&self) -> String {
+        carausius_plot::joint_angles(
+            &self.window_samples(),
+            self.leg,
+            &Figure::new(360.0, 260.0, format!("{} joint angles", self.leg)),
+        )
+    }
+
+    pub fn csv(&self) -> String {
+        let mut out = String::new();
+        carausius_sim::trace::csv_header(&mut out);
+        for s in &self.history {
+            carausius_sim::trace::csv_row(&mut out, s);
+        }
+        out
+    }
+
+    pub fn draw_plots(&mut self) {
+        set_html(&self.doc, "step-pattern", &self.step_pattern_svg());
+        set_html(&self.doc, "tarsus-path", &self.tarsus_svg());
+        set_html(&self.doc, "joint-angles", &self.angles_svg());
+        set_text(
+            &self.doc,
+            "clock",
+            &format!("t = {:.2} s · {:.0} mm/s", self.sim.t, self.sim.speed()),
+        );
+        if self.since_metrics >= 0.5 {
+            self.since_metrics = 0.0;
+            self.show_metrics();
+        }
+    }
+
+    fn show_metrics(&mut self) {
+        let samples = self.window_samples();
+        let from = samples.first().map_or(0.0, |s| s.t) + 1.0;
+        let trace = Trace {
+            dt: self.sim.scenario().dt,
+            sample_interval: SAMPLE,
+            samples,
+            events: self.events.iter().copied().collect(),
+        };
+        let m = GaitMetrics::compute(&trace, from);
+        let d = &self.doc;
+        set_text(d, "gait", &m.gait);
+        set_text(d, "tcs", &format!("{:.2}", m.tcs));
+        set_text(d, "swing", &format!("{:.3} s", m.swing_duration));
+        set_text(d, "stance", &format!("{:.3} s", m.stance_duration));
+        set_text(d, "in-swing", &m.max_legs_in_swing.to_string());
+        let phases: Vec<String> = m
+            .legs
+            .iter()
+            .map(|l| format!("{} {:.2}", l.leg, l.phase))
+            .collect();
+        set_text(d, "phases", &phases.join("  "));
+        self.metrics = Some(m);
+    }
+
+    pub fn toggle(&mut self) {
+        self.playing = !self.playing;
+        self.last_frame = None;
+        set_text(
+            &self.doc,
+            "play",
+            if self.playing { "Pause" } else { "Play" },
+        );
+    }
+
+    pub fn single_step(&mut self) {
+        if self.playing {
+            self.toggle();
+        }
+        self.advance(SAMPLE, false);
+        self.since_plots = f64::INFINITY;
+        self.since_metrics = f64::INFINITY;
+        self.draw_plots();
+    }
+
+    /// Holds `leg` for the duration in the hold control, from now.
+    pub fn hold(&mut self, leg: LegId) {
+        self.warnings.clear();
+        let d = self.read("hold-duration", (0.0, 60.0), 0.5);
+        self.sim.hold(leg, d);
+        self.leg = leg;
+        set_select(&self.doc, "leg", leg.name());
+        set_text(
+            &self.doc,
+            "status",
+            &if self.warnings.is_empty() {
+                format!("{leg} held for {d} s at t = {:.2} s", self.sim.t)
+            } else {
+                self.warnings.join("; ")
+            },
+        );
+    }
+
+    /// The leg drawn under the canvas pixel (x, y) in CSS pixels, if any.
+    pub fn leg_at(&self, x: f32, y: f32) -> Option<LegId> {
+        let view = self.view.as_ref()?;
+        let size = view.css_size();
+        let joints = carausius_render::scene::leg_joints(&self.sim);
+        carausius_render::pick_leg(
+            &joints,
+            |p| view.camera.project(p, size),
+            glam::Vec2::new(x, y),
+            14.0,
+        )
+    }
+
+    /// Where the middle of `leg`'s tibia is drawn, CSS pixels on the canvas.
+    pub fn leg_position(&self, leg: LegId) -> Option<glam::Vec2> {
+        let view = self.view.as_ref()?;
+        let j = carausius_render::scene::leg_joints(&self.sim)[leg.index()];
+        view.camera.project((j[2] + j[3]) * 0.5, view.css_size())
+    }
+
+    pub fn set_view(&mut self, v: View) {
+        if let Some(view) = self.view.as_mut() {
+            view.camera.view = v;
+            view.camera.follow = true;
+        }
+    }
+}

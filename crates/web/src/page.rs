@@ -1,0 +1,384 @@
+//! The page: wiring of controls, input, the animation loop, and the functions exported to
+//! JavaScript.
+
+use std::cell::RefCell;
+use std::rc::Rc;
+
+use carausius_render::View;
+use carausius_sim::LegId;
+use wasm_bindgen::JsCast;
+use wasm_bindgen::prelude::*;
+use web_sys::{HtmlCanvasElement, PointerEvent, WheelEvent};
+
+use crate::app::{self, App};
+use crate::dom::*;
+use crate::{presets, view3d};
+
+type Shared = Rc<RefCell<App>>;
+type FrameCallback = Rc<RefCell<Option<Closure<dyn Fn(f64)>>>>;
+
+thread_local! {
+    /// The running app, for the functions exported to JavaScript (tests, the console).
+    static APP: RefCell<Option<Shared>> = const { RefCell::new(None) };
+}
+
+/// Calls `handler` on the app when element `id` fires `event`.
+fn on(app: &Shared, id: &str, event: &str, handler: impl Fn(&mut App) + 'static) {
+    let doc = app.borrow().doc.clone();
+    let Some(target) = doc.get_element_by_id(id) else {
+        return;
+    };
+    let app = app.clone();
+    let closure = Closure::<dyn Fn()>::new(move || handler(&mut app.borrow_mut()));
+    let _ = target.add_event_listener_with_callback(event, closure.as_ref().unchecked_ref());
+    closure.forget();
+}
+
+fn wire_controls(app: &Shared) {
+    on(app, "play", "click", App::toggle);
+    on(app, "step", "click", App::single_step);
+    on(app, "reset", "click", App::reset);
+    for id in [
+        "start",
+        "seed",
+        "terrain",
+        "terrain-x0",
+        "terrain-length",
+        "terrain-size",
+    ] {
+        on(app, id, "change", App::reset);
+    }
+    on(app, "speed", "input", |a| {
+        let v = number(&a.doc, "speed").unwrap_or(40.0);
+        a.sim.set_speed(v);
+        set_text(&a.doc, "speed-value", &format!("{v:.0} mm/s"));
+    });
+    for (on_id, gain_id) in app::PATHS {
+        for id in [on_id, gain_id] {
+            on(app, id, "change", |a| {
+                let c = a.coordination_from_controls();
+                if let Err(e) = a.sim.set_coordination(c) {
+                    set_text(&a.doc, "status", &e.to_string());
+                }
+            });
+        }
+    }
+    on(app, "hold", "click", |a| {
+        let leg = LegId::parse(&select_value(&a.doc, "leg")).unwrap_or(LegId::R2);
+        a.hold(leg);
+    });
+    on(app, "leg", "change", |a| {
+        a.leg = LegId::parse(&select_value(&a.doc, "leg")).unwrap_or(a.leg);
+        a.draw_plots();
+    });
+    on(app, "preset", "change", |a| {
+        let id = select_value(&a.doc, "preset");
+        a.apply_preset_id(&id);
+    });
+    on(app, "view-orbit", "click", |a| a.set_view(View::Orbit));
+    on(app, "view-side", "click", |a| a.set_view(View::Side));
+    on(app, "view-top", "click", |a| a.set_view(View::Top));
+    on(app, "follow", "change", |a| {
+        let f = checked(&a.doc, "follow");
+        if let Some(v) = a.view.as_mut() {
+            v.camera.follow = f;
+        }
+    });
+    on(app, "download-steps", "click", |a| {
+        let _ = download(
+            &a.doc,
+            "step-pattern.svg",
+            "image/svg+xml",
+            &a.step_pattern_svg(),
+        );
+    });
+    on(app, "download-tarsus", "click", |a| {
+        let _ = download(&a.doc, "tarsus-path.svg", "image/svg+xml", &a.tarsus_svg());
+    });
+    on(app, "download-angles", "click", |a| {
+        let _ = download(&a.doc, "joint-angles.svg", "image/svg+xml", &a.angles_svg());
+    });
+    on(app, "download-csv", "click", |a| {
+        let _ = download(&a.doc, "carausius-run.csv", "text/csv", &a.csv());
+    });
+    on(app, "download-png", "click", |a| {
+        // Drawn and read in the same task, while the canvas still holds the frame.
+        a.draw_3d();
+        if let Some(url) = a.view.as_ref().and_then(|v| v.canvas.to_data_url().ok()) {
+            let _ = download_url(&a.doc, "carausius-3d.png", &url);
+        }
+    });
+}
+
+fn wire_keys(app: &Shared, doc: &web_sys::Document) -> Result<(), JsValue> {
+    let app = app.clone();
+    let keys = Closure::<dyn Fn(web_sys::KeyboardEvent)>::new(move |e: web_sys::KeyboardEvent| {
+        let typing = e
+            .target()
+            .and_then(|t| t.dyn_into::<web_sys::HtmlElement>().ok())
+            .is_some_and(|el| matches!(el.tag_name().as_str(), "INPUT" | "SELECT" | "TEXTAREA"));
+        if typing && e.key() != "Escape" {
+            return;
+        }
+        let mut a = app.borrow_mut();
+        match e.key().as_str() {
+            " " => {
+                e.prevent_default();
+                a.toggle();
+            }
+            "ArrowRight" => a.single_step(),
+            "r" => a.reset(),
+            _ => {}
+        }
+    });
+    doc.add_event_listener_with_callback("keydown", keys.as_ref().unchecked_ref())?;
+    keys.forget();
+    Ok(())
+}
+
+/// Mouse and touch on the canvas: drag to orbit, shift- or two-finger drag to pan, wheel or
+/// pinch to zoom, a click on a leg to hold it.
+fn wire_pointer(app: &Shared, canvas: &HtmlCanvasElement) -> Result<(), JsValue> {
+    #[derive(Default)]
+    struct Drag {
+        pointers: Vec<(i32, f32, f32)>,
+        moved: f32,
+        spread: Option<f32>,
+    }
+    let drag = Rc::new(RefCell::new(Drag::default()));
+    let listen = |name: &str, f: Box<dyn Fn(PointerEvent)>| -> Result<(), JsValue> {
+        let c = Closure::<dyn Fn(PointerEvent)>::new(f);
+        canvas.add_event_listener_with_callback(name, c.as_ref().unchecked_ref())?;
+        c.forget();
+        Ok(())
+    };
+    {
+        let drag = drag.clone();
+        let canvas = canvas.clone();
+        listen(
+            "pointerdown",
+            Box::new(move |e: PointerEvent| {
+                let _ = canvas.set_pointer_capture(e.pointer_id());
+                let mut d = drag.borrow_mut();
+                d.pointers
+                    .push((e.pointer_id(), e.offset_x() as f32, e.offset_y() as f32));
+                d.moved = 0.0;
+                d.spread = None;
+            }),
+        )?;
+    }
+    {
+        let drag = drag.clone();
+        let app = app.clone();
+        listen(
+            "pointermove",
+            Box::new(move |e: PointerEvent| {
+                let mut d = drag.borrow_mut();
+                let Some(k) = d.pointers.iter().position(|p| p.0 == e.pointer_id()) else {
+                    return;
+                };
+                let (x, y) = (e.offset_x() as f32, e.offset_y() as f32);
+                let (dx, dy) = (x - d.pointers[k].1, y - d.pointers[k].2);
+                d.pointers[k] = (e.pointer_id(), x, y);
+                d.moved += dx.abs() + dy.abs();
+                let mut a = app.borrow_mut();
+                let Some(view) = a.view.as_mut() else { return };
+                if d.pointers.len() >= 2 {
+                    let (p, q) = (d.pointers[0], d.pointers[1]);
+                    let spread = ((p.1 - q.1).powi(2) + (p.2 - q.2).powi(2)).sqrt();
+                    if let Some(old) = d.spread {
+                        view.camera.zoom(old / spread.max(1.0));
+                    }
+                    d.spread = Some(spread);
+                    let h = view.css_size().y;
+                    view.camera.pan(dx / 2.0, dy / 2.0, h);
+                } else if e.shift_key() || e.buttons() & 2 != 0 {
+                    let h = view.css_size().y;
+                    view.camera.pan(dx, dy, h);
+                } else {
+                    view.camera.orbit(dx, dy);
+                }
+            }),
+        )?;
+    }
+    for name in ["pointerup", "pointercancel"] {
+        let drag = drag.clone();
+        let app = app.clone();
+        let is_up = name == "pointerup";
+        listen(
+            name,
+            Box::new(move |e: PointerEvent| {
+                let mut d = drag.borrow_mut();
+                let was_click = d.pointers.len() == 1 && d.moved < 4.0;
+                d.pointers.retain(|p| p.0 != e.pointer_id());
+                if is_up && was_click {
+                    let mut a = app.borrow_mut();
+                    if let Some(leg) = a.leg_at(e.offset_x() as f32, e.offset_y() as f32) {
+                        a.hold(leg);
+                    }
+                }
+            }),
+        )?;
+    }
+    let app = app.clone();
+    let wheel = Closure::<dyn Fn(WheelEvent)>::new(move |e: WheelEvent| {
+        e.prevent_default();
+        if let Some(v) = app.borrow_mut().view.as_mut() {
+            v.camera.zoom((e.delta_y() as f32 * 0.001).exp());
+        }
+    });
+    canvas.add_event_listener_with_callback("wheel", wheel.as_ref().unchecked_ref())?;
+    wheel.forget();
+    let menu = Closure::<dyn Fn(web_sys::Event)>::new(|e: web_sys::Event| e.prevent_default());
+    canvas.add_event_listener_with_callback("contextmenu", menu.as_ref().unchecked_ref())?;
+    menu.forget();
+    Ok(())
+}
+
+fn start_loop(app: Shared) -> Result<(), JsValue> {
+    let window = web_sys::window().ok_or("no window")?;
+    let tick: FrameCallback = Rc::new(RefCell::new(None));
+    let again = tick.clone();
+    *tick.borrow_mut() = Some(Closure::new(move |now: f64| {
+        let started = web_sys::window()
+            .and_then(|w| w.performance())
+            .map(|p| p.now());
+        let mut a = app.borrow_mut();
+        a.frame(now);
+        if let (Some(t0), Some(t1)) = (
+            started,
+            web_sys::window()
+                .and_then(|w| w.performance())
+                .map(|p| p.now()),
+        ) {
+            a.frame_ms.push_back(t1 - t0);
+            if a.frame_ms.len() > 600 {
+                a.frame_ms.pop_front();
+            }
+        }
+        drop(a);
+        if let (Some(w), Some(cb)) = (web_sys::window(), again.borrow().as_ref()) {
+            let _ = w.request_animation_frame(cb.as_ref().unchecked_ref());
+        }
+    }));
+    if let Some(cb) = tick.borrow().as_ref() {
+        window.request_animation_frame(cb.as_ref().unchecked_ref())?;
+    }
+    Ok(())
+}
+
+/// Panics go to the console and to the page's status line, instead of a bare "unreachable".
+fn report_panics() {
+    std::panic::set_hook(Box::new(|info| {
+        let message = format!("carausius: {info}");
+        web_sys::console::error_1(&JsValue::from_str(&message));
+        if let Some(doc) = web_sys::window().and_then(|w| w.document()) {
+            set_text(&doc, "status", &message);
+        }
+    }));
+}
+
+#[wasm_bindgen(start)]
+pub fn start() -> Result<(), JsValue> {
+    report_panics();
+    let window = web_sys::window().ok_or("no window")?;
+    let doc = window.document().ok_or("no document")?;
+    if let Some(select) = doc.get_element_by_id("preset") {
+        for p in presets::PRESETS {
+            let option = doc.create_element("option")?;
+            option.set_attribute("value", p.id)?;
+            option.set_text_content(Some(p.name));
+            select.append_child(&option)?;
+        }
+    }
+    let app: Shared = Rc::new(RefCell::new(App::new(doc.clone())));
+    APP.with(|a| *a.borrow_mut() = Some(app.clone()));
+    wire_controls(&app);
+    wire_keys(&app, &doc)?;
+    let query = window.location().search().unwrap_or_default();
+    let force_webgl = query.contains("renderer=webgl");
+    if let Some(id) = query
+        .trim_start_matches('?')
+        .split('&')
+        .find_map(|kv| kv.strip_prefix("preset="))
+    {
+        app.borrow_mut().apply_preset_id(id);
+    }
+    if let Some(canvas) = element::<HtmlCanvasElement>(&doc, "view") {
+        wire_pointer(&app, &canvas)?;
+        let app = app.clone();
+        wasm_bindgen_futures::spawn_local(async move {
+            match view3d::View3d::new(canvas, force_webgl).await {
+                Ok(view) => {
+                    let mut a = app.borrow_mut();
+                    set_text(&a.doc, "renderer", &format!("3D view: {}", view.backend));
+                    let v = a.view.insert(view);
+                    v.camera.follow = true;
+                    a.draw_3d();
+                }
+                Err(e) => {
+                    let a = app.borrow();
+                    set_text(
+                        &a.doc,
+                        "renderer",
+                        &format!("No 3D view: {e}. The plots and controls still work."),
+                    );
+                    show(&a.doc, "view", false);
+                }
+            }
+        });
+    }
+    start_loop(app)?;
+    if let Some(loading) = doc.get_element_by_id("loading") {
+        loading.remove();
+    }
+    Ok(())
+}
+
+fn with_app<T>(f: impl FnOnce(&mut App) -> T) -> Option<T> {
+    APP.with(|a| a.borrow().as_ref().map(|app| f(&mut app.borrow_mut())))
+}
+
+/// The page's state, for tests and the curious: time, backend, gait metrics, the page's own
+/// timing figures.
+#[wasm_bindgen]
+pub fn carausius_state() -> JsValue {
+    with_app(|a| {
+        let mut frames: Vec<f64> = a.frame_ms.iter().copied().collect();
+        frames.sort_by(f64::total_cmp);
+        let p95 = frames.get(frames.len() * 95 / 100).copied().unwrap_or(0.0);
+        let state = serde_json::json!({
+            "t": a.sim.t,
+            "playing": a.playing,
+            "renderer": a.view.as_ref().map(|v| v.backend.clone()),
+            "first_insect_frame_ms": a.first_insect_frame,
+            "frame_ms_p95": p95,
+            "frames": frames.len(),
+            "metrics": a.metrics,
+            "held": a.sim.scenario().holds.iter().map(|h| h.leg.name()).collect::<Vec<_>>(),
+        });
+        let json = serde_wasm_bindgen::Serializer::json_compatible();
+        serde::Serialize::serialize(&state, &json).unwrap_or(JsValue::NULL)
+    })
+    .unwrap_or(JsValue::NULL)
+}
+
+/// Simulates `seconds` at once (tests of long runs).
+#[wasm_bindgen]
+pub fn carausius_fast_forward(seconds: f64) {
+    with_app(|a| {
+        a.advance(seconds.clamp(0.0, 3600.0), true);
+        a.draw_plots();
+    });
+}
+
+/// Where a leg's tibia is drawn on the canvas, CSS pixels `[x, y]`, or null.
+#[wasm_bindgen]
+pub fn carausius_leg_position(leg: &str) -> JsValue {
+    with_app(|a| {
+        let p = LegId::parse(leg).and_then(|l| a.leg_position(l))?;
+        Some(serde_wasm_bindgen::to_value(&[p.x, p.y]).unwrap_or(JsValue::NULL))
+    })
+    .flatten()
+    .unwrap_or(JsValue::NULL)
+}

@@ -1,0 +1,167 @@
+//! One preset per figure of the paper, each with a one-line caption of what to look for, and a
+//! few teaching experiments.
+
+use carausius_render::View;
+use carausius_sim::{Hold, LegId, Scenario, StartPosture, Terrain};
+
+/// A ready-made experiment.
+pub struct Preset {
+    pub id: &'static str,
+    pub name: &'static str,
+    pub caption: &'static str,
+    /// The scenario to start.
+    pub scenario: fn() -> Scenario,
+    /// The leg whose tarsus path and joint angles are plotted.
+    pub leg: LegId,
+    pub view: View,
+}
+
+fn walk(speed: f64) -> Scenario {
+    Scenario {
+        speed,
+        duration: 3600.0,
+        ..Scenario::default()
+    }
+}
+
+pub const PRESETS: &[Preset] = &[
+    Preset {
+        id: "fig2",
+        name: "Fig. 2: one step of a leg",
+        caption: "Follow R1's tarsus: it lifts at thPEP, turns beyond thAEP, touches down slower than the body and glides; over the hole it reaches down until it finds the floor.",
+        scenario: || Scenario {
+            terrain: Terrain::Hole {
+                x0: 80.0,
+                length: 40.0,
+                depth: 3.0,
+            },
+            ..walk(20.0)
+        },
+        leg: LegId::R1,
+        view: View::Side,
+    },
+    Preset {
+        id: "fig3a",
+        name: "Fig. 3a: fast walking, tripod",
+        caption: "At 100 mm/s L1, R2 and L3 swing together, then R1, L2 and R3: a tripod (TCS near 1).",
+        scenario: || walk(100.0),
+        leg: LegId::R2,
+        view: View::Orbit,
+    },
+    Preset {
+        id: "fig3b",
+        name: "Fig. 3b: middle speed",
+        caption: "At 60 mm/s two legs swing at a time in a back-to-front wave on each side: a tetrapod.",
+        scenario: || walk(60.0),
+        leg: LegId::R2,
+        view: View::Orbit,
+    },
+    Preset {
+        id: "fig4a",
+        name: "Fig. 4a: a leg held",
+        caption: "R2 is held for 0.5 s in its power stroke (its trace goes flat); normal coordination is back right after release.",
+        scenario: || Scenario {
+            holds: vec![Hold {
+                leg: LegId::R2,
+                start: 6.43,
+                duration: 0.5,
+            }],
+            ..walk(40.0)
+        },
+        leg: LegId::R2,
+        view: View::Orbit,
+    },
+    Preset {
+        id: "fig4b",
+        name: "Fig. 4b: slow walk from a hard start",
+        caption: "Contralateral legs start at the same x, so left and right would lift together; after a few steps they alternate in a slow tetrapod.",
+        scenario: || Scenario {
+            start: StartPosture::ContralateralEqual,
+            seed: 3,
+            ..walk(40.0)
+        },
+        leg: LegId::L2,
+        view: View::Top,
+    },
+    Preset {
+        id: "fig5",
+        name: "Fig. 5: over an obstacle",
+        caption: "A box 4 mm high: the front legs step onto it early and high, the springs of the stance legs lift the body over it, and it walks on.",
+        scenario: || Scenario {
+            terrain: Terrain::Obstacle {
+                x0: 60.0,
+                length: 20.0,
+                height: 4.0,
+            },
+            ..walk(20.0)
+        },
+        leg: LegId::R1,
+        view: View::Side,
+    },
+    Preset {
+        id: "fig6",
+        name: "Fig. 6: hind-leg joint angles",
+        caption: "The three joint angles of L3 during an undisturbed walk: smooth, periodic, within their limits.",
+        scenario: || walk(40.0),
+        leg: LegId::L3,
+        view: View::Orbit,
+    },
+    Preset {
+        id: "rule1-off",
+        name: "Experiment: rule 1 off",
+        caption: "Without rule 1 nothing stops a leg from lifting while the leg behind it swings: neighbours swing together and the wave breaks.",
+        scenario: || {
+            let mut s = walk(40.0);
+            s.coordination.rule1.enabled = false;
+            s.coordination.rule1_contra.enabled = false;
+            s
+        },
+        leg: LegId::L2,
+        view: View::Orbit,
+    },
+    Preset {
+        id: "no-targeting",
+        name: "Experiment: no targeting",
+        caption: "Rule 4 off: the middle and hind legs no longer aim at where the leg in front stands; their touchdown points spread.",
+        scenario: || {
+            let mut s = walk(40.0);
+            s.coordination.rule4.enabled = false;
+            s
+        },
+        leg: LegId::L3,
+        view: View::Top,
+    },
+    Preset {
+        id: "rough",
+        name: "Experiment: rough ground",
+        caption: "Uneven ground: no leg is told the height; the stance springs level the body and each swing leg searches down for the surface.",
+        scenario: || Scenario {
+            terrain: Terrain::Rough {
+                amplitude: 2.0,
+                wavelength: 12.0,
+                seed: 5,
+            },
+            ..walk(30.0)
+        },
+        leg: LegId::R1,
+        view: View::Side,
+    },
+];
+
+pub fn find(id: &str) -> Option<&'static Preset> {
+    PRESETS.iter().find(|p| p.id == id)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_preset_is_a_valid_scenario_with_a_unique_id() {
+        for (i, p) in PRESETS.iter().enumerate() {
+            (p.scenario)().validate().unwrap();
+            assert!(PRESETS[i + 1..].iter().all(|q| q.id != p.id));
+            assert!(find(p.id).is_some());
+        }
+    }
+}
