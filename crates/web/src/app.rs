@@ -475,6 +475,13 @@ impl App {
         view.camera.project((j[2] + j[3]) * 0.5, view.css_size())
     }
 
+    /// Where the middle of the body is drawn, CSS pixels on the canvas.
+    pub fn body_position(&self) -> Option<glam::Vec2> {
+        let view = self.view.as_ref()?;
+        let p = self.sim.frame().to_world(glam::DVec3::new(-15.0, 0.0, 0.0));
+        view.camera.project(p.as_vec3(), view.css_size())
+    }
+
     pub fn set_view(&mut self, v: View) {
         if let Some(view) = self.view.as_mut() {
             view.camera.view = v;

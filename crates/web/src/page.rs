@@ -372,13 +372,24 @@ pub fn carausius_fast_forward(seconds: f64) {
     });
 }
 
-/// Where a leg's tibia is drawn on the canvas, CSS pixels `[x, y]`, or null.
+/// Where something is drawn on the canvas, CSS pixels `[x, y]`, or null: `"body"` for the
+/// middle of the body, a leg name (`"R2"`) for the middle of that leg's tibia.
 #[wasm_bindgen]
-pub fn carausius_leg_position(leg: &str) -> JsValue {
+pub fn carausius_screen_position(what: &str) -> JsValue {
     with_app(|a| {
-        let p = LegId::parse(leg).and_then(|l| a.leg_position(l))?;
+        let p = if what == "body" {
+            a.body_position()
+        } else {
+            LegId::parse(what).and_then(|l| a.leg_position(l))
+        }?;
         Some(serde_wasm_bindgen::to_value(&[p.x, p.y]).unwrap_or(JsValue::NULL))
     })
     .flatten()
     .unwrap_or(JsValue::NULL)
+}
+
+/// Size of the WebAssembly memory, bytes (the page's heap figure).
+#[wasm_bindgen]
+pub fn carausius_memory_bytes() -> f64 {
+    (core::arch::wasm32::memory_size(0) * 65536) as f64
 }

@@ -6,6 +6,9 @@ use web_sys::HtmlCanvasElement;
 
 /// The canvas, its surface and the renderer.
 pub struct View3d {
+    /// Kept alive for as long as its surface: on WebGPU the surface needs it.
+    _instance: wgpu::Instance,
+    _adapter: wgpu::Adapter,
     pub canvas: HtmlCanvasElement,
     surface: wgpu::Surface<'static>,
     config: wgpu::SurfaceConfiguration,
@@ -56,13 +59,18 @@ impl View3d {
             .ok_or("the canvas cannot be drawn on")?;
         // Plain (non-sRGB) formats where offered, so colours match the offscreen images.
         let caps = surface.get_capabilities(&adapter);
-        if let Some(f) = caps.formats.iter().find(|f| !f.is_srgb()) {
-            config.format = *f;
+        if config.format.is_srgb() {
+            if let Some(f) = caps.formats.iter().find(|f| !f.is_srgb()) {
+                config.format = *f;
+            }
         }
         config.usage = wgpu::TextureUsages::RENDER_ATTACHMENT;
+        web_sys::console::log_1(&format!("carausius 3D view: {backend}, {config:?}, formats {:?}", caps.formats).into());
         surface.configure(&device, &config);
         let renderer = Renderer::new(device, queue, config.format);
         Ok(View3d {
+            _instance: instance,
+            _adapter: adapter,
             canvas,
             surface,
             config,
@@ -95,7 +103,8 @@ impl View3d {
         let frame = match self.surface.get_current_texture() {
             wgpu::CurrentSurfaceTexture::Success(t)
             | wgpu::CurrentSurfaceTexture::Suboptimal(t) => t,
-            _ => {
+            other => {
+                web_sys::console::warn_1(&format!("carausius 3D view: no frame ({other:?})").into());
                 self.surface.configure(&self.renderer.device, &self.config);
                 return;
             }

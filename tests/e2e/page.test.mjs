@@ -1,0 +1,248 @@
+// End-to-end tests of the built page (dist/) served on 127.0.0.1, in Debian's Chromium driven
+// by playwright-core: once with WebGPU and once forced to WebGL2. Also measures the page's
+// figures (size, first frame, frame time, heap) into artifacts/figures.json.
+//
+//   (cd tests/e2e && npm test)        after `trunk build --release`
+
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import http from 'node:http';
+import path from 'node:path';
+import zlib from 'node:zlib';
+import { fileURLToPath } from 'node:url';
+import { chromium } from 'playwright-core';
+
+const here = path.dirname(fileURLToPath(import.meta.url));
+const dist = path.resolve(here, '../../dist');
+const artifacts = path.join(here, 'artifacts');
+const figures = {};
+
+const types = {
+  '.html': 'text/html', '.js': 'text/javascript', '.wasm': 'application/wasm',
+  '.css': 'text/css', '.svg': 'image/svg+xml', '.png': 'image/png',
+};
+
+/// A static file server for dist/, as any file server would serve it.
+function serve() {
+  const server = http.createServer((req, res) => {
+    let p = decodeURIComponent(new URL(req.url, 'http://x').pathname);
+    if (p.endsWith('/')) p += 'index.html';
+    const file = path.join(dist, path.normalize(p));
+    if (!file.startsWith(dist) || !fs.existsSync(file)) { res.writeHead(404); res.end(); return; }
+    res.writeHead(200, { 'content-type': types[path.extname(file)] ?? 'application/octet-stream' });
+    fs.createReadStream(file).pipe(res);
+  });
+  return new Promise((resolve) => server.listen(0, '127.0.0.1', () => resolve(server)));
+}
+
+/// Decodes a PNG screenshot (8-bit RGBA or RGB, not interlaced) into { width, height, rgba }.
+function decodePng(buf) {
+  let pos = 8, width = 0, height = 0, channels = 4;
+  const idat = [];
+  while (pos < buf.length) {
+    const len = buf.readUInt32BE(pos), type = buf.toString('ascii', pos + 4, pos + 8);
+    const data = buf.subarray(pos + 8, pos + 8 + len);
+    if (type === 'IHDR') {
+      width = data.readUInt32BE(0); height = data.readUInt32BE(4);
+      channels = data[9] === 6 ? 4 : 3;
+    } else if (type === 'IDAT') idat.push(data);
+    pos += 12 + len;
+  }
+  const raw = zlib.inflateSync(Buffer.concat(idat));
+  const stride = width * channels, out = Buffer.alloc(width * height * 4), prev = Buffer.alloc(stride);
+  let row = Buffer.alloc(stride);
+  for (let y = 0; y < height; y++) {
+    const f = raw[y * (stride + 1)], line = raw.subarray(y * (stride + 1) + 1, (y + 1) * (stride + 1));
+    for (let i = 0; i < stride; i++) {
+      const a = i >= channels ? row[i - channels] : 0, b = prev[i], c = i >= channels ? prev[i - channels] : 0;
+      const p = a + b - c, pa = Math.abs(p - a), pb = Math.abs(p - b), pc = Math.abs(p - c);
+      const pred = [0, a, b, (a + b) >> 1, pa <= pb && pa <= pc ? a : pb <= pc ? b : c][f];
+      row[i] = (line[i] + pred) & 255;
+    }
+    for (let x = 0; x < width; x++) {
+      for (let k = 0; k < 3; k++) out[(y * width + x) * 4 + k] = row[x * channels + k];
+      out[(y * width + x) * 4 + 3] = 255;
+    }
+    row.copy(prev);
+    row = Buffer.alloc(stride);
+  }
+  return { width, height, rgba: out };
+}
+
+let server, base;
+before(async () => {
+  assert.ok(fs.existsSync(path.join(dist, 'index.html')), 'dist/ is built (trunk build --release)');
+  fs.mkdirSync(artifacts, { recursive: true });
+  server = await serve();
+  base = `http://127.0.0.1:${server.address().port}/`;
+});
+after(() => {
+  server?.close();
+  fs.writeFileSync(path.join(artifacts, 'figures.json'), JSON.stringify(figures, null, 2));
+  console.log('page figures:', JSON.stringify(figures));
+});
+
+async function open(backend, query = '') {
+  const browser = await chromium.launch({
+    executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
+    headless: true,
+    args: [
+      '--no-sandbox', '--disable-background-networking', '--disable-component-update',
+      '--disable-sync', '--no-first-run', '--disable-quic',
+      // WebGPU, and (with ANGLE on SwiftShader's Vulkan) a compositor that shows WebGPU
+      // canvases in screenshots; without these flags headless Chromium leaves them blank.
+      ...(backend === 'webgpu'
+        ? ['--enable-unsafe-webgpu', '--use-angle=vulkan', '--enable-features=Vulkan', '--use-vulkan=swiftshader', '--enable-unsafe-swiftshader']
+        : []),
+    ],
+  });
+  const page = await browser.newPage({ viewport: { width: 1280, height: 1000 } });
+  const errors = [];
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  page.on('pageerror', (e) => errors.push(e.message));
+  const q = [backend === 'webgl' ? 'renderer=webgl' : '', query].filter(Boolean).join('&');
+  await page.goto(base + (q ? `?${q}` : ''));
+  await page.waitForFunction(() => {
+    const r = document.getElementById('renderer')?.textContent ?? '';
+    return !r.includes('starting') && !document.getElementById('loading');
+  }, null, { timeout: 30000 });
+  const state = () => page.evaluate(() => window.wasmBindings.carausius_state());
+  const at = (what) => page.evaluate((w) => window.wasmBindings.carausius_screen_position(w), what);
+  const forward = (s) => page.evaluate((x) => window.wasmBindings.carausius_fast_forward(x), s);
+  return { browser, page, errors, state, at, forward };
+}
+
+const traceLengths = (page) => page.$$eval('#step-pattern path.leg-trace', (ps) => ps.map((p) => p.getAttribute('d').length));
+
+for (const backend of ['webgpu', 'webgl']) {
+  test(`${backend}: loads without console errors and draws the insect`, async () => {
+    const { browser, page, errors, state, at } = await open(backend);
+    try {
+      await page.waitForTimeout(1500);
+      const s = await state();
+      assert.equal(s.renderer, backend === 'webgpu' ? 'WebGPU' : 'WebGL2');
+      await page.keyboard.press(' '); // pause, so the screenshot and the projection agree
+      await page.waitForTimeout(200);
+      const shot = decodePng(await page.locator('#view').screenshot());
+      fs.writeFileSync(path.join(artifacts, `view-${backend}.png`), await page.locator('#view').screenshot());
+      const [x, y] = await at('body');
+      const px = (x, y) => { const i = (Math.round(y) * shot.width + Math.round(x)) * 4; return [shot.rgba[i], shot.rgba[i + 1], shot.rgba[i + 2]]; };
+      const body = px(x, y), corner = px(3, 3);
+      assert.ok(body[1] > body[2] + 15 && body[1] > body[0], `greenish body at ${x},${y}: ${body}`);
+      assert.notDeepEqual(body, corner, 'the body differs from the background');
+      assert.deepEqual(errors, [], 'no console errors');
+      await page.screenshot({ path: path.join(artifacts, `page-${backend}.png`) });
+    } finally { await browser.close(); }
+  });
+
+  test(`${backend}: six leg traces grow while playing and stop while paused`, async () => {
+    const { browser, page, errors } = await open(backend);
+    try {
+      assert.equal((await traceLengths(page)).length, 6);
+      const a = await traceLengths(page);
+      await page.waitForTimeout(800);
+      const b = await traceLengths(page);
+      assert.ok(b.every((v, i) => v > a[i]), `traces grow: ${a} → ${b}`);
+      await page.keyboard.press(' ');
+      await page.waitForTimeout(300);
+      const c = await traceLengths(page);
+      const clock = await page.textContent('#clock');
+      await page.waitForTimeout(800);
+      assert.deepEqual(await traceLengths(page), c, 'paused traces stay');
+      assert.equal(await page.textContent('#clock'), clock);
+      await page.keyboard.press('ArrowRight');
+      await page.waitForTimeout(100);
+      assert.notEqual(await page.textContent('#clock'), clock, 'single step advances');
+      assert.deepEqual(errors, []);
+    } finally { await browser.close(); }
+  });
+}
+
+test('presets: Fig. 3a walks in a tripod, Fig. 4b slower in a tetrapod', async () => {
+  const { browser, page, errors, forward } = await open('webgpu');
+  try {
+    await page.selectOption('#preset', 'fig3a');
+    await forward(8);
+    await page.waitForTimeout(700);
+    assert.equal(await page.textContent('#gait'), 'tripod');
+    assert.ok(Number(await page.textContent('#tcs')) >= 0.7);
+    assert.match(await page.textContent('#caption'), /tripod/);
+    await page.selectOption('#preset', 'fig4b');
+    await forward(10);
+    await page.waitForTimeout(700);
+    assert.equal(await page.textContent('#gait'), 'tetrapod');
+    assert.ok(Number(await page.textContent('#tcs')) < 0.3);
+    assert.ok(Number(await page.inputValue('#speed')) < 100);
+    assert.deepEqual(errors, []);
+  } finally { await browser.close(); }
+});
+
+test('switching rule 1 off changes the pattern', async () => {
+  const { browser, page, errors, state, forward } = await open('webgpu');
+  try {
+    await page.keyboard.press(' ');
+    await forward(8);
+    await page.waitForTimeout(700);
+    const before = (await state()).metrics;
+    assert.equal(before.ipsilateral_overlaps, 0);
+    await page.uncheck('#rule1');
+    await page.uncheck('#rule1-contra');
+    await forward(8);
+    await page.waitForTimeout(700);
+    const afterOff = (await state()).metrics;
+    const phases = (m) => m.legs.map((l) => l.phase);
+    const moved = Math.max(...phases(afterOff).map((p, i) => Math.min(Math.abs(p - phases(before)[i]), 1 - Math.abs(p - phases(before)[i]))));
+    assert.ok(afterOff.ipsilateral_overlaps > 0 || moved > 0.1, `pattern changed: overlaps ${afterOff.ipsilateral_overlaps}, phase shift ${moved}`);
+    assert.deepEqual(errors, []);
+  } finally { await browser.close(); }
+});
+
+test('a click on a leg in the 3D view holds that leg', async () => {
+  const { browser, page, errors, state, at } = await open('webgpu');
+  try {
+    await page.keyboard.press(' ');
+    await page.click('#view-side');
+    await page.waitForTimeout(200);
+    const [x, y] = await at('R2');
+    const box = await page.locator('#view').boundingBox();
+    await page.mouse.click(box.x + x, box.y + y);
+    await page.waitForTimeout(100);
+    const s = await state();
+    assert.ok(s.held.includes('R2'), `held: ${s.held}`);
+    assert.match(await page.textContent('#status'), /R2 held/);
+    assert.deepEqual(errors, []);
+  } finally { await browser.close(); }
+});
+
+test('figures: size, first insect frame, frame time, heap', async () => {
+  let gz = 0;
+  for (const f of fs.readdirSync(dist)) {
+    if (f.endsWith('.wasm') || f.endsWith('.js')) gz += zlib.gzipSync(fs.readFileSync(path.join(dist, f)), { level: 9 }).length;
+  }
+  figures.wasm_js_gzip_kb = Math.round(gz / 1024);
+  const { browser, page, state, forward } = await open('webgpu');
+  try {
+    await page.waitForTimeout(4000);
+    const s = await state();
+    figures.first_insect_frame_ms = Math.round(s.first_insect_frame_ms);
+    figures.frame_main_thread_p95_ms = Number(s.frame_ms_p95.toFixed(2));
+    figures.frames_measured = s.frames;
+    const cdp = await page.context().newCDPSession(page);
+    const heap = async () => {
+      await cdp.send('HeapProfiler.collectGarbage');
+      const js = (await cdp.send('Runtime.getHeapUsage')).usedSize;
+      const wasm = await page.evaluate(() => window.wasmBindings.carausius_memory_bytes());
+      return js + wasm;
+    };
+    await page.keyboard.press(' ');
+    await forward(60);
+    const oneMinute = await heap();
+    for (let i = 0; i < 9; i++) await forward(60);
+    const tenMinutes = await heap();
+    figures.heap_after_1_min_mb = Number((oneMinute / 2 ** 20).toFixed(2));
+    figures.heap_after_10_min_mb = Number((tenMinutes / 2 ** 20).toFixed(2));
+    figures.heap_growth = Number((tenMinutes / oneMinute).toFixed(3));
+    assert.ok(tenMinutes < 1.5 * oneMinute, `the page keeps bounded windows: ${oneMinute} → ${tenMinutes} bytes`);
+  } finally { await browser.close(); }
+});
