@@ -1,15 +1,17 @@
 #!/usr/bin/env bash
 # Installs, once, every tool the tests and the demo need, checking the version already there.
-#   scripts/install-tools.sh test     tools for the test suite (wasm target, wasm-bindgen)
-#   scripts/install-tools.sh browser  adds Debian chromium, chromium-driver and lavapipe
-#   scripts/install-tools.sh serve    adds trunk, for building and serving the page
-#   scripts/install-tools.sh all      everything
+#   scripts/install-tools.sh test   everything the tests need: the wasm32 target, wasm-bindgen's
+#                                   CLI, trunk and binaryen's wasm-opt (to build the page),
+#                                   Debian's chromium, chromium-driver and lavapipe, and the
+#                                   end-to-end tests' npm packages
+#   scripts/install-tools.sh serve  what building and serving the page needs
 set -euo pipefail
 cd "$(dirname "$0")/.."
 what=${1:-test}
 
 WASM_BINDGEN_VERSION=0.2.130
 TRUNK_VERSION=0.21.14
+BINARYEN_VERSION=132
 
 say() { printf '[install-tools] %s\n' "$*"; }
 
@@ -34,7 +36,7 @@ fi
 # Debian packages: only what the chosen stage uses.
 apt_packages=()
 case "$what" in
-  browser|all) apt_packages+=(chromium chromium-driver mesa-vulkan-drivers) ;;
+  test) apt_packages+=(chromium chromium-driver mesa-vulkan-drivers) ;;
 esac
 apt_need=()
 for pkg in "${apt_packages[@]}"; do
@@ -47,14 +49,19 @@ if [ ${#apt_need[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${apt_need[@]}"
 fi
 
-if [ "$what" = serve ] || [ "$what" = all ]; then
-  if ! have_version trunk "$TRUNK_VERSION"; then
-    say "installing trunk $TRUNK_VERSION (about 15 minutes)"
-    cargo_install trunk "$TRUNK_VERSION"
-  fi
+if ! have_version trunk "$TRUNK_VERSION"; then
+  say "installing trunk $TRUNK_VERSION (3 to 15 minutes)"
+  cargo_install trunk "$TRUNK_VERSION"
 fi
 
-if [ -f tests/e2e/package.json ] && [ ! -d tests/e2e/node_modules ]; then
+# wasm-opt from npm's binaryen, into .tools/ (Debian's binaryen 108 breaks wgpu-sized output).
+if ! [ -x .tools/node_modules/.bin/wasm-opt ] || ! .tools/node_modules/.bin/wasm-opt --version | grep -q "version_$BINARYEN_VERSION"; then
+  say "installing binaryen $BINARYEN_VERSION (wasm-opt) into .tools/"
+  mkdir -p .tools
+  npm install --no-audit --no-fund --prefix .tools "binaryen@$BINARYEN_VERSION"
+fi
+
+if [ "$what" = test ] && [ ! -d tests/e2e/node_modules/playwright-core ]; then
   say "installing end-to-end test packages"
   (cd tests/e2e && npm ci --no-audit --no-fund)
 fi

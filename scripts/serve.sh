@@ -1,12 +1,10 @@
 #!/usr/bin/env bash
-# Builds and serves the demo page on 127.0.0.1. The page is not built yet: until it is, this
-# says so and points to the command line, which draws every figure the page will show.
+# Builds the page and serves it on http://127.0.0.1:8080/ (any static file server would do:
+# dist/ is self-contained). Installs, once, what the build needs.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-cat <<'MSG'
-The browser page is not built yet.
-
-Meanwhile the same model runs from the command line, and draws the paper's figures:
-  cargo run --release -p carausius-cli -- run --speed 100 --duration 3 --svg-dir figs/
-MSG
-exit 1
+scripts/install-tools.sh serve
+scripts/build-page.sh
+port="${PORT:-8080}"
+echo "serving dist/ on http://127.0.0.1:$port/  (Ctrl-C to stop)"
+exec python3 -m http.server "$port" --bind 127.0.0.1 --directory dist

@@ -8,6 +8,9 @@ step() { printf '\n==> %s\n' "$*"; }
 
 step "tools"
 scripts/install-tools.sh test
+export CHROMEDRIVER=/usr/bin/chromedriver
+# Vulkan on lavapipe for the renderer's native image test.
+export WGPU_BACKEND="${WGPU_BACKEND:-vulkan}"
 
 step "format"
 cargo fmt --all -- --check
@@ -16,15 +19,23 @@ step "lint, native"
 cargo clippy --workspace --all-targets --locked -- -D warnings
 
 step "lint, wasm32"
-cargo clippy -p carausius-sim -p carausius-plot --all-targets --target wasm32-unknown-unknown --locked -- -D warnings
+cargo clippy -p carausius-sim -p carausius-plot -p carausius-render -p carausius-web \
+  --all-targets --target wasm32-unknown-unknown --locked -- -D warnings
 
-step "tests, native (the paper's results, properties, CLI)"
+step "tests, native (the paper's results, properties, CLI, renderer golden image)"
 cargo test --workspace --release --locked
 
-step "tests, wasm32 (the simulation crate's tests in WebAssembly, digests equal to native)"
+step "tests, wasm32 in node (the simulation crate's tests in WebAssembly, digests equal to native)"
 cargo test -p carausius-sim --target wasm32-unknown-unknown --locked
+
+step "tests, wasm32 in headless Chromium (the renderer on WebGPU and WebGL2)"
+cargo test -p carausius-render --target wasm32-unknown-unknown --locked --test browser
 
 step "benchmarks build"
 cargo bench --workspace --no-run --locked
+
+step "the page: build dist/ and test it end to end in Chromium (WebGPU and WebGL2)"
+scripts/build-page.sh
+(cd tests/e2e && npm test)
 
 printf '\nall tests passed\n'

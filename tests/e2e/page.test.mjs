@@ -215,34 +215,36 @@ test('a click on a leg in the 3D view holds that leg', async () => {
   } finally { await browser.close(); }
 });
 
-test('figures: size, first insect frame, frame time, heap', async () => {
-  let gz = 0;
-  for (const f of fs.readdirSync(dist)) {
-    if (f.endsWith('.wasm') || f.endsWith('.js')) gz += zlib.gzipSync(fs.readFileSync(path.join(dist, f)), { level: 9 }).length;
-  }
-  figures.wasm_js_gzip_kb = Math.round(gz / 1024);
-  const { browser, page, state, forward } = await open('webgpu');
-  try {
-    await page.waitForTimeout(4000);
-    const s = await state();
-    figures.first_insect_frame_ms = Math.round(s.first_insect_frame_ms);
-    figures.frame_main_thread_p95_ms = Number(s.frame_ms_p95.toFixed(2));
-    figures.frames_measured = s.frames;
-    const cdp = await page.context().newCDPSession(page);
-    const heap = async () => {
-      await cdp.send('HeapProfiler.collectGarbage');
-      const js = (await cdp.send('Runtime.getHeapUsage')).usedSize;
-      const wasm = await page.evaluate(() => window.wasmBindings.carausius_memory_bytes());
-      return js + wasm;
-    };
-    await page.keyboard.press(' ');
-    await forward(60);
-    const oneMinute = await heap();
-    for (let i = 0; i < 9; i++) await forward(60);
-    const tenMinutes = await heap();
-    figures.heap_after_1_min_mb = Number((oneMinute / 2 ** 20).toFixed(2));
-    figures.heap_after_10_min_mb = Number((tenMinutes / 2 ** 20).toFixed(2));
-    figures.heap_growth = Number((tenMinutes / oneMinute).toFixed(3));
-    assert.ok(tenMinutes < 1.5 * oneMinute, `the page keeps bounded windows: ${oneMinute} → ${tenMinutes} bytes`);
-  } finally { await browser.close(); }
-});
+for (const backend of ['webgpu', 'webgl']) {
+  test(`${backend}: figures: size, first insect frame, frame time, heap`, async () => {
+    let gz = 0;
+    for (const f of fs.readdirSync(dist)) {
+      if (f.endsWith('.wasm') || f.endsWith('.js')) gz += zlib.gzipSync(fs.readFileSync(path.join(dist, f)), { level: 9 }).length;
+    }
+    figures.wasm_js_gzip_kb = Math.round(gz / 1024);
+    const f = (figures[backend] = {});
+    const { browser, page, state, forward } = await open(backend);
+    try {
+      await page.waitForTimeout(4000);
+      const s = await state();
+      f.first_insect_frame_ms = Math.round(s.first_insect_frame_ms);
+      f.frame_main_thread_p95_ms = Number(s.frame_ms_p95.toFixed(2));
+      f.frames_measured = s.frames;
+      const cdp = await page.context().newCDPSession(page);
+      const heap = async () => {
+        await cdp.send('HeapProfiler.collectGarbage');
+        const js = (await cdp.send('Runtime.getHeapUsage')).usedSize;
+        return js + (await page.evaluate(() => window.wasmBindings.carausius_memory_bytes()));
+      };
+      await page.keyboard.press(' ');
+      await forward(60);
+      const oneMinute = await heap();
+      for (let i = 0; i < 9; i++) await forward(60);
+      const tenMinutes = await heap();
+      f.heap_after_1_min_mb = Number((oneMinute / 2 ** 20).toFixed(2));
+      f.heap_after_10_min_mb = Number((tenMinutes / 2 ** 20).toFixed(2));
+      f.heap_growth = Number((tenMinutes / oneMinute).toFixed(3));
+      assert.ok(tenMinutes < 1.5 * oneMinute, `the page keeps bounded windows: ${oneMinute} → ${tenMinutes} bytes`);
+    } finally { await browser.close(); }
+  });
+}

@@ -61,6 +61,8 @@ pub struct App {
     since_sample: f64,
     since_plots: f64,
     since_metrics: f64,
+    /// Which plot the next frame redraws: one per frame, so no frame pays for all three.
+    next_plot: usize,
     pub leg: LegId,
     pub view: Option<View3d>,
     /// Main-thread milliseconds of the last frames (for the page's own figures).
@@ -87,6 +89,7 @@ impl App {
             since_sample: 0.0,
             since_plots: 0.0,
             since_metrics: 0.0,
+            next_plot: 0,
             leg: LegId::R1,
             view: None,
             frame_ms: VecDeque::new(),
@@ -316,9 +319,10 @@ impl App {
         }
         self.last_frame = Some(now_ms);
         self.draw_3d();
-        if self.since_plots >= 0.1 {
+        if self.since_plots >= 0.05 {
             self.since_plots = 0.0;
-            self.draw_plots();
+            self.draw_plot(self.next_plot);
+            self.next_plot = (self.next_plot + 1) % 3;
         }
     }
 
@@ -342,9 +346,15 @@ impl App {
         self.samples.iter().copied().collect()
     }
 
+    /// Every other sample of the window: 50 points a second is smooth at plot size and halves
+    /// the work of drawing.
+    fn plot_samples(&self) -> Vec<Sample> {
+        self.samples.iter().step_by(2).copied().collect()
+    }
+
     pub fn step_pattern_svg(&self) -> String {
         carausius_plot::step_pattern(
-            &self.window_samples(),
+            &self.plot_samples(),
             &self.sim.scenario().step,
             &Figure::new(720.0, 330.0, "Step pattern: leg-tip x, return stroke up"),
         )
@@ -352,7 +362,7 @@ impl App {
 
     pub fn tarsus_svg(&self) -> String {
         carausius_plot::tarsus_path(
-            &self.window_samples(),
+            &self.plot_samples(),
             self.leg,
             PathFrame::Body,
             &self.sim.scenario().terrain,
@@ -362,7 +372,7 @@ impl App {
 
     pub fn angles_svg(&self) -> String {
         carausius_plot::joint_angles(
-            &self.window_samples(),
+            &self.plot_samples(),
             self.leg,
             &Figure::new(360.0, 260.0, format!("{} joint angles", self.leg)),
         )
@@ -377,10 +387,21 @@ impl App {
         out
     }
 
+    /// Redraws all plots and the metrics.
     pub fn draw_plots(&mut self) {
-        set_html(&self.doc, "step-pattern", &self.step_pattern_svg());
-        set_html(&self.doc, "tarsus-path", &self.tarsus_svg());
-        set_html(&self.doc, "joint-angles", &self.angles_svg());
+        for k in 0..3 {
+            self.draw_plot(k);
+        }
+    }
+
+    /// Redraws plot `k` (0 step pattern, 1 tarsus path, 2 joint angles) and the clock; the
+    /// metrics twice a second.
+    fn draw_plot(&mut self, k: usize) {
+        match k {
+            0 => set_html(&self.doc, "step-pattern", &self.step_pattern_svg()),
+            1 => set_html(&self.doc, "tarsus-path", &self.tarsus_svg()),
+            _ => set_html(&self.doc, "joint-angles", &self.angles_svg()),
+        }
         set_text(
             &self.doc,
             "clock",

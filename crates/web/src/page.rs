@@ -347,16 +347,27 @@ pub fn carausius_state() -> JsValue {
         let mut frames: Vec<f64> = a.frame_ms.iter().copied().collect();
         frames.sort_by(f64::total_cmp);
         let p95 = frames.get(frames.len() * 95 / 100).copied().unwrap_or(0.0);
-        let state = serde_json::json!({
-            "t": a.sim.t,
-            "playing": a.playing,
-            "renderer": a.view.as_ref().map(|v| v.backend.clone()),
-            "first_insect_frame_ms": a.first_insect_frame,
-            "frame_ms_p95": p95,
-            "frames": frames.len(),
-            "metrics": a.metrics,
-            "held": a.sim.scenario().holds.iter().map(|h| h.leg.name()).collect::<Vec<_>>(),
-        });
+        #[derive(serde::Serialize)]
+        struct State<'a> {
+            t: f64,
+            playing: bool,
+            renderer: Option<&'a str>,
+            first_insect_frame_ms: Option<f64>,
+            frame_ms_p95: f64,
+            frames: usize,
+            metrics: &'a Option<carausius_sim::GaitMetrics>,
+            held: Vec<&'static str>,
+        }
+        let state = State {
+            t: a.sim.t,
+            playing: a.playing,
+            renderer: a.view.as_ref().map(|v| v.backend.as_str()),
+            first_insect_frame_ms: a.first_insect_frame,
+            frame_ms_p95: p95,
+            frames: frames.len(),
+            metrics: &a.metrics,
+            held: a.sim.scenario().holds.iter().map(|h| h.leg.name()).collect(),
+        };
         let json = serde_wasm_bindgen::Serializer::json_compatible();
         serde::Serialize::serialize(&state, &json).unwrap_or(JsValue::NULL)
     })
