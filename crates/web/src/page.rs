@@ -366,7 +366,13 @@ pub fn carausius_state() -> JsValue {
             frame_ms_p95: p95,
             frames: frames.len(),
             metrics: &a.metrics,
-            held: a.sim.scenario().holds.iter().map(|h| h.leg.name()).collect(),
+            held: a
+                .sim
+                .scenario()
+                .holds
+                .iter()
+                .map(|h| h.leg.name())
+                .collect(),
         };
         let json = serde_wasm_bindgen::Serializer::json_compatible();
         serde::Serialize::serialize(&state, &json).unwrap_or(JsValue::NULL)

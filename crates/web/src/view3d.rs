@@ -65,7 +65,6 @@ impl View3d {
             }
         }
         config.usage = wgpu::TextureUsages::RENDER_ATTACHMENT;
-        web_sys::console::log_1(&format!("carausius 3D view: {backend}, {config:?}, formats {:?}", caps.formats).into());
         surface.configure(&device, &config);
         let renderer = Renderer::new(device, queue, config.format);
         Ok(View3d {
@@ -104,7 +103,9 @@ impl View3d {
             wgpu::CurrentSurfaceTexture::Success(t)
             | wgpu::CurrentSurfaceTexture::Suboptimal(t) => t,
             other => {
-                web_sys::console::warn_1(&format!("carausius 3D view: no frame ({other:?})").into());
+                web_sys::console::warn_1(
+                    &format!("carausius 3D view: no frame ({other:?})").into(),
+                );
                 self.surface.configure(&self.renderer.device, &self.config);
                 return;
             }
