@@ -59,10 +59,10 @@ impl View3d {
             .ok_or("the canvas cannot be drawn on")?;
         // Plain (non-sRGB) formats where offered, so colours match the offscreen images.
         let caps = surface.get_capabilities(&adapter);
-        if config.format.is_srgb() {
-            if let Some(f) = caps.formats.iter().find(|f| !f.is_srgb()) {
-                config.format = *f;
-            }
+        if config.format.is_srgb()
+            && let Some(f) = caps.formats.iter().find(|f| !f.is_srgb())
+        {
+            config.format = *f;
         }
         config.usage = wgpu::TextureUsages::RENDER_ATTACHMENT;
         surface.configure(&device, &config);
