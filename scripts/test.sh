@@ -32,7 +32,7 @@ step "tests, wasm32 in headless Chromium (the renderer on WebGPU and WebGL2)"
 cargo test -p carausius-render --target wasm32-unknown-unknown --locked --test browser
 
 step "benchmarks build"
-cargo bench --workspace --no-run --locked
+cargo bench -p carausius-sim --no-run --locked
 
 step "the page: build dist/ and test it end to end in Chromium (WebGPU and WebGL2)"
 scripts/build-page.sh
