@@ -25,7 +25,9 @@ cargo clippy -p carausius-sim -p carausius-plot -p carausius-render -p carausius
 step "tests, native (the paper's results, properties, CLI, renderer golden image)"
 cargo test --workspace --release --locked
 
-step "tests, wasm32 in node (the simulation crate's tests in WebAssembly, digests equal to native)"
+step "tests, wasm32 in node (the simulation crate's tests in WebAssembly; digests and run fingerprints equal to native)"
+CARAUSIUS_NATIVE_FINGERPRINTS="$(cargo run -q --release --locked -p carausius-cli -- fingerprints --random 8)"
+export CARAUSIUS_NATIVE_FINGERPRINTS
 cargo test -p carausius-sim --target wasm32-unknown-unknown --locked
 
 step "tests, wasm32 in headless Chromium (the renderer on WebGPU and WebGL2)"

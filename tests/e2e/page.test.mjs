@@ -83,7 +83,7 @@ after(() => {
   console.log('page figures:', JSON.stringify(figures));
 });
 
-async function open(backend, query = '') {
+async function open(backend, query = '', hash = '') {
   const browser = await chromium.launch({
     executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
     headless: true,
@@ -102,7 +102,7 @@ async function open(backend, query = '') {
   page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
   page.on('pageerror', (e) => errors.push(e.message));
   const q = [backend === 'webgl' ? 'renderer=webgl' : '', query].filter(Boolean).join('&');
-  await page.goto(base + (q ? `?${q}` : ''));
+  await page.goto(base + (q ? `?${q}` : '') + hash);
   await page.waitForFunction(() => {
     const r = document.getElementById('renderer')?.textContent ?? '';
     return !r.includes('starting') && !document.getElementById('loading');
@@ -248,3 +248,60 @@ for (const backend of ['webgpu', 'webgl']) {
     } finally { await browser.close(); }
   });
 }
+
+test('a link carries the experiment: same controls and same fingerprint in a fresh page', async () => {
+  const first = await open('webgl');
+  let link, fingerprint;
+  try {
+    await first.page.$eval('#speed', (e) => { e.value = '70'; e.dispatchEvent(new Event('input')); });
+    await first.page.uncheck('#rule2');
+    await first.page.fill('#gain-rule3', '0.4');
+    await first.page.dispatchEvent('#gain-rule3', 'change');
+    await first.page.selectOption('#terrain', 'obstacle');
+    await first.page.waitForTimeout(800);
+    await first.page.click('#copy-link');
+    link = await first.page.inputValue('#link');
+    fingerprint = await first.page.textContent('#fingerprint');
+    assert.match(link, /#v1&/);
+    assert.match(link, /s=70/);
+    assert.equal(new URL(first.page.url()).hash, new URL(link).hash, 'the address bar holds the link');
+    assert.match(fingerprint, /^[0-9a-f]{16}$/);
+    assert.deepEqual(first.errors, []);
+  } finally { await first.browser.close(); }
+
+  const second = await open('webgl', '', new URL(link).hash);
+  try {
+    const p = second.page;
+    await p.waitForTimeout(800);
+    assert.equal(await p.inputValue('#speed'), '70');
+    assert.equal(await p.isChecked('#rule2'), false);
+    assert.equal(await p.isChecked('#rule3'), true);
+    assert.equal(Number(await p.inputValue('#gain-rule3')), 0.4);
+    assert.equal(await p.inputValue('#terrain'), 'obstacle');
+    assert.equal(await p.textContent('#fingerprint'), fingerprint, 'the same run');
+    assert.equal(await p.isHidden('#warning'), true);
+    assert.deepEqual(second.errors, []);
+  } finally { await second.browser.close(); }
+});
+
+test('a mangled link shows a warning and a working default run', async () => {
+  const { browser, page, errors, state } = await open('webgl', '', '#v1&s=abc&t=lava:1&g2=9');
+  try {
+    await page.waitForTimeout(600);
+    assert.equal(await page.isHidden('#warning'), false);
+    const w = await page.textContent('#warning');
+    assert.match(w, /s=abc/);
+    assert.match(w, /t=lava/);
+    assert.match(w, /rule2_ipsi\.gain.*clamped/);
+    const t0 = (await state()).t;
+    await page.waitForTimeout(500);
+    assert.ok((await state()).t > t0, 'the walk runs');
+    assert.equal(await page.inputValue('#speed'), '40');
+    assert.deepEqual(errors, []);
+  } finally { await browser.close(); }
+  const other = await open('webgl', '', '#v42&s=10');
+  try {
+    await other.page.waitForTimeout(300);
+    assert.match(await other.page.textContent('#warning'), /v42/);
+  } finally { await other.browser.close(); }
+});

@@ -33,8 +33,15 @@ impl UsageError {
 #[derive(clap::Args, Debug, Default)]
 pub struct ScenarioArgs {
     /// Start from this scenario (JSON; fields left out take their defaults).
-    #[arg(long, value_name = "FILE.json")]
+    #[arg(long, value_name = "FILE.json", conflicts_with_all = ["url", "preset"])]
     pub scenario: Option<PathBuf>,
+    /// Start from the scenario of a link (a whole link, or just its fragment `v1&…`).
+    #[arg(long, value_name = "LINK", conflicts_with = "preset")]
+    pub url: Option<String>,
+    /// Start from a preset: fig2, fig3a, fig3b, fig4a, fig4b, fig5, fig6, rule1-off,
+    /// no-targeting, rough.
+    #[arg(long, value_name = "ID", value_parser = preset)]
+    pub preset: Option<Scenario>,
     /// Walking speed, mm/s (0 to 150).
     #[arg(long, value_name = "MM_PER_S", value_parser = speed, allow_negative_numbers = true)]
     pub speed: Option<f64>,
@@ -67,6 +74,14 @@ impl ScenarioArgs {
     /// The scenario file (or the default) with the flags applied, validated.
     pub fn build(&self) -> Result<Scenario, UsageError> {
         let mut s = match &self.scenario {
+            None if self.url.is_some() => {
+                let d = carausius_sim::link::decode(self.url.as_deref().unwrap_or_default());
+                if !d.warnings.is_empty() {
+                    return Err(UsageError(format!("--url: {}", d.warnings.join("; "))));
+                }
+                d.scenario
+            }
+            None if self.preset.is_some() => self.preset.clone().unwrap_or_default(),
             Some(path) => {
                 let text = std::fs::read_to_string(path).map_err(|e| {
                     UsageError(format!("--scenario: cannot read {}: {e}", path.display()))
@@ -153,6 +168,15 @@ pub fn sample_interval(s: &str) -> Result<f64, String> {
 
 pub fn non_negative_seconds(s: &str) -> Result<f64, String> {
     in_range(s, "time", (0.0, DURATION_RANGE.1), " s")
+}
+
+pub fn preset(s: &str) -> Result<Scenario, String> {
+    carausius_sim::presets::find(s.trim())
+        .map(|p| (p.scenario)())
+        .ok_or_else(|| {
+            let ids: Vec<&str> = carausius_sim::presets::PRESETS.iter().map(|p| p.id).collect();
+            format!("preset must be one of {}", ids.join(", "))
+        })
 }
 
 pub fn start(s: &str) -> Result<StartPosture, String> {

@@ -35,8 +35,29 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Run one scenario: CSV trace, SVG figures, gait metrics.
+    /// Run one scenario: CSV trace, SVG figures, gait metrics, run fingerprint.
     Run(RunArgs),
+    /// Print the link of a scenario (the page opens it; `run --url` runs it).
+    Link(LinkArgs),
+    /// Print, as JSON, the run fingerprints of every preset and of N seeded random scenarios
+    /// (to compare runs across platforms).
+    Fingerprints(FingerprintsArgs),
+}
+
+#[derive(clap::Args)]
+struct LinkArgs {
+    #[command(flatten)]
+    scenario: ScenarioArgs,
+    /// Put this address before the fragment (e.g. http://127.0.0.1:8080/).
+    #[arg(long, value_name = "URL", default_value = "")]
+    base: String,
+}
+
+#[derive(clap::Args)]
+struct FingerprintsArgs {
+    /// How many random scenarios (seeds 0 … N−1).
+    #[arg(long, value_name = "N", default_value_t = 8)]
+    random: u64,
 }
 
 #[derive(clap::Args)]
@@ -55,6 +76,9 @@ struct RunArgs {
     /// Print the gait metrics as JSON.
     #[arg(long)]
     summary: bool,
+    /// Print the run fingerprint: the digest of the trace over the first 10 s.
+    #[arg(long)]
+    fingerprint: bool,
     /// Start of the window the metrics are measured over, s (default: a quarter of the run,
     /// at most 5 s), so that the start does not count.
     #[arg(long, value_name = "S", value_parser = args::non_negative_seconds, allow_negative_numbers = true)]
@@ -75,6 +99,10 @@ fn main() -> ExitCode {
     };
     let result = match cli.command {
         Command::Run(run_args) => run(run_args),
+        Command::Link(a) => a.scenario.build().map_err(Failure::from).map(|s| {
+            println!("{}#{}", a.base, carausius_sim::link::encode(&s));
+        }),
+        Command::Fingerprints(a) => fingerprints(a.random),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -111,8 +139,33 @@ fn write(path: &Path, contents: &str) -> Result<(), Failure> {
         .map_err(|e| Failure::Io(format!("cannot write {}: {e}", path.display())))
 }
 
+/// Run fingerprint of `s`, as 16 hex digits.
+fn fingerprint(s: &Scenario) -> Result<String, Failure> {
+    let f = Trace::fingerprint(s).map_err(|e| UsageError::scenario(&e))?;
+    Ok(format!("{f:016x}"))
+}
+
+fn fingerprints(random: u64) -> Result<(), Failure> {
+    let mut out = serde_json::Map::new();
+    for p in carausius_sim::presets::PRESETS {
+        out.insert(p.id.to_string(), fingerprint(&(p.scenario)())?.into());
+    }
+    for seed in 0..random {
+        let s = carausius_sim::presets::random(seed);
+        out.insert(format!("random-{seed}"), fingerprint(&s)?.into());
+    }
+    println!("{}", serde_json::Value::Object(out));
+    Ok(())
+}
+
 fn run(a: RunArgs) -> Result<(), Failure> {
     let scenario = a.scenario.build()?;
+    if a.fingerprint {
+        println!("{}", fingerprint(&scenario)?);
+        if a.csv.is_none() && a.svg_dir.is_none() && !a.summary {
+            return Ok(());
+        }
+    }
     let trace = Trace::record(&scenario, a.sample).map_err(|e| UsageError::scenario(&e))?;
     let settle = a
         .settle

@@ -18,7 +18,9 @@
 pub mod body;
 pub mod coordination;
 pub mod geometry;
+pub mod link;
 pub mod metrics;
+pub mod presets;
 pub mod rng;
 pub mod scenario;
 pub mod simulation;

@@ -97,10 +97,12 @@ pub const GAIN_RANGE: (f64, f64) = (0.0, 2.0);
 /// A field of a scenario outside its allowed range.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ScenarioError {
-    /// The field, as a path (`coordination.rule1.gain`).
+    /// The field, as a path (`coordination.rule1.gain`, `holds[0].start`).
     pub field: String,
     /// What is allowed.
     pub allowed: String,
+    /// The allowed range of a numeric field.
+    pub range: Option<(f64, f64)>,
 }
 
 impl std::fmt::Display for ScenarioError {
@@ -118,6 +120,7 @@ fn check(field: &str, v: f64, (lo, hi): (f64, f64), unit: &str) -> Result<(), Sc
         Err(ScenarioError {
             field: field.to_string(),
             allowed: format!("between {lo} and {hi}{unit}"),
+            range: Some((lo, hi)),
         })
     }
 }
@@ -205,13 +208,13 @@ impl Scenario {
             }
         }
         if let StartPosture::Explicit { x } = &self.start {
-            for (leg, &v) in LegId::ALL.iter().zip(x) {
+            for (i, (leg, &v)) in LegId::ALL.iter().zip(x).enumerate() {
                 let plan = self.step.plan(leg.segment());
                 let range = (
                     plan.pep - plan.length() / 4.0,
                     plan.aep + plan.length() / 4.0,
                 );
-                check(&format!("start.x[{leg}]"), v, range, " mm")?;
+                check(&format!("start.x[{i}]"), v, range, &format!(" mm ({leg})"))?;
             }
         }
         for (i, h) in self.holds.iter().enumerate() {
@@ -287,9 +290,9 @@ impl Scenario {
             )?;
             check(
                 &format!("step.plans[{i}].aep"),
-                p.aep - p.pep,
-                (2.0, 40.0),
-                " mm ahead of pep",
+                p.aep,
+                (p.pep + 2.0, p.pep + 40.0),
+                " mm (2 to 40 mm ahead of pep)",
             )?;
         }
         let b = &self.body;

@@ -86,7 +86,19 @@ pub struct Trace {
     pub events: Vec<StepEvent>,
 }
 
+/// Simulated time a run fingerprint covers, s.
+pub const FINGERPRINT_TIME: f64 = 10.0;
+
 impl Trace {
+    /// The run fingerprint of a scenario: the digest of its trace (sampled every 0.01 s) over
+    /// its first [`FINGERPRINT_TIME`] seconds. Equal fingerprints mean the same run, bit for
+    /// bit, wherever it ran.
+    pub fn fingerprint(scenario: &Scenario) -> Result<u64, StartError> {
+        let mut s = scenario.clone();
+        s.duration = s.duration.min(FINGERPRINT_TIME);
+        Ok(Trace::record(&s, 0.01)?.digest())
+    }
+
     /// Runs `scenario` to its end, sampling every `sample_interval` s (rounded to whole time
     /// steps, at least one).
     pub fn record(scenario: &Scenario, sample_interval: f64) -> Result<Trace, StartError> {

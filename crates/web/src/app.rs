@@ -13,7 +13,7 @@ use carausius_sim::{
 use web_sys::Document;
 
 use crate::dom::*;
-use crate::presets::{self, Preset};
+use carausius_sim::presets::{self, Preset, ViewHint};
 use crate::view3d::View3d;
 
 /// Seconds of walking the live plots show.
@@ -71,6 +71,11 @@ pub struct App {
     pub first_insect_frame: Option<f64>,
     pub metrics: Option<GaitMetrics>,
     warnings: Vec<String>,
+    /// The link needs rewriting (the scenario changed); done at most a few times a second.
+    link_dirty: bool,
+    since_link: f64,
+    /// Run fingerprint of the scenario in the link.
+    pub fingerprint: Option<String>,
 }
 
 impl App {
@@ -96,16 +101,18 @@ impl App {
             first_insect_frame: None,
             metrics: None,
             warnings: Vec::new(),
+            link_dirty: true,
+            since_link: 0.0,
+            fingerprint: None,
         };
         app.reset();
         app
     }
 
+    /// The page walks on past a scenario's duration: it owns time, and the duration only
+    /// bounds recorded runs (and so the link leaves it at its default).
     fn default_scenario() -> Scenario {
-        Scenario {
-            duration: 3600.0,
-            ..Scenario::default()
-        }
+        Scenario::default()
     }
 
     /// The number in `id`, clamped to `range`; a warning names the field when it was not
@@ -146,9 +153,10 @@ impl App {
         c
     }
 
-    /// The scenario the controls describe.
+    /// The scenario the controls describe: the running one (which may hold fields from a link
+    /// that no control shows) with the controls' values.
     pub fn scenario_from_controls(&mut self) -> Scenario {
-        let mut s = Self::default_scenario();
+        let mut s = self.sim.scenario().clone();
         s.speed = self.read("speed", carausius_sim::scenario::SPEED_RANGE, 40.0);
         s.start = match select_value(&self.doc, "start").as_str() {
             "random" => StartPosture::Random,
@@ -253,14 +261,62 @@ impl App {
         self.since_plots = f64::INFINITY;
         self.since_metrics = f64::INFINITY;
         set_text(&self.doc, "status", &self.warnings.join("; "));
+        self.changed();
         self.draw_plots();
+    }
+
+    /// The scenario changed: the link and the fingerprint follow.
+    pub fn changed(&mut self) {
+        self.link_dirty = true;
+    }
+
+    /// Rewrites the page's link (`history.replaceState`) and the run fingerprint.
+    pub fn update_link(&mut self) {
+        self.link_dirty = false;
+        self.since_link = 0.0;
+        let fragment = carausius_sim::link::encode(self.sim.scenario());
+        if let Some(w) = web_sys::window() {
+            let href = w.location().href().unwrap_or_default();
+            let base = href.split('#').next().unwrap_or_default().to_string();
+            let url = format!("{base}#{fragment}");
+            if let Ok(h) = w.history() {
+                let _ = h.replace_state_with_url(&wasm_bindgen::JsValue::NULL, "", Some(&url));
+            }
+            if let Some(i) = input(&self.doc, "link") {
+                i.set_value(&url);
+            }
+        }
+        self.fingerprint = carausius_sim::Trace::fingerprint(self.sim.scenario())
+            .ok()
+            .map(|f| format!("{f:016x}"));
+        set_text(
+            &self.doc,
+            "fingerprint",
+            self.fingerprint.as_deref().unwrap_or("–"),
+        );
+    }
+
+    /// Opens a link: its scenario, every control set from it, and a visible warning for
+    /// anything that could not be read as it was.
+    pub fn open_link(&mut self, link: &str) {
+        let d = carausius_sim::link::decode(link);
+        set_text(&self.doc, "warning", &d.warnings.join(" · "));
+        show(&self.doc, "warning", !d.warnings.is_empty());
+        set_text(&self.doc, "caption", "");
+        set_select(&self.doc, "preset", "");
+        self.warnings.clear();
+        self.start(d.scenario);
     }
 
     pub fn apply_preset(&mut self, preset: &Preset) {
         self.warnings.clear();
         self.leg = preset.leg;
         if let Some(v) = self.view.as_mut() {
-            v.camera.view = preset.view;
+            v.camera.view = match preset.view {
+                ViewHint::Orbit => View::Orbit,
+                ViewHint::Side => View::Side,
+                ViewHint::Top => View::Top,
+            };
             v.camera.follow = true;
         }
         set_text(&self.doc, "caption", preset.caption);
@@ -318,6 +374,10 @@ impl App {
             self.advance(((now_ms - last) / 1000.0).max(0.0) * rate, false);
         }
         self.last_frame = Some(now_ms);
+        self.since_link += 1.0 / 60.0;
+        if self.link_dirty && self.since_link >= 0.3 {
+            self.update_link();
+        }
         self.draw_3d();
         if self.since_plots >= 0.05 {
             self.since_plots = 0.0;
@@ -463,6 +523,7 @@ impl App {
         self.warnings.clear();
         let d = self.read("hold-duration", (0.0, 60.0), 0.5);
         self.sim.hold(leg, d);
+        self.changed();
         self.leg = leg;
         set_select(&self.doc, "leg", leg.name());
         set_text(

@@ -5,8 +5,6 @@
 //! real time times the playback rate), reads the controls of `web/index.html`, and draws the
 //! insect in 3D, the live plots and the gait metrics. Nothing here changes the model.
 
-pub mod presets;
-
 #[cfg(target_arch = "wasm32")]
 mod app;
 #[cfg(target_arch = "wasm32")]

@@ -12,7 +12,8 @@ use web_sys::{HtmlCanvasElement, PointerEvent, WheelEvent};
 
 use crate::app::{self, App};
 use crate::dom::*;
-use crate::{presets, view3d};
+use crate::view3d;
+use carausius_sim::presets;
 
 type Shared = Rc<RefCell<App>>;
 type FrameCallback = Rc<RefCell<Option<Closure<dyn Fn(f64)>>>>;
@@ -51,6 +52,7 @@ fn wire_controls(app: &Shared) {
     on(app, "speed", "input", |a| {
         let v = number(&a.doc, "speed").unwrap_or(40.0);
         a.sim.set_speed(v);
+        a.changed();
         set_text(&a.doc, "speed-value", &format!("{v:.0} mm/s"));
     });
     for (on_id, gain_id) in app::PATHS {
@@ -60,6 +62,7 @@ fn wire_controls(app: &Shared) {
                 if let Err(e) = a.sim.set_coordination(c) {
                     set_text(&a.doc, "status", &e.to_string());
                 }
+                a.changed();
             });
         }
     }
@@ -74,6 +77,23 @@ fn wire_controls(app: &Shared) {
     on(app, "preset", "change", |a| {
         let id = select_value(&a.doc, "preset");
         a.apply_preset_id(&id);
+    });
+    on(app, "copy-link", "click", |a| {
+        a.update_link();
+        let url = input(&a.doc, "link").map(|i| i.value()).unwrap_or_default();
+        let copied = web_sys::window()
+            .map(|w| w.navigator())
+            .and_then(|n| js_sys::Reflect::get(&n, &"clipboard".into()).ok())
+            .and_then(|c| {
+                let write = js_sys::Reflect::get(&c, &"writeText".into()).ok()?;
+                let f: js_sys::Function = write.dyn_into().ok()?;
+                f.call1(&c, &url.into()).ok()
+            })
+            .is_some();
+        if !copied && let Some(i) = input(&a.doc, "link") {
+            i.select();
+        }
+        set_text(&a.doc, "status", if copied { "link copied" } else { "select the link and copy it" });
     });
     on(app, "view-orbit", "click", |a| a.set_view(View::Orbit));
     on(app, "view-side", "click", |a| a.set_view(View::Side));
@@ -296,6 +316,21 @@ pub fn start() -> Result<(), JsValue> {
     wire_controls(&app);
     wire_keys(&app, &doc)?;
     let query = window.location().search().unwrap_or_default();
+    let hash = window.location().hash().unwrap_or_default();
+    if !hash.trim_start_matches('#').is_empty() {
+        app.borrow_mut().open_link(&hash);
+    }
+    {
+        let app = app.clone();
+        let changed = Closure::<dyn Fn()>::new(move || {
+            let hash = web_sys::window()
+                .and_then(|w| w.location().hash().ok())
+                .unwrap_or_default();
+            app.borrow_mut().open_link(&hash);
+        });
+        window.add_event_listener_with_callback("hashchange", changed.as_ref().unchecked_ref())?;
+        changed.forget();
+    }
     let force_webgl = query.contains("renderer=webgl");
     if let Some(id) = query
         .trim_start_matches('?')
@@ -357,6 +392,7 @@ pub fn carausius_state() -> JsValue {
             frames: usize,
             metrics: &'a Option<carausius_sim::GaitMetrics>,
             held: Vec<&'static str>,
+            fingerprint: Option<&'a str>,
         }
         let state = State {
             t: a.sim.t,
@@ -373,6 +409,7 @@ pub fn carausius_state() -> JsValue {
                 .iter()
                 .map(|h| h.leg.name())
                 .collect(),
+            fingerprint: a.fingerprint.as_deref(),
         };
         let json = serde_wasm_bindgen::Serializer::json_compatible();
         serde::Serialize::serialize(&state, &json).unwrap_or(JsValue::NULL)

@@ -47,7 +47,7 @@ impl View3d {
         let backend = match info.backend {
             wgpu::Backend::BrowserWebGpu => "WebGPU".to_string(),
             wgpu::Backend::Gl => "WebGL2".to_string(),
-            other => format!("{other:?}"),
+            _ => "native".to_string(),
         };
         let (device, queue) = carausius_render::device_for(&adapter).await?;
         device.on_uncaptured_error(std::sync::Arc::new(|e: wgpu::Error| {

@@ -1,8 +1,21 @@
-//! One preset per figure of the paper, each with a one-line caption of what to look for, and a
+//! Presets: one per figure of the paper, each with a one-line caption of what to look for, and a
 //! few teaching experiments.
 
-use carausius_render::View;
-use carausius_sim::{Hold, LegId, Scenario, StartPosture, Terrain};
+use crate::geometry::LegId;
+use crate::rng::SplitMix64;
+use crate::scenario::{Hold, Scenario, StartPosture};
+use crate::terrain::Terrain;
+
+/// How a preset is best looked at in 3D.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ViewHint {
+    /// Free orbit around the insect.
+    Orbit,
+    /// From the side, as the lower part of Fig. 5.
+    Side,
+    /// From above, as the upper part of Fig. 5.
+    Top,
+}
 
 /// A ready-made experiment.
 pub struct Preset {
@@ -13,13 +26,12 @@ pub struct Preset {
     pub scenario: fn() -> Scenario,
     /// The leg whose tarsus path and joint angles are plotted.
     pub leg: LegId,
-    pub view: View,
+    pub view: ViewHint,
 }
 
 fn walk(speed: f64) -> Scenario {
     Scenario {
         speed,
-        duration: 3600.0,
         ..Scenario::default()
     }
 }
@@ -38,7 +50,7 @@ pub const PRESETS: &[Preset] = &[
             ..walk(20.0)
         },
         leg: LegId::R1,
-        view: View::Side,
+        view: ViewHint::Side,
     },
     Preset {
         id: "fig3a",
@@ -46,7 +58,7 @@ pub const PRESETS: &[Preset] = &[
         caption: "At 100 mm/s L1, R2 and L3 swing together, then R1, L2 and R3: a tripod (TCS near 1).",
         scenario: || walk(100.0),
         leg: LegId::R2,
-        view: View::Orbit,
+        view: ViewHint::Orbit,
     },
     Preset {
         id: "fig3b",
@@ -54,7 +66,7 @@ pub const PRESETS: &[Preset] = &[
         caption: "At 60 mm/s two legs swing at a time in a back-to-front wave on each side: a tetrapod.",
         scenario: || walk(60.0),
         leg: LegId::R2,
-        view: View::Orbit,
+        view: ViewHint::Orbit,
     },
     Preset {
         id: "fig4a",
@@ -69,7 +81,7 @@ pub const PRESETS: &[Preset] = &[
             ..walk(40.0)
         },
         leg: LegId::R2,
-        view: View::Orbit,
+        view: ViewHint::Orbit,
     },
     Preset {
         id: "fig4b",
@@ -81,7 +93,7 @@ pub const PRESETS: &[Preset] = &[
             ..walk(40.0)
         },
         leg: LegId::L2,
-        view: View::Top,
+        view: ViewHint::Top,
     },
     Preset {
         id: "fig5",
@@ -96,7 +108,7 @@ pub const PRESETS: &[Preset] = &[
             ..walk(20.0)
         },
         leg: LegId::R1,
-        view: View::Side,
+        view: ViewHint::Side,
     },
     Preset {
         id: "fig6",
@@ -104,7 +116,7 @@ pub const PRESETS: &[Preset] = &[
         caption: "The three joint angles of L3 during an undisturbed walk: smooth, periodic, within their limits.",
         scenario: || walk(40.0),
         leg: LegId::L3,
-        view: View::Orbit,
+        view: ViewHint::Orbit,
     },
     Preset {
         id: "rule1-off",
@@ -117,7 +129,7 @@ pub const PRESETS: &[Preset] = &[
             s
         },
         leg: LegId::L2,
-        view: View::Orbit,
+        view: ViewHint::Orbit,
     },
     Preset {
         id: "no-targeting",
@@ -129,7 +141,7 @@ pub const PRESETS: &[Preset] = &[
             s
         },
         leg: LegId::L3,
-        view: View::Top,
+        view: ViewHint::Top,
     },
     Preset {
         id: "rough",
@@ -144,7 +156,7 @@ pub const PRESETS: &[Preset] = &[
             ..walk(30.0)
         },
         leg: LegId::R1,
-        view: View::Side,
+        view: ViewHint::Side,
     },
 ];
 
@@ -152,9 +164,66 @@ pub fn find(id: &str) -> Option<&'static Preset> {
     PRESETS.iter().find(|p| p.id == id)
 }
 
+/// A random valid scenario (speed, terrain, start, holds, seed), the same for the same `seed`
+/// on every platform: for tests that compare runs across platforms, and for the curious.
+pub fn random(seed: u64) -> Scenario {
+    let mut r = SplitMix64::new(seed);
+    let terrain = match (r.next_f64() * 4.0) as u32 {
+        0 => Terrain::Flat,
+        1 => Terrain::Obstacle {
+            x0: r.range(40.0, 200.0),
+            length: r.range(5.0, 60.0),
+            height: r.range(0.0, 6.0),
+        },
+        2 => Terrain::Hole {
+            x0: r.range(40.0, 200.0),
+            length: r.range(5.0, 60.0),
+            depth: r.range(0.0, 20.0),
+        },
+        _ => Terrain::Rough {
+            amplitude: r.range(0.0, 2.5),
+            wavelength: r.range(6.0, 40.0),
+            seed: r.next_u64(),
+        },
+    };
+    let start = match (r.next_f64() * 3.0) as u32 {
+        0 => StartPosture::Default,
+        1 => StartPosture::Random,
+        _ => StartPosture::ContralateralEqual,
+    };
+    let holds = (0..(r.next_f64() * 3.0) as usize)
+        .map(|_| Hold {
+            leg: LegId::from_index((r.next_f64() * 6.0) as usize),
+            start: r.range(0.0, 25.0),
+            duration: r.range(0.0, 3.0),
+        })
+        .collect();
+    Scenario {
+        speed: r.range(0.0, 150.0),
+        duration: 30.0,
+        terrain,
+        start,
+        holds,
+        seed: r.next_u64(),
+        ..Scenario::default()
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
+
+    #[test]
+    fn random_scenarios_are_valid_and_seeded() {
+        for seed in 0..200 {
+            random(seed).validate().unwrap();
+        }
+        assert_eq!(random(7), random(7));
+        assert_ne!(random(7), random(8));
+    }
 
     #[test]
     fn every_preset_is_a_valid_scenario_with_a_unique_id() {

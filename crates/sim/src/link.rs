@@ -1,0 +1,559 @@
+//! Scenarios as links: the whole [`Scenario`] in a URL fragment, so that a link *is* the
+//! experiment (as in Falstad's circuit simulator).
+//!
+//! Format, version 1: `v1` followed by `&key=value` pairs for every field that differs from the
+//! default, so a preset's link is short. Values are in plain units (mm, s, mm/s):
+//!
+//! | key | field | example |
+//! | --- | --- | --- |
+//! | `s` | walking speed, mm/s | `s=100` |
+//! | `sp` | speed schedule, `T:V` points | `sp=10:80,20:20` |
+//! | `d`, `dt` | duration and time step, s | `d=60` |
+//! | `seed` | seed | `seed=3` |
+//! | `t` | terrain | `t=obstacle:60:20:4`, `t=hole:80:40:3`, `t=rough:2:12:5` |
+//! | `st` | start posture | `st=random`, `st=contra`, `st=x:30,2,-12,25,6,-20` |
+//! | `h` | holds, `LEG:START:DURATION` | `h=R2:6.43:0.5,L1:9:1` |
+//! | `off` | rule paths switched off | `off=1,1c,4` |
+//! | `g1` … `g4`, `g1c` … `g3c` | rule path gains (step lengths) | `g2=0.5` |
+//! | any other field, by its path | e.g. `step.swing_speed=150`, `step.plans.0.aep=30` |
+//!
+//! Decoding never fails: an unknown version, garbage, a field out of range or of the wrong type
+//! gives a warning naming the field and what was done (default used, value clamped), and a
+//! valid scenario. Links of older versions will be upgraded here when the format changes.
+
+use serde_json::Value;
+
+use crate::geometry::LegId;
+use crate::scenario::{Hold, Scenario, SpeedPoint, StartPosture};
+use crate::terrain::Terrain;
+
+/// The current version of the link format.
+pub const VERSION: u32 = 1;
+
+/// A decoded link: always a valid scenario, and what had to be done to get it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Decoded {
+    pub scenario: Scenario,
+    /// One line per problem, naming the field and what was done.
+    pub warnings: Vec<String>,
+}
+
+/// The rule paths: (short key, path in the scenario's JSON).
+const PATHS: [(&str, &str); 7] = [
+    ("1", "rule1"),
+    ("1c", "rule1_contra"),
+    ("2", "rule2_ipsi"),
+    ("2c", "rule2_contra"),
+    ("3", "rule3_ipsi"),
+    ("3c", "rule3_contra"),
+    ("4", "rule4"),
+];
+
+/// Fields with their own short key, not written by path.
+const SHORT: [&str; 8] = [
+    "speed",
+    "speed_schedule",
+    "duration",
+    "dt",
+    "seed",
+    "terrain",
+    "start",
+    "holds",
+];
+
+/// True for the fields the short keys cover.
+fn has_short_key(path: &str) -> bool {
+    let under = |p: &str| path == p || path.starts_with(&format!("{p}."));
+    SHORT.iter().any(|p| under(p))
+        || PATHS
+            .iter()
+            .any(|(_, p)| under(&format!("coordination.{p}")))
+}
+
+fn num(v: f64) -> String {
+    format!("{v}")
+}
+
+/// Characters that must be escaped in a fragment value.
+fn escape(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for b in s.bytes() {
+        match b {
+            b'A'..=b'Z' | b'a'..=b'z' | b'0'..=b'9' | b'-' | b'.' | b'_' | b'~' | b':' | b','
+            | b'[' | b']' => out.push(b as char),
+            _ => out.push_str(&format!("%{b:02X}")),
+        }
+    }
+    out
+}
+
+fn unescape(s: &str) -> String {
+    let bytes = s.as_bytes();
+    let mut out = Vec::with_capacity(bytes.len());
+    let mut i = 0;
+    while i < bytes.len() {
+        let hex = bytes
+            .get(i + 1..i + 3)
+            .and_then(|h| std::str::from_utf8(h).ok())
+            .and_then(|h| u8::from_str_radix(h, 16).ok());
+        match (bytes[i], hex) {
+            (b'%', Some(b)) => {
+                out.push(b);
+                i += 3;
+            }
+            (b, _) => {
+                out.push(b);
+                i += 1;
+            }
+        }
+    }
+    String::from_utf8_lossy(&out).into_owned()
+}
+
+fn terrain_text(t: &Terrain) -> String {
+    match *t {
+        Terrain::Flat => "flat".into(),
+        Terrain::Obstacle { x0, length, height } => {
+            format!("obstacle:{}:{}:{}", num(x0), num(length), num(height))
+        }
+        Terrain::Hole { x0, length, depth } => {
+            format!("hole:{}:{}:{}", num(x0), num(length), num(depth))
+        }
+        Terrain::Rough {
+            amplitude,
+            wavelength,
+            seed,
+        } => format!("rough:{}:{}:{seed}", num(amplitude), num(wavelength)),
+    }
+}
+
+fn start_text(s: &StartPosture) -> String {
+    match s {
+        StartPosture::Default => "default".into(),
+        StartPosture::Random => "random".into(),
+        StartPosture::ContralateralEqual => "contra".into(),
+        StartPosture::Explicit { x } => {
+            format!("x:{}", x.iter().map(|v| num(*v)).collect::<Vec<_>>().join(","))
+        }
+    }
+}
+
+/// Flattens JSON into (path, leaf) pairs; arrays whose length differs from the default's are
+/// kept whole.
+fn flatten(prefix: &str, v: &Value, default: Option<&Value>, out: &mut Vec<(String, Value)>) {
+    match (v, default) {
+        (Value::Object(m), d) => {
+            for (k, x) in m {
+                let p = if prefix.is_empty() { k.clone() } else { format!("{prefix}.{k}") };
+                flatten(&p, x, d.and_then(|d| d.get(k)), out);
+            }
+        }
+        (Value::Array(a), Some(Value::Array(d))) if a.len() == d.len() => {
+            for (i, x) in a.iter().enumerate() {
+                flatten(&format!("{prefix}.{i}"), x, d.get(i), out);
+            }
+        }
+        _ => out.push((prefix.to_string(), v.clone())),
+    }
+}
+
+fn leaves(v: &Value, default: &Value) -> Vec<(String, Value)> {
+    let mut out = Vec::new();
+    flatten("", v, Some(default), &mut out);
+    out
+}
+
+/// The link of `s`: a fragment without the `#`.
+pub fn encode(s: &Scenario) -> String {
+    let d = Scenario::default();
+    let mut parts = vec![format!("v{VERSION}")];
+    if s.speed != d.speed {
+        parts.push(format!("s={}", num(s.speed)));
+    }
+    if !s.speed_schedule.is_empty() {
+        let pts: Vec<String> = s
+            .speed_schedule
+            .iter()
+            .map(|p| format!("{}:{}", num(p.t), num(p.speed)))
+            .collect();
+        parts.push(format!("sp={}", pts.join(",")));
+    }
+    if s.duration != d.duration {
+        parts.push(format!("d={}", num(s.duration)));
+    }
+    if s.dt != d.dt {
+        parts.push(format!("dt={}", num(s.dt)));
+    }
+    if s.seed != d.seed {
+        parts.push(format!("seed={}", s.seed));
+    }
+    if s.terrain != d.terrain {
+        parts.push(format!("t={}", terrain_text(&s.terrain)));
+    }
+    if s.start != d.start {
+        parts.push(format!("st={}", start_text(&s.start)));
+    }
+    if !s.holds.is_empty() {
+        let hs: Vec<String> = s
+            .holds
+            .iter()
+            .map(|h| format!("{}:{}:{}", h.leg, num(h.start), num(h.duration)))
+            .collect();
+        parts.push(format!("h={}", hs.join(",")));
+    }
+    let (sv, dv) = (
+        serde_json::to_value(s).expect("scenarios serialise"),
+        serde_json::to_value(&d).expect("scenarios serialise"),
+    );
+    let mut off = Vec::new();
+    for (key, path) in PATHS {
+        let (p, q) = (&sv["coordination"][path], &dv["coordination"][path]);
+        if p["enabled"] == Value::Bool(false) {
+            off.push(key);
+        }
+        if p["gain"] != q["gain"] {
+            parts.push(format!("g{key}={}", p["gain"]));
+        }
+    }
+    if !off.is_empty() {
+        parts.push(format!("off={}", off.join(",")));
+    }
+    let defaults: std::collections::BTreeMap<String, Value> = leaves(&dv, &dv).into_iter().collect();
+    for (path, v) in leaves(&sv, &dv) {
+        if has_short_key(&path) {
+            continue;
+        }
+        if defaults.get(&path) != Some(&v) {
+            let text = match &v {
+                Value::String(x) => x.clone(),
+                other => other.to_string(),
+            };
+            parts.push(format!("{path}={}", escape(&text)));
+        }
+    }
+    parts.join("&")
+}
+
+/// The fragment of a link: after the `#` if there is one, else the whole text.
+fn fragment(link: &str) -> &str {
+    let link = link.trim();
+    link.split_once('#').map_or(link, |(_, f)| f)
+}
+
+/// Decodes a link (a whole URL or just its fragment). Never fails; see [`Decoded`].
+pub fn decode(link: &str) -> Decoded {
+    let mut warnings = Vec::new();
+    let frag = fragment(link);
+    let mut pairs = frag.split('&').filter(|p| !p.is_empty());
+    let version = pairs.next().unwrap_or("");
+    match version.strip_prefix('v').and_then(|v| v.parse::<u32>().ok()) {
+        Some(VERSION) => {}
+        Some(v) => {
+            warnings.push(format!(
+                "link version v{v} is not known (this version reads v{VERSION}): opened the default walk"
+            ));
+            return Decoded { scenario: Scenario::default(), warnings };
+        }
+        None => {
+            if !frag.trim().is_empty() {
+                warnings.push(format!(
+                    "the link has no version marker (expected it to start with v{VERSION}): opened the default walk"
+                ));
+            }
+            return Decoded { scenario: Scenario::default(), warnings };
+        }
+    }
+    let mut s = Scenario::default();
+    let mut generic: Vec<(String, String)> = Vec::new();
+    for pair in pairs {
+        let (key, raw) = pair.split_once('=').unwrap_or((pair, ""));
+        let key = unescape(key);
+        let value = unescape(raw);
+        let bad = |what: &str| format!("{key}={value:.40}: {what}; the default is used");
+        match key.as_str() {
+            "s" => match value.parse::<f64>() {
+                Ok(v) if v.is_finite() => s.speed = v,
+                _ => warnings.push(bad("not a number")),
+            },
+            "d" => match value.parse::<f64>() {
+                Ok(v) if v.is_finite() => s.duration = v,
+                _ => warnings.push(bad("not a number")),
+            },
+            "dt" => match value.parse::<f64>() {
+                Ok(v) if v.is_finite() => s.dt = v,
+                _ => warnings.push(bad("not a number")),
+            },
+            "seed" => match value.parse::<u64>() {
+                Ok(v) => s.seed = v,
+                _ => warnings.push(bad("not a whole number")),
+            },
+            "sp" => match parse_schedule(&value) {
+                Some(v) => s.speed_schedule = v,
+                None => warnings.push(bad("not a list of T:SPEED points")),
+            },
+            "t" => match parse_terrain(&value) {
+                Some(t) => s.terrain = t,
+                None => warnings.push(bad("not a terrain (flat, obstacle:X0:L:H, hole:X0:L:D, rough:A:W:SEED)")),
+            },
+            "st" => match parse_start(&value) {
+                Some(v) => s.start = v,
+                None => warnings.push(bad("not a start posture (default, random, contra, x:…)")),
+            },
+            "h" => match parse_holds(&value) {
+                Some(v) => s.holds = v,
+                None => warnings.push(bad("not a list of LEG:START:DURATION holds")),
+            },
+            "off" => {
+                for k in value.split(',').filter(|k| !k.is_empty()) {
+                    match path_of(k) {
+                        Some(p) => rule_path(&mut s, p).enabled = false,
+                        None => warnings.push(format!("off={value:.40}: no rule path {k:.8}; ignored")),
+                    }
+                }
+            }
+            k if k.starts_with('g') && path_of(&k[1..]).is_some() => match value.parse::<f64>() {
+                Ok(v) if v.is_finite() => rule_path(&mut s, path_of(&k[1..]).unwrap_or("rule1")).gain = v,
+                _ => warnings.push(bad("not a number")),
+            },
+            _ => generic.push((key, value)),
+        }
+    }
+    // Fields by path: set each in the scenario's JSON, keeping only those that fit its type.
+    if !generic.is_empty() {
+        let mut json = serde_json::to_value(&s).expect("scenarios serialise");
+        for (path, value) in generic {
+            let parsed = leaf_value(&value);
+            let mut trial = json.clone();
+            match set_path(&mut trial, &path, parsed) {
+                Err(why) => warnings.push(format!("{path:.60}: {why}; ignored")),
+                Ok(()) => match serde_json::from_value::<Scenario>(trial.clone()) {
+                    Ok(_) => json = trial,
+                    Err(e) => warnings.push(format!("{path:.60}={value:.40}: wrong type ({e}); the default is used")),
+                },
+            }
+        }
+        s = serde_json::from_value(json).unwrap_or_default();
+    }
+    clamp_to_ranges(&mut s, &mut warnings);
+    Decoded { scenario: s, warnings }
+}
+
+/// A value written by path: a number (parsed exactly), true or false, a JSON list or object,
+/// or else a string.
+fn leaf_value(text: &str) -> Value {
+    if let Some(n) = text
+        .parse::<f64>()
+        .ok()
+        .filter(|v| v.is_finite())
+        .and_then(serde_json::Number::from_f64)
+    {
+        // Whole numbers stay integers, so that integer fields (seeds) read them.
+        return match text.parse::<u64>() {
+            Ok(u) => Value::from(u),
+            Err(_) => Value::Number(n),
+        };
+    }
+    match text {
+        "true" => Value::Bool(true),
+        "false" => Value::Bool(false),
+        _ if text.starts_with('[') || text.starts_with('{') => {
+            serde_json::from_str(text).unwrap_or_else(|_| Value::String(text.to_string()))
+        }
+        _ => Value::String(text.to_string()),
+    }
+}
+
+fn path_of(key: &str) -> Option<&'static str> {
+    PATHS.iter().find(|(k, _)| *k == key).map(|(_, p)| *p)
+}
+
+fn rule_path<'a>(s: &'a mut Scenario, path: &str) -> &'a mut crate::coordination::RulePath {
+    let c = &mut s.coordination;
+    match path {
+        "rule1_contra" => &mut c.rule1_contra,
+        "rule2_ipsi" => &mut c.rule2_ipsi,
+        "rule2_contra" => &mut c.rule2_contra,
+        "rule3_ipsi" => &mut c.rule3_ipsi,
+        "rule3_contra" => &mut c.rule3_contra,
+        "rule4" => &mut c.rule4,
+        _ => &mut c.rule1,
+    }
+}
+
+fn numbers(text: &str, sep: char) -> Option<Vec<f64>> {
+    text.split(sep)
+        .map(|x| x.trim().parse::<f64>().ok().filter(|v| v.is_finite()))
+        .collect()
+}
+
+fn parse_schedule(v: &str) -> Option<Vec<SpeedPoint>> {
+    v.split(',')
+        .filter(|p| !p.is_empty())
+        .map(|p| match numbers(p, ':')?.as_slice() {
+            [t, speed] => Some(SpeedPoint { t: *t, speed: *speed }),
+            _ => None,
+        })
+        .collect()
+}
+
+fn parse_terrain(v: &str) -> Option<Terrain> {
+    let mut parts = v.split(':');
+    let kind = parts.next()?;
+    let rest: Vec<&str> = parts.collect();
+    let n = |i: usize| -> Option<f64> { rest.get(i)?.parse::<f64>().ok().filter(|x| x.is_finite()) };
+    Some(match (kind, rest.len()) {
+        ("flat", 0) => Terrain::Flat,
+        ("obstacle", 3) => Terrain::Obstacle { x0: n(0)?, length: n(1)?, height: n(2)? },
+        ("hole", 3) => Terrain::Hole { x0: n(0)?, length: n(1)?, depth: n(2)? },
+        ("rough", 1..=3) => Terrain::Rough {
+            amplitude: n(0)?,
+            wavelength: if rest.len() > 1 { n(1)? } else { 12.0 },
+            seed: if rest.len() > 2 { rest[2].parse().ok()? } else { 0 },
+        },
+        _ => return None,
+    })
+}
+
+fn parse_start(v: &str) -> Option<StartPosture> {
+    Some(match v {
+        "default" => StartPosture::Default,
+        "random" => StartPosture::Random,
+        "contra" => StartPosture::ContralateralEqual,
+        _ => {
+            let n = numbers(v.strip_prefix("x:")?, ',')?;
+            StartPosture::Explicit { x: n.try_into().ok()? }
+        }
+    })
+}
+
+fn parse_holds(v: &str) -> Option<Vec<Hold>> {
+    v.split(',')
+        .filter(|p| !p.is_empty())
+        .map(|p| {
+            let mut it = p.split(':');
+            let leg = LegId::parse(it.next()?)?;
+            let start = it.next()?.parse::<f64>().ok().filter(|x| x.is_finite())?;
+            let duration = it.next()?.parse::<f64>().ok().filter(|x| x.is_finite())?;
+            it.next().is_none().then_some(Hold { leg, start, duration })
+        })
+        .collect()
+}
+
+/// Sets the leaf at a dotted path that exists in `json`.
+fn set_path(json: &mut Value, path: &str, value: Value) -> Result<(), String> {
+    let mut at = json;
+    for part in path.split('.') {
+        at = match at {
+            Value::Object(m) => m.get_mut(part).ok_or_else(|| format!("no field {part:.30}"))?,
+            Value::Array(a) => {
+                let i: usize = part.parse().map_err(|_| format!("{part:.30} is not an index"))?;
+                let len = a.len();
+                a.get_mut(i).ok_or_else(|| format!("index {i} beyond {len}"))?
+            }
+            _ => return Err(format!("no field {part:.30}")),
+        };
+    }
+    *at = value;
+    Ok(())
+}
+
+/// Clamps out-of-range fields into their range (or resets them), until the scenario is valid.
+fn clamp_to_ranges(s: &mut Scenario, warnings: &mut Vec<String>) {
+    for _ in 0..200 {
+        let Err(e) = s.validate() else { return };
+        let Some((lo, hi)) = e.range else {
+            warnings.push(format!("{e}: opened the default walk"));
+            *s = Scenario::default();
+            return;
+        };
+        let mut json = serde_json::to_value(&*s).expect("scenarios serialise");
+        let path = e.field.replace('[', ".").replace(']', "");
+        let current = get_path(&json, &path).and_then(Value::as_f64);
+        let fixed = match current {
+            Some(v) if v.is_finite() => v.clamp(lo, hi),
+            _ => lo,
+        };
+        let fixed_json = serde_json::Number::from_f64(fixed).map(Value::Number);
+        match fixed_json.and_then(|n| set_path(&mut json, &path, n).ok()).and_then(|_| serde_json::from_value(json).ok()) {
+            Some(next) => {
+                warnings.push(format!("{e}: clamped to {fixed}"));
+                *s = next;
+            }
+            None => {
+                warnings.push(format!("{e}: opened the default walk"));
+                *s = Scenario::default();
+                return;
+            }
+        }
+    }
+}
+
+fn get_path<'a>(json: &'a Value, path: &str) -> Option<&'a Value> {
+    path.split('.').try_fold(json, |at, part| match at {
+        Value::Object(m) => m.get(part),
+        Value::Array(a) => a.get(part.parse::<usize>().ok()?),
+        _ => None,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::presets::PRESETS;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
+
+    #[test]
+    fn the_default_walk_is_just_the_version() {
+        assert_eq!(encode(&Scenario::default()), "v1");
+        assert_eq!(decode("v1"), Decoded { scenario: Scenario::default(), warnings: vec![] });
+        assert_eq!(decode(""), Decoded { scenario: Scenario::default(), warnings: vec![] });
+    }
+
+    #[test]
+    fn preset_links_are_short_and_decode_to_the_preset() {
+        for p in PRESETS {
+            let s = (p.scenario)();
+            let link = encode(&s);
+            assert!(link.len() < 120, "{}: {link}", p.id);
+            let d = decode(&format!("https://example.org/carausius/#{link}"));
+            assert!(d.warnings.is_empty(), "{}: {:?}", p.id, d.warnings);
+            assert_eq!(d.scenario, s, "{}", p.id);
+        }
+    }
+
+    #[test]
+    fn every_field_has_a_way_into_the_link() {
+        let mut s = Scenario::default();
+        s.step.swing_speed = 150.0;
+        s.step.plans[1].aep = 10.0;
+        s.coordination.rule2_delay = 0.01;
+        s.coordination.graph.contralateral.pop();
+        s.geometry.legs[2].femur = 14.0;
+        s.body.weight = 3.5;
+        s.speed_schedule = vec![SpeedPoint { t: 5.0, speed: 90.0 }];
+        s.start = StartPosture::Explicit { x: [30.0, 2.0, -12.0, 25.0, 6.0, -20.0] };
+        let link = encode(&s);
+        let d = decode(&link);
+        assert!(d.warnings.is_empty(), "{link}: {:?}", d.warnings);
+        assert_eq!(d.scenario, s, "{link}");
+    }
+
+    #[test]
+    fn bad_input_warns_names_the_field_and_still_gives_a_valid_walk() {
+        let d = decode("v9&s=10");
+        assert_eq!(d.scenario, Scenario::default());
+        assert!(d.warnings[0].contains("v9"));
+        let d = decode("garbage%%%&&&==");
+        assert_eq!(d.scenario, Scenario::default());
+        assert_eq!(d.warnings.len(), 1);
+        let d = decode("v1&s=900&t=obstacle:60:20:40&h=R9:1:1&g2=abc&step.swing_speed=fast&nonsense.field=3&seed=-1");
+        assert!(d.scenario.validate().is_ok());
+        assert_eq!(d.scenario.speed, 150.0);
+        let all = d.warnings.join("\n");
+        for field in ["speed", "terrain.height", "h=R9", "g2=abc", "step.swing_speed", "nonsense.field", "seed=-1"] {
+            assert!(all.contains(field), "{field} in {all}");
+        }
+        assert!(all.contains("clamped"));
+    }
+}

@@ -1,0 +1,114 @@
+//! Scenario links: encode then decode is the identity over random valid scenarios; decoding
+//! any string never panics and always gives a valid scenario; the golden links of every preset
+//! keep decoding to the same scenario.
+
+use carausius_sim::link::{decode, encode};
+use carausius_sim::presets::{self, PRESETS};
+use carausius_sim::{Hold, LegId, Scenario, StartPosture, Terrain};
+use proptest::prelude::*;
+
+/// The links of the presets as this version writes them. Links already sent must keep opening
+/// to the same experiment: if one of these changes, old links must be upgraded, not broken.
+const GOLDEN: &[(&str, &str)] = &[
+    ("fig2", "v1&s=20&t=hole:80:40:3"),
+    ("fig3a", "v1&s=100"),
+    ("fig3b", "v1&s=60"),
+    ("fig4a", "v1&h=R2:6.43:0.5"),
+    ("fig4b", "v1&seed=3&st=contra"),
+    ("fig5", "v1&s=20&t=obstacle:60:20:4"),
+    ("fig6", "v1"),
+    ("rule1-off", "v1&off=1,1c"),
+    ("no-targeting", "v1&off=4"),
+    ("rough", "v1&s=30&t=rough:2:12:5"),
+];
+
+#[test]
+fn golden_links_of_every_preset_decode_to_the_same_scenario() {
+    assert_eq!(GOLDEN.len(), PRESETS.len());
+    for (id, link) in GOLDEN {
+        let p = presets::find(id).unwrap();
+        let s = (p.scenario)();
+        let d = decode(link);
+        assert!(d.warnings.is_empty(), "{id}: {:?}", d.warnings);
+        assert_eq!(d.scenario, s, "{id}");
+        assert_eq!(&encode(&s), link, "{id}: the link format changed");
+    }
+}
+
+fn finite(lo: f64, hi: f64) -> impl Strategy<Value = f64> {
+    lo..hi
+}
+
+fn scenario() -> impl Strategy<Value = Scenario> {
+    (
+        any::<u64>(),
+        finite(0.0, 150.0),
+        finite(1.0, 100.0),
+        prop::collection::vec((0usize..6, finite(0.0, 50.0), finite(0.0, 5.0)), 0..4),
+        prop::collection::vec(any::<bool>(), 7),
+        prop::collection::vec(finite(0.0, 2.0), 7),
+        (finite(80.0, 300.0), finite(0.005, 0.05), finite(1.0, 8.0)),
+        (finite(8.0, 12.0), finite(2.0, 6.0), finite(-8.0, 0.0)),
+    )
+        .prop_map(|(seed, speed, duration, holds, on, gains, step, body)| {
+            let mut s = presets::random(seed);
+            s.speed = speed;
+            s.duration = duration;
+            s.holds = holds
+                .into_iter()
+                .map(|(l, start, d)| Hold { leg: LegId::from_index(l), start, duration: d })
+                .collect();
+            let c = &mut s.coordination;
+            for ((p, on), g) in [
+                &mut c.rule1, &mut c.rule1_contra, &mut c.rule2_ipsi, &mut c.rule2_contra,
+                &mut c.rule3_ipsi, &mut c.rule3_contra, &mut c.rule4,
+            ]
+            .into_iter()
+            .zip(on)
+            .zip(gains)
+            {
+                p.enabled = on;
+                p.gain = g;
+            }
+            (s.step.swing_speed, s.step.tau_x, s.step.swing_height) = step;
+            (s.body.rest_length, s.body.weight, s.body.centre_of_mass_x) = body;
+            if seed % 5 == 0 {
+                s.start = StartPosture::Explicit { x: [30.0, 2.0, -12.0, 25.0, 6.0, -20.0] };
+            }
+            if seed % 7 == 0 {
+                s.terrain = Terrain::Flat;
+            }
+            s
+        })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(2000))]
+
+    #[test]
+    fn encode_then_decode_is_the_identity(s in scenario()) {
+        prop_assume!(s.validate().is_ok());
+        let link = encode(&s);
+        let d = decode(&link);
+        prop_assert!(d.warnings.is_empty(), "{}: {:?}", link, d.warnings);
+        prop_assert_eq!(d.scenario, s, "{}", link);
+    }
+
+    #[test]
+    fn decoding_any_string_never_panics_and_gives_a_valid_scenario(text in ".{0,200}") {
+        let d = decode(&text);
+        prop_assert!(d.scenario.validate().is_ok());
+    }
+
+    #[test]
+    fn decoding_mangled_links_names_what_was_wrong(
+        key in prop::sample::select(vec!["s", "d", "dt", "seed", "t", "st", "h", "sp", "off", "g2", "g3c", "step.swing_speed", "body.weight", "coordination.graph.ipsilateral", "geometry.legs.0.femur", "x.y"]),
+        value in "[-+.:,a-zA-Z0-9%\\[\\]]{0,24}",
+    ) {
+        let d = decode(&format!("v1&{key}={value}"));
+        prop_assert!(d.scenario.validate().is_ok());
+        if d.scenario == Scenario::default() && !d.warnings.is_empty() {
+            prop_assert!(d.warnings.iter().any(|w| w.contains(key) || w.contains("default walk")), "{:?}", d.warnings);
+        }
+    }
+}
