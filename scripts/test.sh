@@ -33,6 +33,13 @@ cargo test -p carausius-sim --target wasm32-unknown-unknown --locked
 step "tests, wasm32 in headless Chromium (the renderer on WebGPU and WebGL2)"
 cargo test -p carausius-render --target wasm32-unknown-unknown --locked --test browser
 
+step "fuzz the link decoder for 20 s (where a nightly toolchain and cargo-fuzz are installed)"
+if cargo +nightly --version >/dev/null 2>&1 && cargo +nightly fuzz --version >/dev/null 2>&1; then
+  (cd fuzz && cargo +nightly fuzz run link_decode corpus/link_decode -- -max_total_time=20 -print_final_stats=1 2>&1 | tail -3)
+else
+  echo "skipped: no nightly toolchain or cargo-fuzz here (the proptest over the decoder above still ran)"
+fi
+
 step "benchmarks build"
 cargo bench -p carausius-sim --no-run --locked
 
