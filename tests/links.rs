@@ -56,12 +56,21 @@ fn scenario() -> impl Strategy<Value = Scenario> {
             s.duration = duration;
             s.holds = holds
                 .into_iter()
-                .map(|(l, start, d)| Hold { leg: LegId::from_index(l), start, duration: d })
+                .map(|(l, start, d)| Hold {
+                    leg: LegId::from_index(l),
+                    start,
+                    duration: d,
+                })
                 .collect();
             let c = &mut s.coordination;
             for ((p, on), g) in [
-                &mut c.rule1, &mut c.rule1_contra, &mut c.rule2_ipsi, &mut c.rule2_contra,
-                &mut c.rule3_ipsi, &mut c.rule3_contra, &mut c.rule4,
+                &mut c.rule1,
+                &mut c.rule1_contra,
+                &mut c.rule2_ipsi,
+                &mut c.rule2_contra,
+                &mut c.rule3_ipsi,
+                &mut c.rule3_contra,
+                &mut c.rule4,
             ]
             .into_iter()
             .zip(on)
@@ -73,7 +82,9 @@ fn scenario() -> impl Strategy<Value = Scenario> {
             (s.step.swing_speed, s.step.tau_x, s.step.swing_height) = step;
             (s.body.rest_length, s.body.weight, s.body.centre_of_mass_x) = body;
             if seed % 5 == 0 {
-                s.start = StartPosture::Explicit { x: [30.0, 2.0, -12.0, 25.0, 6.0, -20.0] };
+                s.start = StartPosture::Explicit {
+                    x: [30.0, 2.0, -12.0, 25.0, 6.0, -20.0],
+                };
             }
             if seed % 7 == 0 {
                 s.terrain = Terrain::Flat;

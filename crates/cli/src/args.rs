@@ -174,7 +174,10 @@ pub fn preset(s: &str) -> Result<Scenario, String> {
     carausius_sim::presets::find(s.trim())
         .map(|p| (p.scenario)())
         .ok_or_else(|| {
-            let ids: Vec<&str> = carausius_sim::presets::PRESETS.iter().map(|p| p.id).collect();
+            let ids: Vec<&str> = carausius_sim::presets::PRESETS
+                .iter()
+                .map(|p| p.id)
+                .collect();
             format!("preset must be one of {}", ids.join(", "))
         })
 }

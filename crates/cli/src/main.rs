@@ -11,6 +11,7 @@
 //! is allowed, and exit status 2.
 
 mod args;
+mod sweep;
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -39,6 +40,8 @@ enum Command {
     Run(RunArgs),
     /// Print the link of a scenario (the page opens it; `run --url` runs it).
     Link(LinkArgs),
+    /// Run a grid over walking speed (and one more axis), in parallel; CSV and a figure.
+    Sweep(sweep::SweepArgs),
     /// Print, as JSON, the run fingerprints of every preset and of N seeded random scenarios
     /// (to compare runs across platforms).
     Fingerprints(FingerprintsArgs),
@@ -103,6 +106,7 @@ fn main() -> ExitCode {
             println!("{}#{}", a.base, carausius_sim::link::encode(&s));
         }),
         Command::Fingerprints(a) => fingerprints(a.random),
+        Command::Sweep(a) => sweep::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -119,7 +123,7 @@ fn usage_error(e: &UsageError) -> ExitCode {
     ExitCode::from(2)
 }
 
-enum Failure {
+pub(crate) enum Failure {
     Usage(UsageError),
     Io(String),
 }

@@ -196,3 +196,56 @@ fn a_scenario_file_out_of_range_names_the_field() {
     assert_eq!(o.status.code(), Some(2));
     assert_eq!(stderr(&o).trim_end().lines().count(), 1);
 }
+
+#[test]
+fn sweep_writes_a_row_per_run_in_order_and_a_figure() {
+    let dir = temp_dir("sweep");
+    let (csv, svg) = (dir.join("s.csv"), dir.join("s.svg"));
+    let o = carausius(&[
+        "sweep",
+        "--speeds",
+        "20:100:3",
+        "--vary",
+        "gain:2:0:0.5:2",
+        "--duration",
+        "8",
+        "--settle",
+        "3",
+        "--out",
+        csv.to_str().unwrap(),
+        "--svg",
+        svg.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let rows: Vec<&str> = text.lines().skip(1).collect();
+    assert_eq!(rows.len(), 6);
+    for (i, r) in rows.iter().enumerate() {
+        assert!(
+            r.starts_with(&format!("{i},\"v1&")),
+            "row {i} in order: {r}"
+        );
+    }
+    // The link in each row opens the same run: the sweep's speed and gain are in it.
+    assert!(rows[5].contains("s=100") && rows[5].contains("g2=0.5"));
+    let header: Vec<&str> = text.lines().next().unwrap().split(',').collect();
+    let tcs = header.iter().position(|h| *h == "tcs").unwrap();
+    let value = |r: &str| r.split(',').nth(tcs).unwrap().parse::<f64>().unwrap();
+    assert!(value(rows[4]) > value(rows[0]), "TCS rises with speed");
+    let figure = std::fs::read_to_string(&svg).unwrap();
+    assert!(figure.starts_with("<svg") && figure.matches("<circle").count() >= 18);
+}
+
+#[test]
+fn sweep_rejects_bad_axes_with_one_line() {
+    for args in [
+        &["sweep", "--speeds", "10:300:5"][..],
+        &["sweep", "--speeds", "10:20"][..],
+        &["sweep", "--vary", "gain:9:0:1:3"][..],
+        &["sweep", "--vary", "colour:red"][..],
+    ] {
+        let o = carausius(args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}");
+        assert_eq!(stderr(&o).trim_end().lines().count(), 1, "{args:?}");
+    }
+}

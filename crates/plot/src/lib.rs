@@ -308,6 +308,131 @@ pub fn joint_angles(samples: &[Sample], leg: LegId, fig: &Figure) -> String {
     svg.finish()
 }
 
+/// One run of a speed sweep.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SweepPoint {
+    pub speed: f64,
+    /// The value of the sweep's second axis, if any (one colour per group).
+    pub group: String,
+    /// Mean swing and stance durations, s.
+    pub swing: f64,
+    pub stance: f64,
+    /// Tripod coordination strength.
+    pub tcs: f64,
+}
+
+const GROUP_COLOURS: [&str; 6] = [
+    "#1b9e77", "#d95f02", "#7570b3", "#e7298a", "#66a61e", "#e6ab02",
+];
+
+/// The speed–gait relation in the style of Graham (1972): stance (filled) and swing (open)
+/// duration against walking speed, and TCS against speed; one colour per group.
+pub fn sweep(points: &[SweepPoint], fig: &Figure) -> String {
+    let mut svg = Svg::new(fig.width, fig.height, &fig.title);
+    heading(&mut svg, fig);
+    let mut groups: Vec<&str> = Vec::new();
+    for p in points {
+        if !groups.contains(&p.group.as_str()) {
+            groups.push(&p.group);
+        }
+    }
+    let finite = |v: f64| if v.is_finite() { v } else { 0.0 };
+    let (v0, v1) = points.iter().fold((f64::MAX, f64::MIN), |(a, b), p| {
+        (a.min(p.speed), b.max(p.speed))
+    });
+    let (v0, v1) = if points.is_empty() {
+        (0.0, 100.0)
+    } else {
+        (v0, v1)
+    };
+    let dmax = points
+        .iter()
+        .map(|p| finite(p.stance).max(finite(p.swing)))
+        .fold(0.1, f64::max);
+    let half = 0.5 * fig.width;
+    let bottom = fig.height - MARGINS.bottom;
+    let panels = [
+        (
+            MARGINS.left,
+            half - 20.0,
+            (0.0, dmax * 1.05),
+            "duration (s)",
+        ),
+        (
+            half + MARGINS.left,
+            fig.width - MARGINS.right,
+            (0.0, 1.0),
+            "TCS",
+        ),
+    ];
+    for (k, (x0, x1, range, label)) in panels.into_iter().enumerate() {
+        let x = Scale::new((v0, v1), (x0, x1));
+        let y = Scale::new(range, (bottom, MARGINS.top));
+        svg.x_axis(&x, bottom, "walking speed (mm/s)");
+        let cy = 0.5 * (y.p0 + y.p1);
+        svg.line(x0, y.p0, x0, y.p1, r#"stroke="black""#);
+        for t in y.ticks(5) {
+            svg.line(x0 - 4.0, y.at(t), x0, y.at(t), r#"stroke="black""#);
+            svg.text(x0 - 6.0, y.at(t) + 4.0, "end", 11.0, &svg::label(t));
+        }
+        svg.raw(&format!(
+            r#"<text x="{:.2}" y="{cy:.2}" text-anchor="middle" font-size="12" transform="rotate(-90 {:.2} {cy:.2})">{label}</text>"#,
+            x0 - 40.0,
+            x0 - 40.0
+        ));
+        for (g, name) in groups.iter().enumerate() {
+            let colour = GROUP_COLOURS[g % GROUP_COLOURS.len()];
+            let mine: Vec<&SweepPoint> = points.iter().filter(|p| p.group == *name).collect();
+            let series: Vec<(fn(&SweepPoint) -> f64, bool)> = if k == 0 {
+                vec![(|p| p.stance, true), (|p| p.swing, false)]
+            } else {
+                vec![(|p| p.tcs, true)]
+            };
+            for (value, filled) in series {
+                let mut sorted = mine.clone();
+                sorted.sort_by(|a, b| a.speed.total_cmp(&b.speed));
+                svg.polyline(
+                    sorted.iter().map(|p| (x.at(p.speed), y.at(value(p)))),
+                    &format!(r#"stroke="{colour}" stroke-width="1""#),
+                );
+                for p in &sorted {
+                    let fill = if filled { colour } else { "white" };
+                    svg.circle(
+                        x.at(p.speed),
+                        y.at(value(p)),
+                        3.0,
+                        &format!(r#"fill="{fill}" stroke="{colour}""#),
+                    );
+                }
+            }
+        }
+    }
+    svg.text(
+        MARGINS.left + 10.0,
+        MARGINS.top + 12.0,
+        "start",
+        11.0,
+        "● stance  ○ swing",
+    );
+    for (g, name) in groups.iter().enumerate().filter(|(_, n)| !n.is_empty()) {
+        let colour = GROUP_COLOURS[g % GROUP_COLOURS.len()];
+        svg.text(
+            fig.width - MARGINS.right - 4.0,
+            MARGINS.top + 12.0 + 14.0 * g as f64,
+            "end",
+            11.0,
+            name,
+        );
+        svg.circle(
+            fig.width - MARGINS.right - 8.0 - 7.0 * name.len() as f64,
+            MARGINS.top + 8.0 + 14.0 * g as f64,
+            3.0,
+            &format!(r#"fill="{colour}""#),
+        );
+    }
+    svg.finish()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -320,6 +445,24 @@ mod tests {
         };
         let t = Trace::record(&s, 0.01).unwrap();
         (s, t)
+    }
+
+    #[test]
+    fn sweep_draws_a_point_per_run_and_value() {
+        let points: Vec<SweepPoint> = (1..=5)
+            .map(|i| SweepPoint {
+                speed: 20.0 * i as f64,
+                group: String::new(),
+                swing: 0.12,
+                stance: 1.6 / i as f64,
+                tcs: 0.2 * i as f64,
+            })
+            .collect();
+        let out = sweep(&points, &Figure::new(900.0, 360.0, "sweep"));
+        // Stance, swing and TCS: three circles per run.
+        assert_eq!(out.matches("<circle").count(), 15);
+        assert!(!out.contains("NaN"));
+        assert!(!sweep(&[], &Figure::new(900.0, 360.0, "empty")).contains("NaN"));
     }
 
     #[test]

@@ -79,8 +79,17 @@ fn escape(s: &str) -> String {
     let mut out = String::with_capacity(s.len());
     for b in s.bytes() {
         match b {
-            b'A'..=b'Z' | b'a'..=b'z' | b'0'..=b'9' | b'-' | b'.' | b'_' | b'~' | b':' | b','
-            | b'[' | b']' => out.push(b as char),
+            b'A'..=b'Z'
+            | b'a'..=b'z'
+            | b'0'..=b'9'
+            | b'-'
+            | b'.'
+            | b'_'
+            | b'~'
+            | b':'
+            | b','
+            | b'['
+            | b']' => out.push(b as char),
             _ => out.push_str(&format!("%{b:02X}")),
         }
     }
@@ -133,7 +142,10 @@ fn start_text(s: &StartPosture) -> String {
         StartPosture::Random => "random".into(),
         StartPosture::ContralateralEqual => "contra".into(),
         StartPosture::Explicit { x } => {
-            format!("x:{}", x.iter().map(|v| num(*v)).collect::<Vec<_>>().join(","))
+            format!(
+                "x:{}",
+                x.iter().map(|v| num(*v)).collect::<Vec<_>>().join(",")
+            )
         }
     }
 }
@@ -144,7 +156,11 @@ fn flatten(prefix: &str, v: &Value, default: Option<&Value>, out: &mut Vec<(Stri
     match (v, default) {
         (Value::Object(m), d) => {
             for (k, x) in m {
-                let p = if prefix.is_empty() { k.clone() } else { format!("{prefix}.{k}") };
+                let p = if prefix.is_empty() {
+                    k.clone()
+                } else {
+                    format!("{prefix}.{k}")
+                };
                 flatten(&p, x, d.and_then(|d| d.get(k)), out);
             }
         }
@@ -218,7 +234,8 @@ pub fn encode(s: &Scenario) -> String {
     if !off.is_empty() {
         parts.push(format!("off={}", off.join(",")));
     }
-    let defaults: std::collections::BTreeMap<String, Value> = leaves(&dv, &dv).into_iter().collect();
+    let defaults: std::collections::BTreeMap<String, Value> =
+        leaves(&dv, &dv).into_iter().collect();
     for (path, v) in leaves(&sv, &dv) {
         if has_short_key(&path) {
             continue;
@@ -246,13 +263,19 @@ pub fn decode(link: &str) -> Decoded {
     let frag = fragment(link);
     let mut pairs = frag.split('&').filter(|p| !p.is_empty());
     let version = pairs.next().unwrap_or("");
-    match version.strip_prefix('v').and_then(|v| v.parse::<u32>().ok()) {
+    match version
+        .strip_prefix('v')
+        .and_then(|v| v.parse::<u32>().ok())
+    {
         Some(VERSION) => {}
         Some(v) => {
             warnings.push(format!(
                 "link version v{v} is not known (this version reads v{VERSION}): opened the default walk"
             ));
-            return Decoded { scenario: Scenario::default(), warnings };
+            return Decoded {
+                scenario: Scenario::default(),
+                warnings,
+            };
         }
         None => {
             if !frag.trim().is_empty() {
@@ -260,7 +283,10 @@ pub fn decode(link: &str) -> Decoded {
                     "the link has no version marker (expected it to start with v{VERSION}): opened the default walk"
                 ));
             }
-            return Decoded { scenario: Scenario::default(), warnings };
+            return Decoded {
+                scenario: Scenario::default(),
+                warnings,
+            };
         }
     }
     let mut s = Scenario::default();
@@ -293,7 +319,9 @@ pub fn decode(link: &str) -> Decoded {
             },
             "t" => match parse_terrain(&value) {
                 Some(t) => s.terrain = t,
-                None => warnings.push(bad("not a terrain (flat, obstacle:X0:L:H, hole:X0:L:D, rough:A:W:SEED)")),
+                None => warnings.push(bad(
+                    "not a terrain (flat, obstacle:X0:L:H, hole:X0:L:D, rough:A:W:SEED)",
+                )),
             },
             "st" => match parse_start(&value) {
                 Some(v) => s.start = v,
@@ -307,12 +335,16 @@ pub fn decode(link: &str) -> Decoded {
                 for k in value.split(',').filter(|k| !k.is_empty()) {
                     match path_of(k) {
                         Some(p) => rule_path(&mut s, p).enabled = false,
-                        None => warnings.push(format!("off={value:.40}: no rule path {k:.8}; ignored")),
+                        None => {
+                            warnings.push(format!("off={value:.40}: no rule path {k:.8}; ignored"))
+                        }
                     }
                 }
             }
             k if k.starts_with('g') && path_of(&k[1..]).is_some() => match value.parse::<f64>() {
-                Ok(v) if v.is_finite() => rule_path(&mut s, path_of(&k[1..]).unwrap_or("rule1")).gain = v,
+                Ok(v) if v.is_finite() => {
+                    rule_path(&mut s, path_of(&k[1..]).unwrap_or("rule1")).gain = v
+                }
                 _ => warnings.push(bad("not a number")),
             },
             _ => generic.push((key, value)),
@@ -328,14 +360,19 @@ pub fn decode(link: &str) -> Decoded {
                 Err(why) => warnings.push(format!("{path:.60}: {why}; ignored")),
                 Ok(()) => match serde_json::from_value::<Scenario>(trial.clone()) {
                     Ok(_) => json = trial,
-                    Err(e) => warnings.push(format!("{path:.60}={value:.40}: wrong type ({e}); the default is used")),
+                    Err(e) => warnings.push(format!(
+                        "{path:.60}={value:.40}: wrong type ({e}); the default is used"
+                    )),
                 },
             }
         }
         s = serde_json::from_value(json).unwrap_or_default();
     }
     clamp_to_ranges(&mut s, &mut warnings);
-    Decoded { scenario: s, warnings }
+    Decoded {
+        scenario: s,
+        warnings,
+    }
 }
 
 /// A value written by path: a number (parsed exactly), true or false, a JSON list or object,
@@ -390,7 +427,10 @@ fn parse_schedule(v: &str) -> Option<Vec<SpeedPoint>> {
     v.split(',')
         .filter(|p| !p.is_empty())
         .map(|p| match numbers(p, ':')?.as_slice() {
-            [t, speed] => Some(SpeedPoint { t: *t, speed: *speed }),
+            [t, speed] => Some(SpeedPoint {
+                t: *t,
+                speed: *speed,
+            }),
             _ => None,
         })
         .collect()
@@ -400,15 +440,28 @@ fn parse_terrain(v: &str) -> Option<Terrain> {
     let mut parts = v.split(':');
     let kind = parts.next()?;
     let rest: Vec<&str> = parts.collect();
-    let n = |i: usize| -> Option<f64> { rest.get(i)?.parse::<f64>().ok().filter(|x| x.is_finite()) };
+    let n =
+        |i: usize| -> Option<f64> { rest.get(i)?.parse::<f64>().ok().filter(|x| x.is_finite()) };
     Some(match (kind, rest.len()) {
         ("flat", 0) => Terrain::Flat,
-        ("obstacle", 3) => Terrain::Obstacle { x0: n(0)?, length: n(1)?, height: n(2)? },
-        ("hole", 3) => Terrain::Hole { x0: n(0)?, length: n(1)?, depth: n(2)? },
+        ("obstacle", 3) => Terrain::Obstacle {
+            x0: n(0)?,
+            length: n(1)?,
+            height: n(2)?,
+        },
+        ("hole", 3) => Terrain::Hole {
+            x0: n(0)?,
+            length: n(1)?,
+            depth: n(2)?,
+        },
         ("rough", 1..=3) => Terrain::Rough {
             amplitude: n(0)?,
             wavelength: if rest.len() > 1 { n(1)? } else { 12.0 },
-            seed: if rest.len() > 2 { rest[2].parse().ok()? } else { 0 },
+            seed: if rest.len() > 2 {
+                rest[2].parse().ok()?
+            } else {
+                0
+            },
         },
         _ => return None,
     })
@@ -421,7 +474,9 @@ fn parse_start(v: &str) -> Option<StartPosture> {
         "contra" => StartPosture::ContralateralEqual,
         _ => {
             let n = numbers(v.strip_prefix("x:")?, ',')?;
-            StartPosture::Explicit { x: n.try_into().ok()? }
+            StartPosture::Explicit {
+                x: n.try_into().ok()?,
+            }
         }
     })
 }
@@ -434,7 +489,11 @@ fn parse_holds(v: &str) -> Option<Vec<Hold>> {
             let leg = LegId::parse(it.next()?)?;
             let start = it.next()?.parse::<f64>().ok().filter(|x| x.is_finite())?;
             let duration = it.next()?.parse::<f64>().ok().filter(|x| x.is_finite())?;
-            it.next().is_none().then_some(Hold { leg, start, duration })
+            it.next().is_none().then_some(Hold {
+                leg,
+                start,
+                duration,
+            })
         })
         .collect()
 }
@@ -444,11 +503,16 @@ fn set_path(json: &mut Value, path: &str, value: Value) -> Result<(), String> {
     let mut at = json;
     for part in path.split('.') {
         at = match at {
-            Value::Object(m) => m.get_mut(part).ok_or_else(|| format!("no field {part:.30}"))?,
+            Value::Object(m) => m
+                .get_mut(part)
+                .ok_or_else(|| format!("no field {part:.30}"))?,
             Value::Array(a) => {
-                let i: usize = part.parse().map_err(|_| format!("{part:.30} is not an index"))?;
+                let i: usize = part
+                    .parse()
+                    .map_err(|_| format!("{part:.30} is not an index"))?;
                 let len = a.len();
-                a.get_mut(i).ok_or_else(|| format!("index {i} beyond {len}"))?
+                a.get_mut(i)
+                    .ok_or_else(|| format!("index {i} beyond {len}"))?
             }
             _ => return Err(format!("no field {part:.30}")),
         };
@@ -474,7 +538,10 @@ fn clamp_to_ranges(s: &mut Scenario, warnings: &mut Vec<String>) {
             _ => lo,
         };
         let fixed_json = serde_json::Number::from_f64(fixed).map(Value::Number);
-        match fixed_json.and_then(|n| set_path(&mut json, &path, n).ok()).and_then(|_| serde_json::from_value(json).ok()) {
+        match fixed_json
+            .and_then(|n| set_path(&mut json, &path, n).ok())
+            .and_then(|_| serde_json::from_value(json).ok())
+        {
             Some(next) => {
                 warnings.push(format!("{e}: clamped to {fixed}"));
                 *s = next;
@@ -506,8 +573,20 @@ mod tests {
     #[test]
     fn the_default_walk_is_just_the_version() {
         assert_eq!(encode(&Scenario::default()), "v1");
-        assert_eq!(decode("v1"), Decoded { scenario: Scenario::default(), warnings: vec![] });
-        assert_eq!(decode(""), Decoded { scenario: Scenario::default(), warnings: vec![] });
+        assert_eq!(
+            decode("v1"),
+            Decoded {
+                scenario: Scenario::default(),
+                warnings: vec![]
+            }
+        );
+        assert_eq!(
+            decode(""),
+            Decoded {
+                scenario: Scenario::default(),
+                warnings: vec![]
+            }
+        );
     }
 
     #[test]
@@ -531,8 +610,13 @@ mod tests {
         s.coordination.graph.contralateral.pop();
         s.geometry.legs[2].femur = 14.0;
         s.body.weight = 3.5;
-        s.speed_schedule = vec![SpeedPoint { t: 5.0, speed: 90.0 }];
-        s.start = StartPosture::Explicit { x: [30.0, 2.0, -12.0, 25.0, 6.0, -20.0] };
+        s.speed_schedule = vec![SpeedPoint {
+            t: 5.0,
+            speed: 90.0,
+        }];
+        s.start = StartPosture::Explicit {
+            x: [30.0, 2.0, -12.0, 25.0, 6.0, -20.0],
+        };
         let link = encode(&s);
         let d = decode(&link);
         assert!(d.warnings.is_empty(), "{link}: {:?}", d.warnings);
@@ -547,11 +631,21 @@ mod tests {
         let d = decode("garbage%%%&&&==");
         assert_eq!(d.scenario, Scenario::default());
         assert_eq!(d.warnings.len(), 1);
-        let d = decode("v1&s=900&t=obstacle:60:20:40&h=R9:1:1&g2=abc&step.swing_speed=fast&nonsense.field=3&seed=-1");
+        let d = decode(
+            "v1&s=900&t=obstacle:60:20:40&h=R9:1:1&g2=abc&step.swing_speed=fast&nonsense.field=3&seed=-1",
+        );
         assert!(d.scenario.validate().is_ok());
         assert_eq!(d.scenario.speed, 150.0);
         let all = d.warnings.join("\n");
-        for field in ["speed", "terrain.height", "h=R9", "g2=abc", "step.swing_speed", "nonsense.field", "seed=-1"] {
+        for field in [
+            "speed",
+            "terrain.height",
+            "h=R9",
+            "g2=abc",
+            "step.swing_speed",
+            "nonsense.field",
+            "seed=-1",
+        ] {
             assert!(all.contains(field), "{field} in {all}");
         }
         assert!(all.contains("clamped"));

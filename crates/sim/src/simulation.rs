@@ -124,7 +124,11 @@ impl std::fmt::Display for StartError {
         match self {
             StartError::Invalid(e) => e.fmt(f),
             StartError::OutOfReach(leg) => {
-                write!(f, "start.x[{}] ({leg}) is out of the leg's reach", leg.index())
+                write!(
+                    f,
+                    "start.x[{}] ({leg}) is out of the leg's reach",
+                    leg.index()
+                )
             }
         }
     }

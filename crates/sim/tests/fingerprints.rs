@@ -18,8 +18,10 @@ fn wasm_fingerprints_equal_the_native_ones() {
             .expect("set CARAUSIUS_NATIVE_FINGERPRINTS to `carausius fingerprints --random 8` (scripts/test.sh does)"),
     )
     .expect("JSON");
-    let mut cases: Vec<(String, carausius_sim::Scenario)> =
-        PRESETS.iter().map(|p| (p.id.to_string(), (p.scenario)())).collect();
+    let mut cases: Vec<(String, carausius_sim::Scenario)> = PRESETS
+        .iter()
+        .map(|p| (p.id.to_string(), (p.scenario)()))
+        .collect();
     cases.extend((0..RANDOM).map(|seed| (format!("random-{seed}"), presets::random(seed))));
     for (name, s) in cases {
         let wasm = format!("{:016x}", Trace::fingerprint(&s).unwrap());

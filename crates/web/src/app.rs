@@ -13,8 +13,8 @@ use carausius_sim::{
 use web_sys::Document;
 
 use crate::dom::*;
-use carausius_sim::presets::{self, Preset, ViewHint};
 use crate::view3d::View3d;
+use carausius_sim::presets::{self, Preset, ViewHint};
 
 /// Seconds of walking the live plots show.
 pub const WINDOW: f64 = 6.0;

@@ -93,7 +93,15 @@ fn wire_controls(app: &Shared) {
         if !copied && let Some(i) = input(&a.doc, "link") {
             i.select();
         }
-        set_text(&a.doc, "status", if copied { "link copied" } else { "select the link and copy it" });
+        set_text(
+            &a.doc,
+            "status",
+            if copied {
+                "link copied"
+            } else {
+                "select the link and copy it"
+            },
+        );
     });
     on(app, "view-orbit", "click", |a| a.set_view(View::Orbit));
     on(app, "view-side", "click", |a| a.set_view(View::Side));

@@ -1,0 +1,333 @@
+//! `carausius sweep`: a grid of runs over walking speed (and optionally one rule gain, the
+//! seed, or the terrain), in parallel over all cores, streamed to CSV row by row, with a
+//! figure in the style of Graham (1972).
+
+use std::collections::BTreeMap;
+use std::io::Write;
+use std::path::PathBuf;
+
+use carausius_plot::{Figure, SweepPoint};
+use carausius_sim::{GaitMetrics, Scenario, Terrain, Trace};
+use indicatif::{ProgressBar, ProgressStyle};
+use rayon::prelude::*;
+
+use crate::Failure;
+use crate::args::{self, ScenarioArgs};
+
+#[derive(clap::Args)]
+pub struct SweepArgs {
+    #[command(flatten)]
+    pub scenario: ScenarioArgs,
+    /// Walking speeds: FROM:TO:COUNT, mm/s (COUNT evenly spaced values).
+    #[arg(long, value_name = "FROM:TO:COUNT", default_value = "10:100:10", value_parser = speeds)]
+    pub speeds: Speeds,
+    /// A second axis: gain:PATH:FROM:TO:COUNT (PATH one of 1 1c 2 2c 3 3c 4), seed:FIRST:COUNT,
+    /// or terrain:T1,T2,… (as --terrain, e.g. terrain:flat,rough:1,rough:2).
+    #[arg(long, value_name = "AXIS", value_parser = vary)]
+    pub vary: Option<Vary>,
+    /// Start of the window the metrics are measured over, s.
+    #[arg(long, value_name = "S", default_value_t = 5.0, value_parser = args::non_negative_seconds)]
+    pub settle: f64,
+    /// Write one CSV row per run here ("-" for standard output).
+    #[arg(long, value_name = "PATH", default_value = "sweep.csv")]
+    pub out: PathBuf,
+    /// Write the figure (stance and swing duration, and TCS, against speed) here.
+    #[arg(long, value_name = "PATH")]
+    pub svg: Option<PathBuf>,
+    /// Threads (default: all cores).
+    #[arg(long, value_name = "N")]
+    pub jobs: Option<usize>,
+}
+
+/// The optional second axis of a sweep.
+#[derive(Clone, Debug)]
+pub enum Vary {
+    Gain {
+        path: &'static str,
+        values: Vec<f64>,
+    },
+    Seed {
+        values: Vec<u64>,
+    },
+    Terrain {
+        values: Vec<(String, Terrain)>,
+    },
+}
+
+fn range(text: &str, what: &str) -> Result<Vec<f64>, String> {
+    let n: Vec<&str> = text.split(':').collect();
+    let [from, to, count] = n[..] else {
+        return Err(format!("{what} must be FROM:TO:COUNT"));
+    };
+    let num = |s: &str| s.parse::<f64>().ok().filter(|v| v.is_finite());
+    let (Some(from), Some(to), Ok(count)) = (num(from), num(to), count.parse::<usize>()) else {
+        return Err(format!("{what} must be FROM:TO:COUNT with numbers"));
+    };
+    if !(1..=10_000).contains(&count) {
+        return Err(format!("{what}: COUNT must be between 1 and 10000"));
+    }
+    Ok((0..count)
+        .map(|i| {
+            if count == 1 {
+                from
+            } else {
+                from + (to - from) * i as f64 / (count - 1) as f64
+            }
+        })
+        .collect())
+}
+
+/// The speeds of a sweep, mm/s.
+#[derive(Clone, Debug)]
+pub struct Speeds(pub Vec<f64>);
+
+pub fn speeds(text: &str) -> Result<Speeds, String> {
+    let v = range(text, "speeds")?;
+    let (lo, hi) = carausius_sim::scenario::SPEED_RANGE;
+    if v.iter().any(|s| *s < lo || *s > hi) {
+        return Err(format!("speeds must be between {lo} and {hi} mm/s"));
+    }
+    Ok(Speeds(v))
+}
+
+const PATHS: [(&str, &str); 7] = [
+    ("1", "rule1"),
+    ("1c", "rule1_contra"),
+    ("2", "rule2_ipsi"),
+    ("2c", "rule2_contra"),
+    ("3", "rule3_ipsi"),
+    ("3c", "rule3_contra"),
+    ("4", "rule4"),
+];
+
+pub fn vary(text: &str) -> Result<Vary, String> {
+    let (axis, rest) = text.split_once(':').unwrap_or((text, ""));
+    match axis {
+        "gain" => {
+            let (path, r) = rest.split_once(':').ok_or("vary gain:PATH:FROM:TO:COUNT")?;
+            let path = PATHS
+                .iter()
+                .find(|(k, _)| *k == path)
+                .map(|(_, p)| *p)
+                .ok_or("vary gain: PATH must be one of 1 1c 2 2c 3 3c 4")?;
+            let values = range(r, "vary gain")?;
+            let (lo, hi) = carausius_sim::scenario::GAIN_RANGE;
+            if values.iter().any(|g| *g < lo || *g > hi) {
+                return Err(format!("vary gain: gains must be between {lo} and {hi}"));
+            }
+            Ok(Vary::Gain { path, values })
+        }
+        "seed" => {
+            let (first, count) = rest.split_once(':').ok_or("vary seed:FIRST:COUNT")?;
+            let (Ok(first), Ok(count)) = (first.parse::<u64>(), count.parse::<u64>()) else {
+                return Err("vary seed:FIRST:COUNT with whole numbers".into());
+            };
+            if !(1..=10_000).contains(&count) {
+                return Err("vary seed: COUNT must be between 1 and 10000".into());
+            }
+            Ok(Vary::Seed {
+                values: (first..first.saturating_add(count)).collect(),
+            })
+        }
+        "terrain" => {
+            let values = rest
+                .split(',')
+                .map(|t| args::terrain(t).map(|v| (t.to_string(), v)))
+                .collect::<Result<Vec<_>, _>>()?;
+            Ok(Vary::Terrain { values })
+        }
+        _ => {
+            Err("vary must be gain:PATH:FROM:TO:COUNT, seed:FIRST:COUNT or terrain:T1,T2,…".into())
+        }
+    }
+}
+
+impl Vary {
+    fn len(&self) -> usize {
+        match self {
+            Vary::Gain { values, .. } => values.len(),
+            Vary::Seed { values } => values.len(),
+            Vary::Terrain { values } => values.len(),
+        }
+    }
+
+    /// Applies value `i` to `s`; returns its label.
+    fn apply(&self, i: usize, s: &mut Scenario) -> String {
+        match self {
+            Vary::Gain { path, values } => {
+                let c = &mut s.coordination;
+                let p = match *path {
+                    "rule1_contra" => &mut c.rule1_contra,
+                    "rule2_ipsi" => &mut c.rule2_ipsi,
+                    "rule2_contra" => &mut c.rule2_contra,
+                    "rule3_ipsi" => &mut c.rule3_ipsi,
+                    "rule3_contra" => &mut c.rule3_contra,
+                    "rule4" => &mut c.rule4,
+                    _ => &mut c.rule1,
+                };
+                p.gain = values[i];
+                format!("{path}.gain={}", values[i])
+            }
+            Vary::Seed { values } => {
+                s.seed = values[i];
+                if let Terrain::Rough { seed, .. } = &mut s.terrain {
+                    *seed = values[i];
+                }
+                format!("seed={}", values[i])
+            }
+            Vary::Terrain { values } => {
+                s.terrain = values[i].1.clone();
+                values[i].0.clone()
+            }
+        }
+    }
+}
+
+/// One finished run.
+struct Row {
+    speed: f64,
+    label: String,
+    link: String,
+    metrics: Result<GaitMetrics, String>,
+}
+
+fn csv_header() -> String {
+    let mut h = String::from(
+        "run,link,speed,vary,gait,swing_duration,stance_duration,period,tcs,legs_in_swing_mean,legs_in_swing_max,min_stability_margin",
+    );
+    for leg in carausius_sim::LegId::ALL {
+        h.push_str(&format!(",phase_{leg}"));
+    }
+    h.push_str(",error\n");
+    h
+}
+
+fn csv_row(i: usize, r: &Row) -> String {
+    let quote = |s: &str| format!("\"{}\"", s.replace('"', "\"\""));
+    let mut line = format!("{i},{},{},{}", quote(&r.link), r.speed, quote(&r.label));
+    match &r.metrics {
+        Ok(m) => {
+            let mean: f64 = m
+                .legs_in_swing
+                .iter()
+                .enumerate()
+                .map(|(k, f)| k as f64 * f)
+                .sum();
+            line.push_str(&format!(
+                ",{},{},{},{},{},{},{},{}",
+                m.gait,
+                m.swing_duration,
+                m.stance_duration,
+                m.period,
+                m.tcs,
+                mean,
+                m.max_legs_in_swing,
+                m.min_stability_margin
+            ));
+            for l in &m.legs {
+                line.push_str(&format!(",{}", l.phase));
+            }
+            line.push_str(",\n");
+        }
+        Err(e) => {
+            line.push_str(&",".repeat(14));
+            line.push_str(&format!(",{}\n", quote(e)));
+        }
+    }
+    line
+}
+
+pub fn run(a: SweepArgs) -> Result<(), Failure> {
+    let base = a.scenario.build()?;
+    let per_speed = a.vary.as_ref().map_or(1, Vary::len);
+    let total = a.speeds.0.len() * per_speed;
+    let settle = a.settle.min(base.duration);
+    let duration = base.duration;
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(a.jobs.unwrap_or(0))
+        .build()
+        .map_err(|e| Failure::Io(format!("no thread pool: {e}")))?;
+    let mut out: Box<dyn Write> = if a.out.as_os_str() == "-" {
+        Box::new(std::io::stdout().lock())
+    } else {
+        Box::new(std::io::BufWriter::new(
+            std::fs::File::create(&a.out)
+                .map_err(|e| Failure::Io(format!("cannot write {}: {e}", a.out.display())))?,
+        ))
+    };
+    let io = |e: std::io::Error| Failure::Io(format!("cannot write {}: {e}", a.out.display()));
+    out.write_all(csv_header().as_bytes()).map_err(io)?;
+
+    let bar = ProgressBar::new(total as u64);
+    bar.set_style(
+        ProgressStyle::with_template("{bar:40} {pos}/{len} runs  {elapsed} elapsed, {eta} to go")
+            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
+    let (tx, rx) = std::sync::mpsc::sync_channel::<(usize, Row)>(64);
+    let speeds = a.speeds.0.clone();
+    let vary = a.vary.clone();
+    let mut points = Vec::with_capacity(total);
+    let mut write_error = None;
+    std::thread::scope(|scope| {
+        scope.spawn(move || {
+            pool.install(|| {
+                (0..total).into_par_iter().for_each_with(tx, |tx, i| {
+                    let mut s = base.clone();
+                    s.speed = speeds[i / per_speed];
+                    s.speed_schedule.clear();
+                    let label = vary
+                        .as_ref()
+                        .map_or_else(String::new, |v| v.apply(i % per_speed, &mut s));
+                    let metrics = Trace::record(&s, 0.05)
+                        .map(|t| GaitMetrics::compute(&t, settle))
+                        .map_err(|e| e.to_string());
+                    let row = Row {
+                        speed: s.speed,
+                        label,
+                        link: carausius_sim::link::encode(&s),
+                        metrics,
+                    };
+                    let _ = tx.send((i, row));
+                });
+            });
+        });
+        // Rows arrive out of order; they are written in order, holding back only the few that
+        // arrive early, so memory does not grow with the length of the sweep.
+        let mut pending = BTreeMap::new();
+        let mut next = 0;
+        for (i, row) in rx {
+            bar.inc(1);
+            pending.insert(i, row);
+            while let Some(row) = pending.remove(&next) {
+                if write_error.is_none() {
+                    write_error = out.write_all(csv_row(next, &row).as_bytes()).err();
+                }
+                if let Ok(m) = &row.metrics {
+                    points.push(SweepPoint {
+                        speed: row.speed,
+                        group: row.label.clone(),
+                        swing: m.swing_duration,
+                        stance: m.stance_duration,
+                        tcs: m.tcs,
+                    });
+                }
+                next += 1;
+            }
+        }
+    });
+    bar.finish_and_clear();
+    if let Some(e) = write_error {
+        return Err(io(e));
+    }
+    out.flush().map_err(io)?;
+    if let Some(path) = &a.svg {
+        let svg = carausius_plot::sweep(
+            &points,
+            &Figure::new(900.0, 360.0, "Speed sweep (after Graham 1972)"),
+        );
+        std::fs::write(path, svg)
+            .map_err(|e| Failure::Io(format!("cannot write {}: {e}", path.display())))?;
+    }
+    eprintln!("{total} runs of {duration} s");
+    Ok(())
+}
