@@ -228,6 +228,7 @@ for (const backend of ['webgpu', 'webgl']) {
       await page.waitForTimeout(4000);
       const s = await state();
       f.first_insect_frame_ms = Math.round(s.first_insect_frame_ms);
+      f.wasm_step_ns = Number((await page.evaluate(() => window.wasmBindings.carausius_bench_step(200000))).toFixed(1));
       f.frame_main_thread_p95_ms = Number(s.frame_ms_p95.toFixed(2));
       f.frames_measured = s.frames;
       const cdp = await page.context().newCDPSession(page);
@@ -304,4 +305,23 @@ test('a mangled link shows a warning and a working default run', async () => {
     await other.page.waitForTimeout(300);
     assert.match(await other.page.textContent('#warning'), /v42/);
   } finally { await other.browser.close(); }
+});
+
+test('the speed sweep runs in the background and fills in its curve', async () => {
+  const { browser, page, errors, state } = await open('webgl');
+  try {
+    await page.click('#sweep-run');
+    let circles = [], times = [];
+    for (let k = 0; k < 120; k++) {
+      await page.waitForTimeout(500);
+      circles.push(await page.locator('#sweep circle').count());
+      times.push((await state()).t);
+      if ((await page.textContent('#sweep-progress')) === '10 of 10 runs') break;
+    }
+    assert.equal(await page.textContent('#sweep-progress'), '10 of 10 runs');
+    assert.equal(await page.locator('#sweep circle').count(), 30, 'stance, swing and TCS at 10 speeds');
+    assert.ok(new Set(circles).size > 2, `the curve fills in run by run: ${circles}`);
+    assert.ok(times.every((t, i) => i === 0 || t > times[i - 1]), 'the walk goes on meanwhile: the page is not frozen');
+    assert.deepEqual(errors, []);
+  } finally { await browser.close(); }
 });

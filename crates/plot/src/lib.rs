@@ -321,6 +321,9 @@ pub struct SweepPoint {
     pub tcs: f64,
 }
 
+/// A measure of a sweep point, and whether its markers are filled.
+type Series = (fn(&SweepPoint) -> f64, bool);
+
 const GROUP_COLOURS: [&str; 6] = [
     "#1b9e77", "#d95f02", "#7570b3", "#e7298a", "#66a61e", "#e6ab02",
 ];
@@ -383,7 +386,7 @@ pub fn sweep(points: &[SweepPoint], fig: &Figure) -> String {
         for (g, name) in groups.iter().enumerate() {
             let colour = GROUP_COLOURS[g % GROUP_COLOURS.len()];
             let mine: Vec<&SweepPoint> = points.iter().filter(|p| p.group == *name).collect();
-            let series: Vec<(fn(&SweepPoint) -> f64, bool)> = if k == 0 {
+            let series: Vec<Series> = if k == 0 {
                 vec![(|p| p.stance, true), (|p| p.swing, false)]
             } else {
                 vec![(|p| p.tcs, true)]

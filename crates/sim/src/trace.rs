@@ -102,23 +102,9 @@ impl Trace {
     /// Runs `scenario` to its end, sampling every `sample_interval` s (rounded to whole time
     /// steps, at least one).
     pub fn record(scenario: &Scenario, sample_interval: f64) -> Result<Trace, StartError> {
-        let mut sim = Simulation::new(scenario)?;
-        let every = (libm::round(sample_interval / scenario.dt) as u64).max(1);
-        let mut trace = Trace {
-            dt: scenario.dt,
-            sample_interval: every as f64 * scenario.dt,
-            samples: Vec::with_capacity((scenario.steps() / every + 1) as usize),
-            events: Vec::new(),
-        };
-        trace.samples.push(Sample::of(&sim));
-        while !sim.finished() {
-            sim.step();
-            trace.events.extend(sim.events().copied());
-            if sim.step_index().is_multiple_of(every) {
-                trace.samples.push(Sample::of(&sim));
-            }
-        }
-        Ok(trace)
+        let mut r = Recorder::new(scenario, sample_interval)?;
+        while !r.advance(u64::MAX) {}
+        Ok(r.finish())
     }
 
     /// Simulated time covered.
@@ -184,6 +170,55 @@ impl Trace {
             csv_row(&mut out, s);
         }
         out
+    }
+}
+
+/// Records a run a few steps at a time (so that a page can spread a run over frames).
+#[derive(Clone, Debug)]
+pub struct Recorder {
+    sim: Simulation,
+    every: u64,
+    trace: Trace,
+}
+
+impl Recorder {
+    /// Starts `scenario`, to be sampled every `sample_interval` s (rounded to whole time steps,
+    /// at least one).
+    pub fn new(scenario: &Scenario, sample_interval: f64) -> Result<Recorder, StartError> {
+        let sim = Simulation::new(scenario)?;
+        let every = (libm::round(sample_interval / scenario.dt) as u64).max(1);
+        let mut trace = Trace {
+            dt: scenario.dt,
+            sample_interval: every as f64 * scenario.dt,
+            samples: Vec::with_capacity((scenario.steps() / every + 1) as usize),
+            events: Vec::new(),
+        };
+        trace.samples.push(Sample::of(&sim));
+        Ok(Recorder { sim, every, trace })
+    }
+
+    /// Takes up to `steps` time steps; true once the scenario's duration is simulated.
+    pub fn advance(&mut self, steps: u64) -> bool {
+        let mut n = 0;
+        while n < steps && !self.sim.finished() {
+            self.sim.step();
+            self.trace.events.extend(self.sim.events().copied());
+            if self.sim.step_index().is_multiple_of(self.every) {
+                self.trace.samples.push(Sample::of(&self.sim));
+            }
+            n += 1;
+        }
+        self.sim.finished()
+    }
+
+    /// The fraction of the run done, 0 to 1.
+    pub fn progress(&self) -> f64 {
+        let total = self.sim.scenario().steps().max(1);
+        self.sim.step_index() as f64 / total as f64
+    }
+
+    pub fn finish(self) -> Trace {
+        self.trace
     }
 }
 

@@ -76,7 +76,23 @@ pub struct App {
     since_link: f64,
     /// Run fingerprint of the scenario in the link.
     pub fingerprint: Option<String>,
+    pub sweep: Option<SweepJob>,
 }
+
+/// A speed sweep running in the background of the page, a few milliseconds per frame.
+pub struct SweepJob {
+    base: Scenario,
+    speeds: Vec<f64>,
+    next: usize,
+    current: Option<carausius_sim::trace::Recorder>,
+    pub points: Vec<carausius_plot::SweepPoint>,
+}
+
+/// Main-thread milliseconds a frame may spend on a sweep.
+const SWEEP_BUDGET_MS: f64 = 4.0;
+/// Simulated time of each run of a sweep, and the start of its measuring window, s.
+const SWEEP_RUN: f64 = 20.0;
+const SWEEP_SETTLE: f64 = 5.0;
 
 impl App {
     pub fn new(doc: Document) -> App {
@@ -104,6 +120,7 @@ impl App {
             link_dirty: true,
             since_link: 0.0,
             fingerprint: None,
+            sweep: None,
         };
         app.reset();
         app
@@ -379,6 +396,7 @@ impl App {
             self.update_link();
         }
         self.draw_3d();
+        self.work_on_sweep();
         if self.since_plots >= 0.05 {
             self.since_plots = 0.0;
             self.draw_plot(self.next_plot);
@@ -555,6 +573,90 @@ impl App {
         let view = self.view.as_ref()?;
         let j = carausius_render::scene::leg_joints(&self.sim)[leg.index()];
         view.camera.project((j[2] + j[3]) * 0.5, view.css_size())
+    }
+
+    /// Starts a speed sweep of the current scenario: 10 to 100 mm/s in steps of 10.
+    pub fn start_sweep(&mut self) {
+        let mut base = self.sim.scenario().clone();
+        base.duration = SWEEP_RUN;
+        base.holds.clear();
+        base.speed_schedule.clear();
+        self.sweep = Some(SweepJob {
+            base,
+            speeds: (1..=10).map(|k| 10.0 * k as f64).collect(),
+            next: 0,
+            current: None,
+            points: Vec::new(),
+        });
+        set_text(&self.doc, "sweep-progress", "0 of 10 runs");
+        set_text(&self.doc, "sweep-run", "Stop");
+    }
+
+    pub fn toggle_sweep(&mut self) {
+        if self.sweep.as_ref().is_some_and(|s| s.next < s.speeds.len()) {
+            self.sweep = None;
+            set_text(&self.doc, "sweep-progress", "stopped");
+            set_text(&self.doc, "sweep-run", "Run speed sweep");
+        } else {
+            self.start_sweep();
+        }
+    }
+
+    /// Works on the sweep for at most `SWEEP_BUDGET_MS` of this frame.
+    fn work_on_sweep(&mut self) {
+        let Some(job) = self.sweep.as_mut() else {
+            return;
+        };
+        if job.next >= job.speeds.len() {
+            return;
+        }
+        let Some(perf) = web_sys::window().and_then(|w| w.performance()) else {
+            return;
+        };
+        let t0 = perf.now();
+        let mut finished_run = false;
+        while perf.now() - t0 < SWEEP_BUDGET_MS && job.next < job.speeds.len() {
+            if job.current.is_none() {
+                let mut s = job.base.clone();
+                s.speed = job.speeds[job.next];
+                match carausius_sim::trace::Recorder::new(&s, 0.05) {
+                    Ok(r) => job.current = Some(r),
+                    Err(_) => {
+                        job.next += 1;
+                        continue;
+                    }
+                }
+            }
+            let done = job.current.as_mut().is_some_and(|r| r.advance(500));
+            if done && let Some(r) = job.current.take() {
+                let m = GaitMetrics::compute(&r.finish(), SWEEP_SETTLE);
+                job.points.push(carausius_plot::SweepPoint {
+                    speed: job.speeds[job.next],
+                    group: String::new(),
+                    swing: m.swing_duration,
+                    stance: m.stance_duration,
+                    tcs: m.tcs,
+                });
+                job.next += 1;
+                finished_run = true;
+            }
+        }
+        if finished_run {
+            let (done, total) = (job.next, job.speeds.len());
+            let svg = carausius_plot::sweep(
+                &job.points,
+                &Figure::new(720.0, 280.0, "Speed sweep: stance and swing duration, TCS"),
+            );
+            set_html(&self.doc, "sweep", &svg);
+            set_text(
+                &self.doc,
+                "sweep-progress",
+                &format!("{done} of {total} runs"),
+            );
+            if done == total {
+                set_text(&self.doc, "sweep-run", "Run speed sweep");
+            }
+        }
     }
 
     /// Where the middle of the body is drawn, CSS pixels on the canvas.

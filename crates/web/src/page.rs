@@ -78,6 +78,7 @@ fn wire_controls(app: &Shared) {
         let id = select_value(&a.doc, "preset");
         a.apply_preset_id(&id);
     });
+    on(app, "sweep-run", "click", App::toggle_sweep);
     on(app, "copy-link", "click", |a| {
         a.update_link();
         let url = input(&a.doc, "link").map(|i| i.value()).unwrap_or_default();
@@ -454,4 +455,28 @@ pub fn carausius_screen_position(what: &str) -> JsValue {
 #[wasm_bindgen]
 pub fn carausius_memory_bytes() -> f64 {
     (core::arch::wasm32::memory_size(0) * 65536) as f64
+}
+
+/// Benchmark: nanoseconds per time step of the whole insect (six legs, all rules), the same
+/// scenario as the native `step` benchmark (40 mm/s on flat ground, after 5 s of walking).
+#[wasm_bindgen]
+pub fn carausius_bench_step(steps: u32) -> f64 {
+    let s = carausius_sim::Scenario {
+        duration: 3600.0,
+        ..carausius_sim::Scenario::default()
+    };
+    let Ok(mut sim) = carausius_sim::Simulation::new(&s) else {
+        return f64::NAN;
+    };
+    for _ in 0..5000 {
+        sim.step();
+    }
+    let Some(perf) = web_sys::window().and_then(|w| w.performance()) else {
+        return f64::NAN;
+    };
+    let t0 = perf.now();
+    for _ in 0..steps {
+        sim.step();
+    }
+    (perf.now() - t0) * 1e6 / steps.max(1) as f64
 }
