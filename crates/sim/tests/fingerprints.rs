@@ -13,11 +13,13 @@ const RANDOM: u64 = 8;
 
 #[wasm_bindgen_test]
 fn wasm_fingerprints_equal_the_native_ones() {
-    let native: serde_json::Value = serde_json::from_str(
-        option_env!("CARAUSIUS_NATIVE_FINGERPRINTS")
-            .expect("set CARAUSIUS_NATIVE_FINGERPRINTS to `carausius fingerprints --random 8` (scripts/test.sh does)"),
-    )
-    .expect("JSON");
+    // Read at build time, so that a build without it still compiles and says what is missing.
+    let Some(json) = option_env!("CARAUSIUS_NATIVE_FINGERPRINTS") else {
+        panic!(
+            "set CARAUSIUS_NATIVE_FINGERPRINTS to `carausius fingerprints --random 8` (scripts/test.sh does)"
+        );
+    };
+    let native: serde_json::Value = serde_json::from_str(json).expect("JSON");
     let mut cases: Vec<(String, carausius_sim::Scenario)> = PRESETS
         .iter()
         .map(|p| (p.id.to_string(), (p.scenario)()))
