@@ -11,7 +11,13 @@ fn leg() -> impl Strategy<Value = LegId> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(4000))]
+    #![proptest_config(ProptestConfig {
+        cases: 4000,
+        // A fixed seed: CI runs the same cases every time (failures found are kept in
+        // proptest-regressions/ and replayed first).
+        rng_seed: proptest::test_runner::RngSeed::Fixed(2),
+        ..ProptestConfig::default()
+    })]
 
     /// Any posture inside the joint limits reaches a point; from that point the inverse
     /// kinematics finds angles that reach it again.

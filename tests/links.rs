@@ -94,7 +94,13 @@ fn scenario() -> impl Strategy<Value = Scenario> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(2000))]
+    #![proptest_config(ProptestConfig {
+        cases: 2000,
+        // A fixed seed: CI runs the same cases every time (failures found are kept in
+        // proptest-regressions/ and replayed first).
+        rng_seed: proptest::test_runner::RngSeed::Fixed(3),
+        ..ProptestConfig::default()
+    })]
 
     #[test]
     fn encode_then_decode_is_the_identity(s in scenario()) {

@@ -58,7 +58,13 @@ fn scenario() -> impl Strategy<Value = Scenario> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(48))]
+    #![proptest_config(ProptestConfig {
+        cases: 48,
+        // A fixed seed: CI runs the same cases every time (failures found are kept in
+        // proptest-regressions/ and replayed first).
+        rng_seed: proptest::test_runner::RngSeed::Fixed(1),
+        ..ProptestConfig::default()
+    })]
 
     #[test]
     fn random_valid_scenarios_stay_finite_and_above_the_surface(s in scenario()) {
@@ -84,5 +90,33 @@ proptest! {
             prop_assert!(q.alpha.is_finite() && q.beta.is_finite() && q.gamma.is_finite());
         }
         prop_assert!(sim.stability_margin().is_finite() || sim.stability_margin() == f64::NEG_INFINITY);
+    }
+}
+
+/// A case the property test once found: steep, short rough ground at speed, where putting a
+/// tarsus back on the surface under a tilted body needs more than one correction.
+#[test]
+fn steep_rough_ground_at_speed_keeps_every_tarsus_on_or_above_it() {
+    let s = Scenario {
+        speed: 79.2011969058378,
+        duration: 30.0,
+        terrain: Terrain::Rough {
+            amplitude: 2.025582491087419,
+            wavelength: 6.0,
+            seed: 0,
+        },
+        seed: 0,
+        ..Scenario::default()
+    };
+    let mut sim = Simulation::new(&s).unwrap();
+    while !sim.finished() {
+        sim.step();
+        for leg in &sim.legs {
+            assert!(
+                leg.world.z >= s.terrain.height(leg.world.x, leg.world.y) - 1e-9,
+                "t = {}",
+                sim.t
+            );
+        }
     }
 }

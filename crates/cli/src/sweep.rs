@@ -90,25 +90,15 @@ pub fn speeds(text: &str) -> Result<Speeds, String> {
     Ok(Speeds(v))
 }
 
-const PATHS: [(&str, &str); 7] = [
-    ("1", "rule1"),
-    ("1c", "rule1_contra"),
-    ("2", "rule2_ipsi"),
-    ("2c", "rule2_contra"),
-    ("3", "rule3_ipsi"),
-    ("3c", "rule3_contra"),
-    ("4", "rule4"),
-];
-
 pub fn vary(text: &str) -> Result<Vary, String> {
     let (axis, rest) = text.split_once(':').unwrap_or((text, ""));
     match axis {
         "gain" => {
             let (path, r) = rest.split_once(':').ok_or("vary gain:PATH:FROM:TO:COUNT")?;
-            let path = PATHS
+            let path = carausius_sim::coordination::PATHS
                 .iter()
                 .find(|(k, _)| *k == path)
-                .map(|(_, p)| *p)
+                .map(|(k, _)| *k)
                 .ok_or("vary gain: PATH must be one of 1 1c 2 2c 3 3c 4")?;
             let values = range(r, "vary gain")?;
             let (lo, hi) = carausius_sim::scenario::GAIN_RANGE;
@@ -155,18 +145,10 @@ impl Vary {
     fn apply(&self, i: usize, s: &mut Scenario) -> String {
         match self {
             Vary::Gain { path, values } => {
-                let c = &mut s.coordination;
-                let p = match *path {
-                    "rule1_contra" => &mut c.rule1_contra,
-                    "rule2_ipsi" => &mut c.rule2_ipsi,
-                    "rule2_contra" => &mut c.rule2_contra,
-                    "rule3_ipsi" => &mut c.rule3_ipsi,
-                    "rule3_contra" => &mut c.rule3_contra,
-                    "rule4" => &mut c.rule4,
-                    _ => &mut c.rule1,
-                };
-                p.gain = values[i];
-                format!("{path}.gain={}", values[i])
+                if let Some(p) = s.coordination.path_mut(path) {
+                    p.gain = values[i];
+                }
+                format!("g{path}={}", values[i])
             }
             Vary::Seed { values } => {
                 s.seed = values[i];

@@ -56,3 +56,22 @@ pub async fn headless(
     let (device, queue) = device_for(&adapter).await?;
     Ok((device, queue, info))
 }
+
+/// The known pose and camera of the image tests: the default walk after 2 s (2,000 steps),
+/// seen from the right rear at 120 mm, not following.
+pub fn reference_view() -> (carausius_sim::Simulation, Scene, Camera) {
+    let mut sim = carausius_sim::Simulation::new(&carausius_sim::Scenario::default())
+        .expect("the default scenario is valid");
+    for _ in 0..2000 {
+        sim.step();
+    }
+    let s = scene(&sim, &SceneOptions::default());
+    let camera = Camera {
+        view: View::Orbit,
+        target: s.focus,
+        distance: 120.0,
+        follow: false,
+        ..Camera::default()
+    };
+    (sim, s, camera)
+}

@@ -8,8 +8,8 @@
 use std::cell::Cell;
 use std::rc::Rc;
 
-use carausius_render::{Camera, Offscreen, Renderer, SceneOptions, View, scene};
-use carausius_sim::{Scenario, Simulation};
+use carausius_render::{Camera, Offscreen, Renderer};
+use carausius_sim::Simulation;
 use glam::Vec2;
 use wasm_bindgen_test::*;
 
@@ -60,18 +60,7 @@ async fn draw(backends: wgpu::Backends) -> Result<(Vec<u8>, String, Camera, Simu
         .map_err(|e| e.to_string())?;
     let backend = format!("{:?}", adapter.get_info().backend);
     let (device, queue) = carausius_render::device_for(&adapter).await?;
-    let mut sim = Simulation::new(&Scenario::default()).unwrap();
-    for _ in 0..2000 {
-        sim.step();
-    }
-    let s = scene(&sim, &SceneOptions::default());
-    let camera = Camera {
-        view: View::Orbit,
-        target: s.focus,
-        distance: 120.0,
-        follow: false,
-        ..Camera::default()
-    };
+    let (sim, s, camera) = carausius_render::reference_view();
     device.on_uncaptured_error(std::sync::Arc::new(|e: wgpu::Error| {
         web_sys::console::error_1(&format!("wgpu: {e}").into());
     }));

@@ -5,8 +5,8 @@
 
 use std::path::{Path, PathBuf};
 
-use carausius_render::{Camera, Offscreen, Renderer, SceneOptions, View, scene};
-use carausius_sim::{Scenario, Simulation};
+use carausius_render::{Camera, Offscreen, Renderer};
+use carausius_sim::Simulation;
 use glam::Vec2;
 
 const W: u32 = 320;
@@ -35,18 +35,7 @@ fn with_suffix(path: &Path, suffix: &str) -> PathBuf {
 
 /// The insect after 2 s of walking at 40 mm/s, seen from the front right.
 fn render() -> (Vec<u8>, Camera, Simulation) {
-    let mut sim = Simulation::new(&Scenario::default()).unwrap();
-    for _ in 0..2000 {
-        sim.step();
-    }
-    let s = scene(&sim, &SceneOptions::default());
-    let camera = Camera {
-        view: View::Orbit,
-        target: s.focus,
-        distance: 120.0,
-        follow: false,
-        ..Camera::default()
-    };
+    let (sim, s, camera) = carausius_render::reference_view();
     let (device, queue, info) = pollster::block_on(carausius_render::headless(
         wgpu::Backends::VULKAN | wgpu::Backends::GL,
     ))

@@ -194,10 +194,51 @@ impl Default for Coordination {
     }
 }
 
-/// The rule paths by name, for switches in the CLI and the page.
-pub const RULE_NAMES: [&str; 4] = ["1", "2", "3", "4"];
+/// The seven rule paths: (short key, field). The short keys name them in links and in the
+/// CLI: a rule's number, `c` for its contralateral path.
+pub const PATHS: [(&str, &str); 7] = [
+    ("1", "rule1"),
+    ("1c", "rule1_contra"),
+    ("2", "rule2_ipsi"),
+    ("2c", "rule2_contra"),
+    ("3", "rule3_ipsi"),
+    ("3c", "rule3_contra"),
+    ("4", "rule4"),
+];
 
 impl Coordination {
+    /// The rule paths, in the order of [`PATHS`].
+    pub fn paths(&self) -> [&RulePath; 7] {
+        [
+            &self.rule1,
+            &self.rule1_contra,
+            &self.rule2_ipsi,
+            &self.rule2_contra,
+            &self.rule3_ipsi,
+            &self.rule3_contra,
+            &self.rule4,
+        ]
+    }
+
+    /// The rule paths, mutable, in the order of [`PATHS`].
+    pub fn paths_mut(&mut self) -> [&mut RulePath; 7] {
+        [
+            &mut self.rule1,
+            &mut self.rule1_contra,
+            &mut self.rule2_ipsi,
+            &mut self.rule2_contra,
+            &mut self.rule3_ipsi,
+            &mut self.rule3_contra,
+            &mut self.rule4,
+        ]
+    }
+
+    /// The rule path with short key `key` (see [`PATHS`]).
+    pub fn path_mut(&mut self, key: &str) -> Option<&mut RulePath> {
+        let i = PATHS.iter().position(|(k, _)| *k == key)?;
+        self.paths_mut().into_iter().nth(i)
+    }
+
     /// Switches rules on or off as a set: `rules` lists the rule numbers to keep on.
     pub fn enable_only(&mut self, rules: &[u8]) {
         let on = |n: u8| rules.contains(&n);

@@ -23,6 +23,7 @@
 
 use serde_json::Value;
 
+use crate::coordination::PATHS;
 use crate::geometry::LegId;
 use crate::scenario::{Hold, Scenario, SpeedPoint, StartPosture};
 use crate::terrain::Terrain;
@@ -37,17 +38,6 @@ pub struct Decoded {
     /// One line per problem, naming the field and what was done.
     pub warnings: Vec<String>,
 }
-
-/// The rule paths: (short key, path in the scenario's JSON).
-const PATHS: [(&str, &str); 7] = [
-    ("1", "rule1"),
-    ("1c", "rule1_contra"),
-    ("2", "rule2_ipsi"),
-    ("2c", "rule2_contra"),
-    ("3", "rule3_ipsi"),
-    ("3c", "rule3_contra"),
-    ("4", "rule4"),
-];
 
 /// Fields with their own short key, not written by path.
 const SHORT: [&str; 8] = [
@@ -217,23 +207,23 @@ pub fn encode(s: &Scenario) -> String {
             .collect();
         parts.push(format!("h={}", hs.join(",")));
     }
-    let (sv, dv) = (
-        serde_json::to_value(s).expect("scenarios serialise"),
-        serde_json::to_value(&d).expect("scenarios serialise"),
-    );
     let mut off = Vec::new();
-    for (key, path) in PATHS {
-        let (p, q) = (&sv["coordination"][path], &dv["coordination"][path]);
-        if p["enabled"] == Value::Bool(false) {
-            off.push(key);
+    let defaults = d.coordination.paths();
+    for (((key, _), p), q) in PATHS.iter().zip(s.coordination.paths()).zip(defaults) {
+        if !p.enabled {
+            off.push(*key);
         }
-        if p["gain"] != q["gain"] {
-            parts.push(format!("g{key}={}", p["gain"]));
+        if p.gain != q.gain {
+            parts.push(format!("g{key}={}", num(p.gain)));
         }
     }
     if !off.is_empty() {
         parts.push(format!("off={}", off.join(",")));
     }
+    let (sv, dv) = (
+        serde_json::to_value(s).expect("scenarios serialise"),
+        serde_json::to_value(&d).expect("scenarios serialise"),
+    );
     let defaults: std::collections::BTreeMap<String, Value> =
         leaves(&dv, &dv).into_iter().collect();
     for (path, v) in leaves(&sv, &dv) {
@@ -333,20 +323,20 @@ pub fn decode(link: &str) -> Decoded {
             },
             "off" => {
                 for k in value.split(',').filter(|k| !k.is_empty()) {
-                    match path_of(k) {
-                        Some(p) => rule_path(&mut s, p).enabled = false,
+                    match s.coordination.path_mut(k) {
+                        Some(p) => p.enabled = false,
                         None => {
                             warnings.push(format!("off={value:.40}: no rule path {k:.8}; ignored"))
                         }
                     }
                 }
             }
-            k if k.starts_with('g') && path_of(&k[1..]).is_some() => match value.parse::<f64>() {
-                Ok(v) if v.is_finite() => {
-                    rule_path(&mut s, path_of(&k[1..]).unwrap_or("rule1")).gain = v
+            k if k.starts_with('g') && PATHS.iter().any(|(p, _)| *p == &k[1..]) => {
+                match (value.parse::<f64>(), s.coordination.path_mut(&k[1..])) {
+                    (Ok(v), Some(p)) if v.is_finite() => p.gain = v,
+                    _ => warnings.push(bad("not a number")),
                 }
-                _ => warnings.push(bad("not a number")),
-            },
+            }
             _ => generic.push((key, value)),
         }
     }
@@ -397,23 +387,6 @@ fn leaf_value(text: &str) -> Value {
             serde_json::from_str(text).unwrap_or_else(|_| Value::String(text.to_string()))
         }
         _ => Value::String(text.to_string()),
-    }
-}
-
-fn path_of(key: &str) -> Option<&'static str> {
-    PATHS.iter().find(|(k, _)| *k == key).map(|(_, p)| *p)
-}
-
-fn rule_path<'a>(s: &'a mut Scenario, path: &str) -> &'a mut crate::coordination::RulePath {
-    let c = &mut s.coordination;
-    match path {
-        "rule1_contra" => &mut c.rule1_contra,
-        "rule2_ipsi" => &mut c.rule2_ipsi,
-        "rule2_contra" => &mut c.rule2_contra,
-        "rule3_ipsi" => &mut c.rule3_ipsi,
-        "rule3_contra" => &mut c.rule3_contra,
-        "rule4" => &mut c.rule4,
-        _ => &mut c.rule1,
     }
 }
 

@@ -611,12 +611,14 @@ fn place_on_ground(terrain: &Terrain, frame: &Frame, leg: &mut LegState) {
         }
     }
     leg.world = frame.to_world(leg.pos);
-    for _ in 0..3 {
+    // Raising the tarsus in the body frame moves it a little sideways when the body is tilted,
+    // onto ground of another height: repeat, overshooting, until it is not below.
+    for _ in 0..12 {
         let below = terrain.height(leg.world.x, leg.world.y) - leg.world.z;
         if below <= 0.0 {
             break;
         }
-        leg.pos.z += 1.01 * below + 1e-12;
+        leg.pos.z += 1.5 * below + 1e-12;
         leg.world = frame.to_world(leg.pos);
     }
 }

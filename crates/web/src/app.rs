@@ -5,7 +5,7 @@ use std::collections::VecDeque;
 
 use carausius_plot::{Figure, PathFrame};
 use carausius_render::{SceneOptions, View};
-use carausius_sim::coordination::{Coordination, RulePath};
+use carausius_sim::coordination::Coordination;
 use carausius_sim::scenario::GAIN_RANGE;
 use carausius_sim::{
     GaitMetrics, LegId, Sample, Scenario, Simulation, StartPosture, StepEvent, Terrain, Trace,
@@ -26,7 +26,8 @@ pub const SAMPLE: f64 = 0.01;
 /// falls behind real time instead of freezing the page.
 const MAX_PER_FRAME: f64 = 0.25;
 
-/// The rule paths with their control ids: (checkbox id, gain input id).
+/// The rule paths' controls, in the order of `coordination::PATHS`: (checkbox id, gain input
+/// id).
 pub const PATHS: [(&str, &str); 7] = [
     ("rule1", "gain-rule1"),
     ("rule1-contra", "gain-rule1-contra"),
@@ -36,18 +37,6 @@ pub const PATHS: [(&str, &str); 7] = [
     ("rule3-contra", "gain-rule3-contra"),
     ("rule4", "gain-rule4"),
 ];
-
-fn paths(c: &mut Coordination) -> [&mut RulePath; 7] {
-    [
-        &mut c.rule1,
-        &mut c.rule1_contra,
-        &mut c.rule2_ipsi,
-        &mut c.rule2_contra,
-        &mut c.rule3_ipsi,
-        &mut c.rule3_contra,
-        &mut c.rule4,
-    ]
-}
 
 pub struct App {
     pub doc: Document,
@@ -157,13 +146,13 @@ impl App {
 
     pub fn coordination_from_controls(&mut self) -> Coordination {
         let mut c = Coordination::default();
-        let defaults: Vec<f64> = paths(&mut c.clone()).iter().map(|p| p.gain).collect();
+        let defaults: Vec<f64> = c.paths().iter().map(|p| p.gain).collect();
         let values: Vec<(bool, f64)> = PATHS
             .iter()
             .zip(&defaults)
             .map(|((on, gain), d)| (checked(&self.doc, on), self.read(gain, GAIN_RANGE, *d)))
             .collect();
-        for (p, (on, gain)) in paths(&mut c).into_iter().zip(values) {
+        for (p, (on, gain)) in c.paths_mut().into_iter().zip(values) {
             p.enabled = on;
             p.gain = gain;
         }
@@ -242,8 +231,7 @@ impl App {
         set_number(d, "terrain-x0", x0);
         set_number(d, "terrain-length", length);
         set_number(d, "terrain-size", size);
-        let mut c = s.coordination.clone();
-        for ((on, gain), p) in PATHS.iter().zip(paths(&mut c)) {
+        for ((on, gain), p) in PATHS.iter().zip(s.coordination.paths()) {
             set_checked(d, on, p.enabled);
             set_number(d, gain, p.gain);
         }
