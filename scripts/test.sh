@@ -9,8 +9,6 @@ step() { printf '\n==> %s\n' "$*"; }
 step "tools"
 scripts/install-tools.sh test
 export CHROMEDRIVER=/usr/bin/chromedriver
-# Vulkan on lavapipe for the renderer's native image test.
-export WGPU_BACKEND="${WGPU_BACKEND:-vulkan}"
 
 step "format"
 cargo fmt --all -- --check

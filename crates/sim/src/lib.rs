@@ -6,7 +6,9 @@
 //! neighbours ([`coordination`]); joint angles come from closed-form inverse kinematics of the
 //! tarsus ([`geometry`]); body height, pitch and roll result from spring-like height control in
 //! the stance legs ([`body`]) over the ground ([`terrain`]). A [`Scenario`] holds everything that
-//! determines a run, a [`Simulation`] steps it, a [`Trace`] records it and [`metrics`] measure it.
+//! determines a run, a [`Simulation`] steps it, a [`Trace`] records it and [`metrics`] measure it;
+//! [`link`] writes a scenario as a URL fragment and reads it back, [`presets`] holds the paper's
+//! figures as scenarios.
 //!
 //! U. Müller-Wilm, H. Cruse, J. Dean, H.-J. Weidemann, J. Eltze, F. Pfeiffer (1992). Kinematic
 //! model of a stick insect as an example of a six-legged walking system. *Adaptive Behavior*
