@@ -230,6 +230,7 @@ for (const backend of ['webgpu', 'webgl']) {
       f.first_insect_frame_ms = Math.round(s.first_insect_frame_ms);
       f.wasm_step_ns = Number((await page.evaluate(() => window.wasmBindings.carausius_bench_step(200000))).toFixed(1));
       f.frame_main_thread_p95_ms = Number(s.frame_ms_p95.toFixed(2));
+      f.frame_mean_ms_simulate_draw3d_plot = s.frame_mean_ms.map((v) => Number(v.toFixed(2)));
       f.frames_measured = s.frames;
       const cdp = await page.context().newCDPSession(page);
       const heap = async () => {

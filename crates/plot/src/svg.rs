@@ -1,5 +1,5 @@
 //! A minimal SVG writer: a document, axes with ticks, polylines, rectangles and text. Numbers
-//! are written with two decimals, which is finer than a pixel at any sensible size.
+//! are written with two decimals (path points with one), finer than a pixel at any sensible size.
 
 use std::fmt::Write;
 
@@ -148,7 +148,7 @@ impl Svg {
                 pen_down = false;
                 continue;
             }
-            let _ = write!(d, "{}{x:.2},{y:.2}", if pen_down { 'L' } else { 'M' });
+            let _ = write!(d, "{}{x:.1},{y:.1}", if pen_down { 'L' } else { 'M' });
             pen_down = true;
         }
         if !d.is_empty() {
@@ -213,7 +213,7 @@ mod tests {
         let mut s = Svg::new(10.0, 10.0, "t");
         s.polyline([(0.0, 0.0), (1.0, f64::NAN), (2.0, 2.0)].into_iter(), "");
         let out = s.finish();
-        assert!(out.contains("M0.00,0.00M2.00,2.00"));
+        assert!(out.contains("M0.0,0.0M2.0,2.0"));
         assert!(!out.contains("NaN"));
     }
 }

@@ -66,6 +66,9 @@ pub struct App {
     /// Run fingerprint of the scenario in the link.
     pub fingerprint: Option<String>,
     pub sweep: Option<SweepJob>,
+    /// Main-thread milliseconds spent, summed over frames: simulating, drawing in 3D, plotting
+    /// (with the sweep), and the number of frames.
+    pub frame_parts: [f64; 4],
 }
 
 /// A speed sweep running in the background of the page, a few milliseconds per frame.
@@ -110,6 +113,7 @@ impl App {
             since_link: 0.0,
             fingerprint: None,
             sweep: None,
+            frame_parts: [0.0; 4],
         };
         app.reset();
         app
@@ -374,6 +378,9 @@ impl App {
 
     /// One animation frame at `now_ms`.
     pub fn frame(&mut self, now_ms: f64) {
+        let perf = web_sys::window().and_then(|w| w.performance());
+        let clock = || perf.as_ref().map_or(0.0, |p| p.now());
+        let t0 = clock();
         let rate = number(&self.doc, "rate").unwrap_or(1.0).clamp(0.1, 4.0);
         if let (true, Some(last)) = (self.playing, self.last_frame) {
             self.advance(((now_ms - last) / 1000.0).max(0.0) * rate, false);
@@ -383,12 +390,22 @@ impl App {
         if self.link_dirty && self.since_link >= 0.3 {
             self.update_link();
         }
+        let t1 = clock();
         self.draw_3d();
+        let t2 = clock();
         self.work_on_sweep();
         if self.since_plots >= 0.05 {
             self.since_plots = 0.0;
             self.draw_plot(self.next_plot);
             self.next_plot = (self.next_plot + 1) % 3;
+        }
+        let t3 = clock();
+        for (part, ms) in self
+            .frame_parts
+            .iter_mut()
+            .zip([t1 - t0, t2 - t1, t3 - t2, 1.0])
+        {
+            *part += ms;
         }
     }
 
@@ -412,10 +429,10 @@ impl App {
         self.samples.iter().copied().collect()
     }
 
-    /// Every other sample of the window: 50 points a second is smooth at plot size and halves
-    /// the work of drawing.
+    /// Every third sample of the window: 33 points a second is smooth at plot size and cuts
+    /// the work of drawing to a third.
     fn plot_samples(&self) -> Vec<Sample> {
-        self.samples.iter().step_by(2).copied().collect()
+        self.samples.iter().step_by(3).copied().collect()
     }
 
     pub fn step_pattern_svg(&self) -> String {

@@ -402,6 +402,8 @@ pub fn carausius_state() -> JsValue {
             metrics: &'a Option<carausius_sim::GaitMetrics>,
             held: Vec<&'static str>,
             fingerprint: Option<&'a str>,
+            /// Mean main-thread ms per frame: simulating, drawing in 3D, plotting.
+            frame_mean_ms: [f64; 3],
         }
         let state = State {
             t: a.sim.t,
@@ -419,6 +421,11 @@ pub fn carausius_state() -> JsValue {
                 .map(|h| h.leg.name())
                 .collect(),
             fingerprint: a.fingerprint.as_deref(),
+            frame_mean_ms: {
+                let [sim, view, plots, n] = a.frame_parts;
+                let n = n.max(1.0);
+                [sim / n, view / n, plots / n]
+            },
         };
         let json = serde_wasm_bindgen::Serializer::json_compatible();
         serde::Serialize::serialize(&state, &json).unwrap_or(JsValue::NULL)
