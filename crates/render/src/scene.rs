@@ -151,6 +151,24 @@ pub fn scene(sim: &Simulation, options: &SceneOptions) -> Scene {
     }
 }
 
+/// Adds footprints, the places where tarsi touched down (trails), as small flat dots in each
+/// leg's colour, older ones fainter towards the ground colour.
+pub fn add_footprints(scene: &mut Scene, footprints: &[(LegId, Vec3)]) {
+    let n = footprints.len().max(1) as f32;
+    for (k, (leg, p)) in footprints.iter().enumerate() {
+        let fresh = 0.35 + 0.65 * (k as f32 + 1.0) / n;
+        let c = LEG_COLOURS[leg.index()];
+        let g = GROUND_COLOUR;
+        let colour = [0, 1, 2].map(|i| g[i] + (c[i] - g[i]) * fresh);
+        scene.parts.push(ball(
+            Vec3::new(p.x, p.y, p.z + 0.03),
+            Vec3::new(0.9, 0.9, 0.05),
+            Quat::IDENTITY,
+            colour,
+        ));
+    }
+}
+
 /// The leg whose drawn segments pass nearest to the pixel `at` (within `radius` pixels), given
 /// a projection of world points to pixels.
 pub fn pick_leg(
@@ -192,6 +210,15 @@ mod tests {
         let s = scene(&sim, &SceneOptions::default());
         // Five body parts, and for each leg three segments, a knee and a contact dot.
         assert_eq!(s.parts.len(), 5 + 6 * 5);
+    }
+
+    #[test]
+    fn footprints_add_one_dot_each() {
+        let sim = Simulation::new(&Scenario::default()).unwrap();
+        let mut s = scene(&sim, &SceneOptions::default());
+        let before = s.parts.len();
+        add_footprints(&mut s, &[(LegId::L1, Vec3::ZERO), (LegId::R3, Vec3::X)]);
+        assert_eq!(s.parts.len(), before + 2);
     }
 
     #[test]

@@ -69,7 +69,12 @@ pub struct App {
     /// Main-thread milliseconds spent, summed over frames: simulating, drawing in 3D, plotting
     /// (with the sweep), and the number of frames.
     pub frame_parts: [f64; 4],
+    /// The last touchdowns, for the trails: (leg, world position).
+    footprints: VecDeque<(LegId, glam::Vec3)>,
 }
+
+/// How many footprints the trails keep.
+const FOOTPRINTS: usize = 72;
 
 /// A speed sweep running in the background of the page, a few milliseconds per frame.
 pub struct SweepJob {
@@ -114,6 +119,7 @@ impl App {
             fingerprint: None,
             sweep: None,
             frame_parts: [0.0; 4],
+            footprints: VecDeque::new(),
         };
         app.reset();
         app
@@ -262,6 +268,7 @@ impl App {
         self.samples.clear();
         self.history.clear();
         self.events.clear();
+        self.footprints.clear();
         let first = Sample::of(&self.sim);
         self.samples.push_back(first);
         self.history.push_back(first);
@@ -354,6 +361,16 @@ impl App {
             self.owed -= dt;
             self.sim.step();
             self.events.extend(self.sim.events().copied());
+            for e in self
+                .sim
+                .events()
+                .filter(|e| e.kind == carausius_sim::EventKind::TouchDown)
+            {
+                self.footprints.push_back((e.leg, e.world.as_vec3()));
+                if self.footprints.len() > FOOTPRINTS {
+                    self.footprints.pop_front();
+                }
+            }
             self.since_sample += dt;
             self.since_plots += dt;
             self.since_metrics += dt;
@@ -415,7 +432,11 @@ impl App {
             highlight: Some(self.leg),
         };
         if let Some(view) = self.view.as_mut() {
-            let scene = carausius_render::scene(&self.sim, &options);
+            let mut scene = carausius_render::scene(&self.sim, &options);
+            if checked(&self.doc, "trails") {
+                let prints: Vec<_> = self.footprints.iter().copied().collect();
+                carausius_render::scene::add_footprints(&mut scene, &prints);
+            }
             view.draw(&scene);
             if self.first_insect_frame.is_none() {
                 self.first_insect_frame = web_sys::window()
