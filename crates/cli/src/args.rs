@@ -3,8 +3,7 @@
 use std::path::PathBuf;
 
 use carausius_sim::scenario::{DURATION_RANGE, SPEED_RANGE};
-use carausius_sim::terrain::{MAX_HOLE_DEPTH, MAX_ROUGH_AMPLITUDE, MAX_STEP_HEIGHT};
-use carausius_sim::{Hold, LegId, Scenario, StartError, StartPosture, Terrain};
+use carausius_sim::{Hold, Scenario, StartError, StartPosture, Terrain};
 
 /// A one-line error about the command line or its input.
 #[derive(Debug)]
@@ -145,8 +144,11 @@ fn number(s: &str, what: &str) -> Result<f64, String> {
     }
 }
 
-fn in_range(s: &str, what: &str, (lo, hi): (f64, f64), unit: &str) -> Result<f64, String> {
-    let v = number(s, what)?;
+fn in_range(s: &str, what: &str, range: (f64, f64), unit: &str) -> Result<f64, String> {
+    within(number(s, what)?, what, range, unit)
+}
+
+fn within(v: f64, what: &str, (lo, hi): (f64, f64), unit: &str) -> Result<f64, String> {
     if v >= lo && v <= hi {
         Ok(v)
     } else {
@@ -192,45 +194,17 @@ pub fn start(s: &str) -> Result<StartPosture, String> {
 }
 
 pub fn hold(s: &str) -> Result<Hold, String> {
-    let form =
-        "hold must be LEG:START_S:DURATION_S with LEG one of L1 L2 L3 R1 R2 R3, e.g. R2:4.0:0.6";
-    let parts: Vec<&str> = s.split(':').collect();
-    let [leg, start, duration] = parts[..] else {
-        return Err(form.into());
-    };
-    let leg = LegId::parse(leg).ok_or_else(|| form.to_string())?;
-    Ok(Hold {
-        leg,
-        start: in_range(start, "hold start", DURATION_RANGE, " s")?,
-        duration: in_range(duration, "hold duration", (0.0, 60.0), " s")?,
-    })
+    let h: Hold = s.parse()?;
+    within(h.start, "hold start", DURATION_RANGE, " s")?;
+    within(h.duration, "hold duration", (0.0, 60.0), " s")?;
+    Ok(h)
 }
 
+/// A terrain in the text form of links (see `Terrain`'s `FromStr`), inside its ranges.
 pub fn terrain(s: &str) -> Result<Terrain, String> {
-    let form =
-        "terrain must be flat, obstacle:X0:LENGTH:HEIGHT, hole:X0:LENGTH:DEPTH or rough:AMPLITUDE";
-    let parts: Vec<&str> = s.trim().split(':').collect();
-    let x = |v: &str| in_range(v, "terrain x0", (-1e4, 1e4), " mm");
-    let length = |v: &str| in_range(v, "terrain length", (0.5, 1e4), " mm");
-    match parts[..] {
-        ["flat"] => Ok(Terrain::Flat),
-        ["obstacle", x0, l, h] => Ok(Terrain::Obstacle {
-            x0: x(x0)?,
-            length: length(l)?,
-            height: in_range(h, "obstacle height", (0.0, MAX_STEP_HEIGHT), " mm")?,
-        }),
-        ["hole", x0, l, d] => Ok(Terrain::Hole {
-            x0: x(x0)?,
-            length: length(l)?,
-            depth: in_range(d, "hole depth", (0.0, MAX_HOLE_DEPTH), " mm")?,
-        }),
-        ["rough", a] => Ok(Terrain::Rough {
-            amplitude: in_range(a, "rough amplitude", (0.0, MAX_ROUGH_AMPLITUDE), " mm")?,
-            wavelength: 12.0,
-            seed: 0,
-        }),
-        _ => Err(form.into()),
-    }
+    let t: Terrain = s.parse()?;
+    carausius_sim::scenario::check_terrain(&t).map_err(|e| e.to_string())?;
+    Ok(t)
 }
 
 pub fn rules(s: &str) -> Result<RuleSet, String> {
@@ -254,6 +228,7 @@ pub fn rules(s: &str) -> Result<RuleSet, String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use carausius_sim::LegId;
 
     #[test]
     fn parsers_accept_good_and_name_bad_values() {

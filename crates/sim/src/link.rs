@@ -24,7 +24,6 @@
 use serde_json::Value;
 
 use crate::coordination::PATHS;
-use crate::geometry::LegId;
 use crate::scenario::{Hold, Scenario, SpeedPoint, StartPosture};
 use crate::terrain::Terrain;
 
@@ -109,23 +108,6 @@ fn unescape(s: &str) -> String {
     String::from_utf8_lossy(&out).into_owned()
 }
 
-fn terrain_text(t: &Terrain) -> String {
-    match *t {
-        Terrain::Flat => "flat".into(),
-        Terrain::Obstacle { x0, length, height } => {
-            format!("obstacle:{}:{}:{}", num(x0), num(length), num(height))
-        }
-        Terrain::Hole { x0, length, depth } => {
-            format!("hole:{}:{}:{}", num(x0), num(length), num(depth))
-        }
-        Terrain::Rough {
-            amplitude,
-            wavelength,
-            seed,
-        } => format!("rough:{}:{}:{seed}", num(amplitude), num(wavelength)),
-    }
-}
-
 fn start_text(s: &StartPosture) -> String {
     match s {
         StartPosture::Default => "default".into(),
@@ -194,17 +176,13 @@ pub fn encode(s: &Scenario) -> String {
         parts.push(format!("seed={}", s.seed));
     }
     if s.terrain != d.terrain {
-        parts.push(format!("t={}", terrain_text(&s.terrain)));
+        parts.push(format!("t={}", s.terrain));
     }
     if s.start != d.start {
         parts.push(format!("st={}", start_text(&s.start)));
     }
     if !s.holds.is_empty() {
-        let hs: Vec<String> = s
-            .holds
-            .iter()
-            .map(|h| format!("{}:{}:{}", h.leg, num(h.start), num(h.duration)))
-            .collect();
+        let hs: Vec<String> = s.holds.iter().map(Hold::to_string).collect();
         parts.push(format!("h={}", hs.join(",")));
     }
     let mut off = Vec::new();
@@ -307,9 +285,9 @@ pub fn decode(link: &str) -> Decoded {
                 Some(v) => s.speed_schedule = v,
                 None => warnings.push(bad("not a list of T:SPEED points")),
             },
-            "t" => match parse_terrain(&value) {
-                Some(t) => s.terrain = t,
-                None => warnings.push(bad(
+            "t" => match value.parse::<Terrain>() {
+                Ok(t) => s.terrain = t,
+                Err(_) => warnings.push(bad(
                     "not a terrain (flat, obstacle:X0:L:H, hole:X0:L:D, rough:A:W:SEED)",
                 )),
             },
@@ -409,37 +387,6 @@ fn parse_schedule(v: &str) -> Option<Vec<SpeedPoint>> {
         .collect()
 }
 
-fn parse_terrain(v: &str) -> Option<Terrain> {
-    let mut parts = v.split(':');
-    let kind = parts.next()?;
-    let rest: Vec<&str> = parts.collect();
-    let n =
-        |i: usize| -> Option<f64> { rest.get(i)?.parse::<f64>().ok().filter(|x| x.is_finite()) };
-    Some(match (kind, rest.len()) {
-        ("flat", 0) => Terrain::Flat,
-        ("obstacle", 3) => Terrain::Obstacle {
-            x0: n(0)?,
-            length: n(1)?,
-            height: n(2)?,
-        },
-        ("hole", 3) => Terrain::Hole {
-            x0: n(0)?,
-            length: n(1)?,
-            depth: n(2)?,
-        },
-        ("rough", 1..=3) => Terrain::Rough {
-            amplitude: n(0)?,
-            wavelength: if rest.len() > 1 { n(1)? } else { 12.0 },
-            seed: if rest.len() > 2 {
-                rest[2].parse().ok()?
-            } else {
-                0
-            },
-        },
-        _ => return None,
-    })
-}
-
 fn parse_start(v: &str) -> Option<StartPosture> {
     Some(match v {
         "default" => StartPosture::Default,
@@ -457,17 +404,7 @@ fn parse_start(v: &str) -> Option<StartPosture> {
 fn parse_holds(v: &str) -> Option<Vec<Hold>> {
     v.split(',')
         .filter(|p| !p.is_empty())
-        .map(|p| {
-            let mut it = p.split(':');
-            let leg = LegId::parse(it.next()?)?;
-            let start = it.next()?.parse::<f64>().ok().filter(|x| x.is_finite())?;
-            let duration = it.next()?.parse::<f64>().ok().filter(|x| x.is_finite())?;
-            it.next().is_none().then_some(Hold {
-                leg,
-                start,
-                duration,
-            })
-        })
+        .map(|p| p.parse().ok())
         .collect()
 }
 

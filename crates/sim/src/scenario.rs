@@ -45,6 +45,34 @@ pub struct Hold {
     pub duration: f64,
 }
 
+/// The short text form used by links and the CLI: `LEG:START:DURATION`, e.g. `R2:4:0.6`.
+impl std::fmt::Display for Hold {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}:{}:{}", self.leg, self.start, self.duration)
+    }
+}
+
+impl std::str::FromStr for Hold {
+    type Err = String;
+
+    fn from_str(v: &str) -> Result<Hold, String> {
+        let form = "hold must be LEG:START_S:DURATION_S with LEG one of L1 L2 L3 R1 R2 R3, e.g. R2:4.0:0.6";
+        let parts: Vec<&str> = v.split(':').collect();
+        let [leg, start, duration] = parts[..] else {
+            return Err(form.into());
+        };
+        let number = |x: &str| x.trim().parse::<f64>().ok().filter(|x| x.is_finite());
+        match (LegId::parse(leg), number(start), number(duration)) {
+            (Some(leg), Some(start), Some(duration)) => Ok(Hold {
+                leg,
+                start,
+                duration,
+            }),
+            _ => Err(form.into()),
+        }
+    }
+}
+
 /// Everything that determines a run. `Default` is a standard straight walk.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -125,6 +153,47 @@ fn check(field: &str, v: f64, (lo, hi): (f64, f64), unit: &str) -> Result<(), Sc
     }
 }
 
+/// Checks the terrain's parameters against their ranges; errors name the field.
+pub fn check_terrain(t: &Terrain) -> Result<(), ScenarioError> {
+    match *t {
+        Terrain::Flat => {}
+        Terrain::Obstacle { x0, length, height } => {
+            check("terrain.x0", x0, (-1e4, 1e4), " mm")?;
+            check("terrain.length", length, (0.5, 1e4), " mm")?;
+            check(
+                "terrain.height",
+                height,
+                (0.0, terrain::MAX_STEP_HEIGHT),
+                " mm",
+            )?;
+        }
+        Terrain::Hole { x0, length, depth } => {
+            check("terrain.x0", x0, (-1e4, 1e4), " mm")?;
+            check("terrain.length", length, (0.5, 1e4), " mm")?;
+            check(
+                "terrain.depth",
+                depth,
+                (0.0, terrain::MAX_HOLE_DEPTH),
+                " mm",
+            )?;
+        }
+        Terrain::Rough {
+            amplitude,
+            wavelength,
+            ..
+        } => {
+            check(
+                "terrain.amplitude",
+                amplitude,
+                (0.0, terrain::MAX_ROUGH_AMPLITUDE),
+                " mm",
+            )?;
+            check("terrain.wavelength", wavelength, (4.0, 200.0), " mm")?;
+        }
+    }
+    Ok(())
+}
+
 impl Scenario {
     /// Walking speed at time `t`, from the schedule.
     pub fn speed_at(&self, t: f64) -> f64 {
@@ -171,42 +240,7 @@ impl Scenario {
             )?;
             last = p.t;
         }
-        match self.terrain {
-            Terrain::Flat => {}
-            Terrain::Obstacle { x0, length, height } => {
-                check("terrain.x0", x0, (-1e4, 1e4), " mm")?;
-                check("terrain.length", length, (0.5, 1e4), " mm")?;
-                check(
-                    "terrain.height",
-                    height,
-                    (0.0, terrain::MAX_STEP_HEIGHT),
-                    " mm",
-                )?;
-            }
-            Terrain::Hole { x0, length, depth } => {
-                check("terrain.x0", x0, (-1e4, 1e4), " mm")?;
-                check("terrain.length", length, (0.5, 1e4), " mm")?;
-                check(
-                    "terrain.depth",
-                    depth,
-                    (0.0, terrain::MAX_HOLE_DEPTH),
-                    " mm",
-                )?;
-            }
-            Terrain::Rough {
-                amplitude,
-                wavelength,
-                ..
-            } => {
-                check(
-                    "terrain.amplitude",
-                    amplitude,
-                    (0.0, terrain::MAX_ROUGH_AMPLITUDE),
-                    " mm",
-                )?;
-                check("terrain.wavelength", wavelength, (4.0, 200.0), " mm")?;
-            }
-        }
+        check_terrain(&self.terrain)?;
         if let StartPosture::Explicit { x } = &self.start {
             for (i, (leg, &v)) in LegId::ALL.iter().zip(x).enumerate() {
                 let plan = self.step.plan(leg.segment());

@@ -88,6 +88,67 @@ impl Terrain {
     }
 }
 
+/// The short text form used by links and the CLI: `flat`, `obstacle:X0:LENGTH:HEIGHT`,
+/// `hole:X0:LENGTH:DEPTH`, `rough:AMPLITUDE:WAVELENGTH:SEED` (mm; numbers written exactly).
+impl std::fmt::Display for Terrain {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match *self {
+            Terrain::Flat => f.write_str("flat"),
+            Terrain::Obstacle { x0, length, height } => {
+                write!(f, "obstacle:{x0}:{length}:{height}")
+            }
+            Terrain::Hole { x0, length, depth } => write!(f, "hole:{x0}:{length}:{depth}"),
+            Terrain::Rough {
+                amplitude,
+                wavelength,
+                seed,
+            } => write!(f, "rough:{amplitude}:{wavelength}:{seed}"),
+        }
+    }
+}
+
+/// Reads the text form of [`Display`](std::fmt::Display); `rough:AMPLITUDE[:WAVELENGTH[:SEED]]`
+/// defaults to a 12 mm wavelength and seed 0. Ranges are checked by
+/// [`crate::scenario::check_terrain`].
+impl std::str::FromStr for Terrain {
+    type Err = String;
+
+    fn from_str(v: &str) -> Result<Terrain, String> {
+        let form = "terrain must be flat, obstacle:X0:LENGTH:HEIGHT, hole:X0:LENGTH:DEPTH or rough:AMPLITUDE[:WAVELENGTH[:SEED]]";
+        let mut parts = v.trim().split(':');
+        let kind = parts.next().unwrap_or_default();
+        let rest: Vec<&str> = parts.collect();
+        let n = |i: usize| -> Result<f64, String> {
+            rest.get(i)
+                .and_then(|x| x.trim().parse::<f64>().ok())
+                .filter(|x| x.is_finite())
+                .ok_or_else(|| form.to_string())
+        };
+        Ok(match (kind, rest.len()) {
+            ("flat", 0) => Terrain::Flat,
+            ("obstacle", 3) => Terrain::Obstacle {
+                x0: n(0)?,
+                length: n(1)?,
+                height: n(2)?,
+            },
+            ("hole", 3) => Terrain::Hole {
+                x0: n(0)?,
+                length: n(1)?,
+                depth: n(2)?,
+            },
+            ("rough", 1..=3) => Terrain::Rough {
+                amplitude: n(0)?,
+                wavelength: if rest.len() > 1 { n(1)? } else { 12.0 },
+                seed: match rest.get(2) {
+                    Some(x) => x.trim().parse().map_err(|_| form.to_string())?,
+                    None => 0,
+                },
+            },
+            _ => return Err(form.into()),
+        })
+    }
+}
+
 /// Value noise in [−1, 1]: a hashed random value at each lattice point, blended with a
 /// smoothstep so that the surface and its slope are continuous.
 fn value_noise(x: f64, y: f64, seed: u64) -> f64 {
@@ -126,6 +187,32 @@ mod tests {
         };
         assert_eq!(h.height(12.0, 0.0), -3.0);
         assert_eq!(h.height(16.0, 0.0), 0.0);
+    }
+
+    #[test]
+    fn the_text_form_round_trips() {
+        for t in [
+            Terrain::Flat,
+            Terrain::Obstacle {
+                x0: 60.0,
+                length: 20.0,
+                height: 4.0,
+            },
+            Terrain::Hole {
+                x0: -3.5,
+                length: 0.5,
+                depth: 1e-3,
+            },
+            Terrain::Rough {
+                amplitude: 2.0,
+                wavelength: 6.25,
+                seed: u64::MAX,
+            },
+        ] {
+            assert_eq!(t.to_string().parse::<Terrain>(), Ok(t.clone()));
+        }
+        assert!("lava".parse::<Terrain>().is_err());
+        assert!("obstacle:1:2".parse::<Terrain>().is_err());
     }
 
     #[test]
