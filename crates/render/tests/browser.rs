@@ -13,6 +13,8 @@ use carausius_sim::Simulation;
 use glam::Vec2;
 use wasm_bindgen_test::*;
 
+mod support;
+
 wasm_bindgen_test_configure!(run_in_browser);
 
 const W: u32 = 256;
@@ -85,19 +87,8 @@ async fn draw(backends: wgpu::Backends) -> Result<(Vec<u8>, String, Camera, Simu
 }
 
 fn check(pixels: &[u8], camera: &Camera, sim: &Simulation) {
-    let size = Vec2::new(W as f32, H as f32);
-    let at = |p: Vec2| {
-        let i = ((p.y as u32).min(H - 1) * W + (p.x as u32).min(W - 1)) as usize * 4;
-        [pixels[i] as i32, pixels[i + 1] as i32, pixels[i + 2] as i32]
-    };
-    let body = camera
-        .project(
-            sim.frame()
-                .to_world(glam::DVec3::new(-20.0, 0.0, 0.0))
-                .as_vec3(),
-            size,
-        )
-        .unwrap();
+    let at = |p: Vec2| support::pixel(pixels, (W, H), p);
+    let body = support::body_in_image(camera, sim, (W, H));
     let [r, g, b] = at(body);
     assert!(
         g > r && g - b > 20,

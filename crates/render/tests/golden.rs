@@ -9,6 +9,8 @@ use carausius_render::{Camera, Offscreen, Renderer};
 use carausius_sim::Simulation;
 use glam::Vec2;
 
+mod support;
+
 const W: u32 = 320;
 const H: u32 = 240;
 
@@ -61,23 +63,12 @@ fn render() -> (Vec<u8>, Camera, Simulation) {
 #[test]
 fn the_insect_is_drawn_where_it_stands_and_matches_the_golden_image() {
     let (pixels, camera, sim) = render();
-    let px = |p: Vec2| {
-        let i = ((p.y as u32).min(H - 1) * W + (p.x as u32).min(W - 1)) as usize * 4;
-        [pixels[i], pixels[i + 1], pixels[i + 2]]
-    };
+    let px = |p: Vec2| support::pixel(&pixels, (W, H), p);
     // The body's middle is drawn in the body's colour, a corner shows background or ground.
-    let size = Vec2::new(W as f32, H as f32);
-    let body = camera
-        .project(
-            sim.frame()
-                .to_world(glam::DVec3::new(-20.0, 0.0, 0.0))
-                .as_vec3(),
-            size,
-        )
-        .unwrap();
+    let body = support::body_in_image(&camera, &sim, (W, H));
     let [r, g, b] = px(body);
     assert!(
-        g > r && g > b && (g as i32 - b as i32) > 20,
+        g > r && g > b && (g - b) > 20,
         "greenish body at {body}: {r} {g} {b}"
     );
     let corner = px(Vec2::new(2.0, 2.0));
