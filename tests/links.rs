@@ -4,12 +4,12 @@
 
 use carausius_sim::link::{decode, encode};
 use carausius_sim::presets::{self, PRESETS};
-use carausius_sim::{Hold, LegId, Scenario, StartPosture, Terrain};
+use carausius_sim::{Change, Hold, Intervention, LegId, Scenario, StartPosture, Terrain};
 use proptest::prelude::*;
 
-/// The links of the presets as this version writes them. Links already sent must keep opening
-/// to the same experiment: if one of these changes, old links must be upgraded, not broken.
-const GOLDEN: &[(&str, &str)] = &[
+/// The links of the presets as version 1 wrote them. Links already sent must keep opening to
+/// the same experiment: v1 links are read over the defaults of their time.
+const GOLDEN_V1: &[(&str, &str)] = &[
     ("fig2", "v1&s=20&t=hole:80:40:3"),
     ("fig3a", "v1&s=100"),
     ("fig3b", "v1&s=60"),
@@ -22,17 +22,54 @@ const GOLDEN: &[(&str, &str)] = &[
     ("rough", "v1&s=30&t=rough:2:12:5"),
 ];
 
+/// The links of the presets as this version writes them: if one of these changes, the links
+/// already sent must be upgraded, not broken.
+const GOLDEN: &[(&str, &str)] = &[
+    ("fig2", "v2&s=20&t=hole:80:40:3"),
+    ("fig3a", "v2&s=100"),
+    ("fig3b", "v2&s=60"),
+    ("fig4a", "v2&h=R2:6.43:0.5"),
+    ("fig4b", "v2&seed=3&st=contralateral-equal"),
+    ("fig5", "v2&s=20&t=obstacle:60:20:4"),
+    ("fig6", "v2"),
+    ("rule1-off", "v2&off=1,1c"),
+    ("no-targeting", "v2&off=4"),
+    ("rough", "v2&s=30&t=rough:2:12:5"),
+];
+
 #[test]
 fn golden_links_of_every_preset_decode_to_the_same_scenario() {
     assert_eq!(GOLDEN.len(), PRESETS.len());
-    for (id, link) in GOLDEN {
+    assert_eq!(GOLDEN_V1.len(), PRESETS.len());
+    for ((id, link), (id1, link1)) in GOLDEN.iter().zip(GOLDEN_V1) {
+        assert_eq!(id, id1);
         let p = presets::find(id).unwrap();
         let s = (p.scenario)();
-        let d = decode(link);
-        assert!(d.warnings.is_empty(), "{id}: {:?}", d.warnings);
-        assert_eq!(d.scenario, s, "{id}");
+        for link in [link, link1] {
+            let d = decode(link);
+            assert!(d.warnings.is_empty(), "{id}: {:?}", d.warnings);
+            assert_eq!(d.scenario, s, "{id}: {link}");
+        }
         assert_eq!(&encode(&s), link, "{id}: the link format changed");
     }
+}
+
+#[test]
+fn a_v1_link_means_the_defaults_of_its_time() {
+    let all_on = |s: &Scenario| s.coordination.paths().iter().all(|p| p.enabled);
+    assert!(all_on(&decode("v1&s=70").scenario));
+    let d = decode("v1&off=1c");
+    assert!(d.warnings.is_empty());
+    let on: Vec<bool> = d
+        .scenario
+        .coordination
+        .paths()
+        .iter()
+        .map(|p| p.enabled)
+        .collect();
+    assert_eq!(on, [true, false, true, true, true, true, true]);
+    // The same experiment, written as v2, opens to the same scenario.
+    assert_eq!(decode(&encode(&d.scenario)).scenario, d.scenario);
 }
 
 fn finite(lo: f64, hi: f64) -> impl Strategy<Value = f64> {
@@ -93,6 +130,31 @@ fn scenario() -> impl Strategy<Value = Scenario> {
         })
 }
 
+/// A valid scenario with a timeline of up to five interventions of every kind.
+fn experiment() -> impl Strategy<Value = Scenario> {
+    let change = prop_oneof![
+        finite(0.0, 150.0).prop_map(|speed| Change::Speed { speed }),
+        prop::array::uniform7(any::<bool>()).prop_map(|off| Change::RulesOff { off }),
+        (0usize..7, finite(0.0, 2.0)).prop_map(|(path, gain)| Change::Gain { path, gain }),
+        (0usize..6, finite(0.0, 5.0)).prop_map(|(l, duration)| Change::Hold {
+            leg: LegId::from_index(l),
+            duration
+        }),
+    ];
+    (
+        scenario(),
+        prop::collection::vec((finite(0.0, 60.0), change), 0..5),
+    )
+        .prop_map(|(mut s, changes)| {
+            s.timeline = changes
+                .into_iter()
+                .map(|(t, change)| Intervention { t, change })
+                .collect();
+            s.timeline.sort_by(|a, b| a.t.total_cmp(&b.t));
+            s
+        })
+}
+
 proptest! {
     #![proptest_config(ProptestConfig {
         cases: 2000,
@@ -103,7 +165,7 @@ proptest! {
     })]
 
     #[test]
-    fn encode_then_decode_is_the_identity(s in scenario()) {
+    fn encode_then_decode_is_the_identity(s in experiment()) {
         prop_assume!(s.validate().is_ok());
         let link = encode(&s);
         let d = decode(&link);
@@ -119,10 +181,10 @@ proptest! {
 
     #[test]
     fn decoding_mangled_links_names_what_was_wrong(
-        key in prop::sample::select(vec!["s", "d", "dt", "seed", "t", "st", "h", "sp", "off", "g2", "g3c", "step.swing_speed", "body.weight", "coordination.graph.ipsilateral", "geometry.legs.0.femur", "x.y"]),
+        key in prop::sample::select(vec!["at", "s", "d", "dt", "seed", "t", "st", "h", "sp", "off", "g2", "g3c", "step.swing_speed", "body.weight", "coordination.graph.ipsilateral", "geometry.legs.0.femur", "x.y"]),
         value in "[-+.:,a-zA-Z0-9%\\[\\]]{0,24}",
     ) {
-        let d = decode(&format!("v1&{key}={value}"));
+        let d = decode(&format!("v2&{key}={value}"));
         prop_assert!(d.scenario.validate().is_ok());
         if d.scenario == Scenario::default() && !d.warnings.is_empty() {
             prop_assert!(d.warnings.iter().any(|w| w.contains(key) || w.contains("default walk")), "{:?}", d.warnings);

@@ -18,6 +18,7 @@
 //! on both (fixed time step, seeded randomness, `libm` for every transcendental function).
 
 pub mod body;
+pub mod controls;
 pub mod coordination;
 pub mod geometry;
 pub mod link;
@@ -27,12 +28,13 @@ pub mod rng;
 pub mod scenario;
 pub mod simulation;
 pub mod step_generator;
+pub mod sweep;
 pub mod terrain;
 pub mod trace;
 
 pub use geometry::{Geometry, JointAngles, LegId};
 pub use metrics::GaitMetrics;
-pub use scenario::{Hold, Scenario, ScenarioError, StartPosture};
+pub use scenario::{Change, Hold, Intervention, Scenario, ScenarioError, StartPosture};
 pub use simulation::{EventKind, Simulation, StartError, StepEvent};
 pub use terrain::Terrain;
 pub use trace::{Sample, Trace};

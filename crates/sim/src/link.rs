@@ -1,8 +1,9 @@
 //! Scenarios as links: the whole [`Scenario`] in a URL fragment, so that a link *is* the
 //! experiment (as in Falstad's circuit simulator).
 //!
-//! Format, version 1: `v1` followed by `&key=value` pairs for every field that differs from the
-//! default, so a preset's link is short. Values are in plain units (mm, s, mm/s):
+//! Format, version 2: `v2` followed by `&key=value` pairs for every field that differs from the
+//! default, so a preset's link is short, then one `at=T:KEY=VALUE` per intervention of the
+//! timeline, in time order. Values are in plain units (mm, s, mm/s):
 //!
 //! | key | field | example |
 //! | --- | --- | --- |
@@ -11,24 +12,38 @@
 //! | `d`, `dt` | duration and time step, s | `d=60` |
 //! | `seed` | seed | `seed=3` |
 //! | `t` | terrain | `t=obstacle:60:20:4`, `t=hole:80:40:3`, `t=rough:2:12:5` |
-//! | `st` | start posture | `st=random`, `st=contra`, `st=x:30,2,-12,25,6,-20` |
+//! | `st` | start posture | `st=random`, `st=contralateral-equal`, `st=x:30,2,-12,25,6,-20` |
 //! | `h` | holds, `LEG:START:DURATION` | `h=R2:6.43:0.5,L1:9:1` |
-//! | `off` | rule paths switched off | `off=1,1c,4` |
+//! | `off` | the rule paths switched off (all others on) | `off=1,1c,4`, `off=` |
 //! | `g1` … `g4`, `g1c` … `g3c` | rule path gains (step lengths) | `g2=0.5` |
+//! | `at` | an intervention (see [`Intervention`]) | `at=12.5:s=80`, `at=20:off=4`, `at=6.4:h=R2:0.5` |
 //! | any other field, by its path | e.g. `step.swing_speed=150`, `step.plans.0.aep=30` |
+//!
+//! Version 1 (no timeline, `st=contra`) still opens: a v1 link meant the defaults of its time,
+//! so it is read over [`v1_defaults`].
 //!
 //! Decoding never fails: an unknown version, garbage, a field out of range or of the wrong type
 //! gives a warning naming the field and what was done (default used, value clamped), and a
-//! valid scenario. Links of older versions will be upgraded here when the format changes.
+//! valid scenario.
 
 use serde_json::Value;
 
 use crate::coordination::PATHS;
-use crate::scenario::{Hold, Scenario, SpeedPoint, StartPosture};
+use crate::scenario::{Hold, Intervention, Scenario, SpeedPoint, StartPosture};
 use crate::terrain::Terrain;
 
 /// The current version of the link format.
-pub const VERSION: u32 = 1;
+pub const VERSION: u32 = 2;
+
+/// The scenario a v1 link was written against: the defaults of that version, in which every
+/// rule path was on.
+pub fn v1_defaults() -> Scenario {
+    let mut s = Scenario::default();
+    for p in s.coordination.paths_mut() {
+        p.enabled = true;
+    }
+    s
+}
 
 /// A decoded link: always a valid scenario, and what had to be done to get it.
 #[derive(Clone, Debug, PartialEq)]
@@ -39,7 +54,8 @@ pub struct Decoded {
 }
 
 /// Fields with their own short key, not written by path.
-const SHORT: [&str; 8] = [
+const SHORT: [&str; 9] = [
+    "timeline",
     "speed",
     "speed_schedule",
     "duration",
@@ -108,20 +124,6 @@ fn unescape(s: &str) -> String {
     String::from_utf8_lossy(&out).into_owned()
 }
 
-fn start_text(s: &StartPosture) -> String {
-    match s {
-        StartPosture::Default => "default".into(),
-        StartPosture::Random => "random".into(),
-        StartPosture::ContralateralEqual => "contra".into(),
-        StartPosture::Explicit { x } => {
-            format!(
-                "x:{}",
-                x.iter().map(|v| num(*v)).collect::<Vec<_>>().join(",")
-            )
-        }
-    }
-}
-
 /// Flattens JSON into (path, leaf) pairs; arrays whose length differs from the default's are
 /// kept whole.
 fn flatten(prefix: &str, v: &Value, default: Option<&Value>, out: &mut Vec<(String, Value)>) {
@@ -179,7 +181,7 @@ pub fn encode(s: &Scenario) -> String {
         parts.push(format!("t={}", s.terrain));
     }
     if s.start != d.start {
-        parts.push(format!("st={}", start_text(&s.start)));
+        parts.push(format!("st={}", s.start));
     }
     if !s.holds.is_empty() {
         let hs: Vec<String> = s.holds.iter().map(Hold::to_string).collect();
@@ -187,15 +189,17 @@ pub fn encode(s: &Scenario) -> String {
     }
     let mut off = Vec::new();
     let defaults = d.coordination.paths();
+    let mut switched = false;
     for (((key, _), p), q) in PATHS.iter().zip(s.coordination.paths()).zip(defaults) {
         if !p.enabled {
             off.push(*key);
         }
+        switched |= p.enabled != q.enabled;
         if p.gain != q.gain {
             parts.push(format!("g{key}={}", num(p.gain)));
         }
     }
-    if !off.is_empty() {
+    if switched {
         parts.push(format!("off={}", off.join(",")));
     }
     let (sv, dv) = (
@@ -216,6 +220,10 @@ pub fn encode(s: &Scenario) -> String {
             parts.push(format!("{path}={}", escape(&text)));
         }
     }
+    // Interventions last, in time order; their text needs no escaping.
+    for e in &s.timeline {
+        parts.push(format!("at={e}"));
+    }
     parts.join("&")
 }
 
@@ -231,14 +239,15 @@ pub fn decode(link: &str) -> Decoded {
     let frag = fragment(link);
     let mut pairs = frag.split('&').filter(|p| !p.is_empty());
     let version = pairs.next().unwrap_or("");
-    match version
+    let mut s = match version
         .strip_prefix('v')
         .and_then(|v| v.parse::<u32>().ok())
     {
-        Some(VERSION) => {}
+        Some(VERSION) => Scenario::default(),
+        Some(1) => v1_defaults(),
         Some(v) => {
             warnings.push(format!(
-                "link version v{v} is not known (this version reads v{VERSION}): opened the default walk"
+                "link version v{v} is not known (this version reads v1 and v{VERSION}): opened the default walk"
             ));
             return Decoded {
                 scenario: Scenario::default(),
@@ -256,8 +265,7 @@ pub fn decode(link: &str) -> Decoded {
                 warnings,
             };
         }
-    }
-    let mut s = Scenario::default();
+    };
     let mut generic: Vec<(String, String)> = Vec::new();
     for pair in pairs {
         let (key, raw) = pair.split_once('=').unwrap_or((pair, ""));
@@ -291,15 +299,20 @@ pub fn decode(link: &str) -> Decoded {
                     "not a terrain (flat, obstacle:X0:L:H, hole:X0:L:D, rough:A:W:SEED)",
                 )),
             },
-            "st" => match parse_start(&value) {
-                Some(v) => s.start = v,
-                None => warnings.push(bad("not a start posture (default, random, contra, x:…)")),
+            "st" => match value.parse::<StartPosture>() {
+                Ok(v) => s.start = v,
+                Err(_) => warnings.push(bad(
+                    "not a start posture (default, random, contralateral-equal, x:…)",
+                )),
             },
             "h" => match parse_holds(&value) {
                 Some(v) => s.holds = v,
                 None => warnings.push(bad("not a list of LEG:START:DURATION holds")),
             },
             "off" => {
+                for p in s.coordination.paths_mut() {
+                    p.enabled = true;
+                }
                 for k in value.split(',').filter(|k| !k.is_empty()) {
                     match s.coordination.path_mut(k) {
                         Some(p) => p.enabled = false,
@@ -309,6 +322,10 @@ pub fn decode(link: &str) -> Decoded {
                     }
                 }
             }
+            "at" => match value.parse::<Intervention>() {
+                Ok(e) => s.timeline.push(e),
+                Err(why) => warnings.push(format!("at={value:.40}: {why}; ignored")),
+            },
             k if k.starts_with('g') && PATHS.iter().any(|(p, _)| *p == &k[1..]) => {
                 match (value.parse::<f64>(), s.coordination.path_mut(&k[1..])) {
                     (Ok(v), Some(p)) if v.is_finite() => p.gain = v,
@@ -336,7 +353,12 @@ pub fn decode(link: &str) -> Decoded {
         }
         s = serde_json::from_value(json).unwrap_or_default();
     }
-    clamp_to_ranges(&mut s, &mut warnings);
+    s.timeline.sort_by(|a, b| a.t.total_cmp(&b.t));
+    warnings.extend(s.clamp());
+    if let Err(e) = s.validate() {
+        warnings.push(format!("{e}: opened the default walk"));
+        s = Scenario::default();
+    }
     Decoded {
         scenario: s,
         warnings,
@@ -387,20 +409,6 @@ fn parse_schedule(v: &str) -> Option<Vec<SpeedPoint>> {
         .collect()
 }
 
-fn parse_start(v: &str) -> Option<StartPosture> {
-    Some(match v {
-        "default" => StartPosture::Default,
-        "random" => StartPosture::Random,
-        "contra" => StartPosture::ContralateralEqual,
-        _ => {
-            let n = numbers(v.strip_prefix("x:")?, ',')?;
-            StartPosture::Explicit {
-                x: n.try_into().ok()?,
-            }
-        }
-    })
-}
-
 fn parse_holds(v: &str) -> Option<Vec<Hold>> {
     v.split(',')
         .filter(|p| !p.is_empty())
@@ -431,48 +439,6 @@ fn set_path(json: &mut Value, path: &str, value: Value) -> Result<(), String> {
     Ok(())
 }
 
-/// Clamps out-of-range fields into their range (or resets them), until the scenario is valid.
-fn clamp_to_ranges(s: &mut Scenario, warnings: &mut Vec<String>) {
-    for _ in 0..200 {
-        let Err(e) = s.validate() else { return };
-        let Some((lo, hi)) = e.range else {
-            warnings.push(format!("{e}: opened the default walk"));
-            *s = Scenario::default();
-            return;
-        };
-        let mut json = serde_json::to_value(&*s).expect("scenarios serialise");
-        let path = e.field.replace('[', ".").replace(']', "");
-        let current = get_path(&json, &path).and_then(Value::as_f64);
-        let fixed = match current {
-            Some(v) if v.is_finite() => v.clamp(lo, hi),
-            _ => lo,
-        };
-        let fixed_json = serde_json::Number::from_f64(fixed).map(Value::Number);
-        match fixed_json
-            .and_then(|n| set_path(&mut json, &path, n).ok())
-            .and_then(|_| serde_json::from_value(json).ok())
-        {
-            Some(next) => {
-                warnings.push(format!("{e}: clamped to {fixed}"));
-                *s = next;
-            }
-            None => {
-                warnings.push(format!("{e}: opened the default walk"));
-                *s = Scenario::default();
-                return;
-            }
-        }
-    }
-}
-
-fn get_path<'a>(json: &'a Value, path: &str) -> Option<&'a Value> {
-    path.split('.').try_fold(json, |at, part| match at {
-        Value::Object(m) => m.get(part),
-        Value::Array(a) => a.get(part.parse::<usize>().ok()?),
-        _ => None,
-    })
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -482,14 +448,15 @@ mod tests {
 
     #[test]
     fn the_default_walk_is_just_the_version() {
-        assert_eq!(encode(&Scenario::default()), "v1");
+        assert_eq!(encode(&Scenario::default()), "v2");
         assert_eq!(
-            decode("v1"),
+            decode("v2"),
             Decoded {
                 scenario: Scenario::default(),
                 warnings: vec![]
             }
         );
+        assert_eq!(decode("v1").scenario, v1_defaults());
         assert_eq!(
             decode(""),
             Decoded {

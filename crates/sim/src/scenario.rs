@@ -2,13 +2,16 @@
 //! test and a CLI invocation all describe one of these; the same scenario gives the same run,
 //! bit for bit, on every platform.
 
+use std::ops::ControlFlow;
+
 use serde::{Deserialize, Serialize};
 
 use crate::body::BodyParams;
-use crate::coordination::Coordination;
+use crate::controls;
+use crate::coordination::{Coordination, PATHS};
 use crate::geometry::{Geometry, LegId};
 use crate::step_generator::StepParams;
-use crate::terrain::{self, Terrain};
+use crate::terrain::Terrain;
 
 /// A point of the speed schedule: from time `t` the walking speed ramps linearly to reach
 /// `speed` at the next point.
@@ -73,7 +76,186 @@ impl std::str::FromStr for Hold {
     }
 }
 
-/// Everything that determines a run. `Default` is a standard straight walk.
+/// The text form of links and the CLI: `default`, `random`, `contralateral-equal`, or
+/// `x:X1,…,X6` (mm, L1 … R3).
+impl std::fmt::Display for StartPosture {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            StartPosture::Default => f.write_str("default"),
+            StartPosture::Random => f.write_str("random"),
+            StartPosture::ContralateralEqual => f.write_str("contralateral-equal"),
+            StartPosture::Explicit { x } => {
+                f.write_str("x:")?;
+                for (i, v) in x.iter().enumerate() {
+                    if i > 0 {
+                        f.write_str(",")?;
+                    }
+                    write!(f, "{v}")?;
+                }
+                Ok(())
+            }
+        }
+    }
+}
+
+/// Reads the text form of [`Display`](std::fmt::Display); `contra` (the word of v1 links) is
+/// read as `contralateral-equal`.
+impl std::str::FromStr for StartPosture {
+    type Err = String;
+
+    fn from_str(v: &str) -> Result<StartPosture, String> {
+        let form = "start must be default, random, contralateral-equal or x:X1,X2,X3,X4,X5,X6";
+        Ok(match v.trim() {
+            "default" => StartPosture::Default,
+            "random" => StartPosture::Random,
+            "contralateral-equal" | "contra" => StartPosture::ContralateralEqual,
+            other => {
+                let n: Option<Vec<f64>> = other
+                    .strip_prefix("x:")
+                    .ok_or(form)?
+                    .split(',')
+                    .map(|x| x.trim().parse::<f64>().ok().filter(|v| v.is_finite()))
+                    .collect();
+                StartPosture::Explicit {
+                    x: n.and_then(|n| n.try_into().ok()).ok_or(form)?,
+                }
+            }
+        })
+    }
+}
+
+/// A live change of the experiment (an intervention). Its text form is the link's
+/// `KEY=VALUE`: `s=80` (speed, mm/s), `off=1,1c` (the rule paths switched off from now on, all
+/// others on; `off=` switches all on), `g2=0.5` (a rule path's gain), `h=R2:0.5` (hold a leg
+/// for 0.5 s from now).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+pub enum Change {
+    /// Walking speed from now on, mm/s (a speed schedule ends here).
+    Speed { speed: f64 },
+    /// For each rule path, in the order of [`PATHS`], whether it is switched off from now on.
+    RulesOff { off: [bool; 7] },
+    /// The gain of rule path `path` (an index into [`PATHS`]) from now on.
+    Gain { path: usize, gain: f64 },
+    /// Hold a leg for `duration` s from now (as [`Hold`]).
+    Hold { leg: LegId, duration: f64 },
+}
+
+impl std::fmt::Display for Change {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match *self {
+            Change::Speed { speed } => write!(f, "{}={speed}", controls::SPEED.key),
+            Change::RulesOff { off } => {
+                f.write_str("off=")?;
+                let keys: Vec<&str> = PATHS
+                    .iter()
+                    .zip(off)
+                    .filter(|(_, off)| *off)
+                    .map(|((k, _), _)| *k)
+                    .collect();
+                f.write_str(&keys.join(","))
+            }
+            Change::Gain { path, gain } => {
+                let key = PATHS.get(path).map_or("?", |p| p.0);
+                write!(f, "{}{key}={gain}", controls::GAIN.key)
+            }
+            Change::Hold { leg, duration } => {
+                write!(f, "{}={leg}:{duration}", controls::HOLD_DURATION.key)
+            }
+        }
+    }
+}
+
+impl std::str::FromStr for Change {
+    type Err = String;
+
+    fn from_str(text: &str) -> Result<Change, String> {
+        let form = "a change is s=SPEED, off=PATH,…, gPATH=GAIN or h=LEG:DURATION (PATH one of 1 1c 2 2c 3 3c 4)";
+        let (key, value) = text.trim().split_once('=').ok_or(form)?;
+        let number = |v: &str| {
+            v.trim()
+                .parse::<f64>()
+                .ok()
+                .filter(|v| v.is_finite())
+                .ok_or_else(|| format!("{key}={v:.40}: not a number"))
+        };
+        let path = |k: &str| PATHS.iter().position(|(p, _)| *p == k);
+        match key {
+            "s" => Ok(Change::Speed {
+                speed: number(value)?,
+            }),
+            "off" => {
+                let mut off = [false; 7];
+                for k in value.split(',').filter(|k| !k.is_empty()) {
+                    off[path(k.trim()).ok_or_else(|| format!("off: no rule path {k:.8}"))?] = true;
+                }
+                Ok(Change::RulesOff { off })
+            }
+            "h" => {
+                let (leg, duration) = value.split_once(':').ok_or(form)?;
+                Ok(Change::Hold {
+                    leg: LegId::parse(leg.trim()).ok_or_else(|| format!("h: no leg {leg:.8}"))?,
+                    duration: number(duration)?,
+                })
+            }
+            k => match k.strip_prefix('g').and_then(path) {
+                Some(path) => Ok(Change::Gain {
+                    path,
+                    gain: number(value)?,
+                }),
+                None => Err(form.into()),
+            },
+        }
+    }
+}
+
+/// A change at a simulated time: it takes effect before the time step that starts at `t`
+/// (rounded to the nearest step), so live changes and their replay from a link act at the
+/// same step.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Intervention {
+    pub t: f64,
+    pub change: Change,
+}
+
+impl Intervention {
+    /// The index of the time step before which it acts.
+    pub fn step_index(&self, dt: f64) -> u64 {
+        libm::round(self.t / dt).max(0.0) as u64
+    }
+}
+
+/// The text form of `--at` and of links: `T:KEY=VALUE`, e.g. `10:s=80`, `8:off=1,1c`,
+/// `6.4:h=R2:0.5`.
+impl std::fmt::Display for Intervention {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}:{}", self.t, self.change)
+    }
+}
+
+impl std::str::FromStr for Intervention {
+    type Err = String;
+
+    fn from_str(text: &str) -> Result<Intervention, String> {
+        let (t, change) = text
+            .split_once(':')
+            .ok_or("an intervention is T:KEY=VALUE, e.g. 10:s=80")?;
+        let t = t
+            .trim()
+            .parse::<f64>()
+            .ok()
+            .filter(|t| t.is_finite())
+            .ok_or_else(|| format!("{t:.20}: the time of an intervention must be a number"))?;
+        Ok(Intervention {
+            t,
+            change: change.parse()?,
+        })
+    }
+}
+
+/// Everything that determines a run: the initial settings and the timeline of interventions.
+/// `Default` is a standard straight walk.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct Scenario {
@@ -94,16 +276,18 @@ pub struct Scenario {
     pub step: StepParams,
     pub body: BodyParams,
     pub geometry: Geometry,
+    /// Live changes at their simulated times, in time order.
+    pub timeline: Vec<Intervention>,
 }
 
 impl Default for Scenario {
     fn default() -> Self {
         Scenario {
-            speed: 40.0,
+            speed: controls::SPEED.default,
             speed_schedule: Vec::new(),
-            duration: 20.0,
-            dt: 0.001,
-            seed: 1,
+            duration: controls::DURATION.default,
+            dt: controls::DT.default,
+            seed: controls::SEED.default as u64,
             terrain: Terrain::Flat,
             start: StartPosture::Default,
             holds: Vec::new(),
@@ -111,16 +295,18 @@ impl Default for Scenario {
             step: StepParams::default(),
             body: BodyParams::default(),
             geometry: Geometry::default(),
+            timeline: Vec::new(),
         }
     }
 }
 
-/// Limits of the values a scenario may hold. Outside them the model is not meant to work (or
-/// a run would take unreasonably long); `validate` names the field and the range.
-pub const SPEED_RANGE: (f64, f64) = (0.0, 150.0);
-pub const DURATION_RANGE: (f64, f64) = (0.0, 3600.0);
-pub const DT_RANGE: (f64, f64) = (1e-4, 5e-3);
-pub const GAIN_RANGE: (f64, f64) = (0.0, 2.0);
+/// Limits of the values a scenario may hold (see [`controls`]). Outside them the model is not
+/// meant to work (or a run would take unreasonably long); `validate` names the field and the
+/// range.
+pub const SPEED_RANGE: (f64, f64) = controls::SPEED.range;
+pub const DURATION_RANGE: (f64, f64) = controls::DURATION.range;
+pub const DT_RANGE: (f64, f64) = controls::DT.range;
+pub const GAIN_RANGE: (f64, f64) = controls::GAIN.range;
 
 /// A field of a scenario outside its allowed range.
 #[derive(Clone, Debug, PartialEq)]
@@ -141,61 +327,63 @@ impl std::fmt::Display for ScenarioError {
 
 impl std::error::Error for ScenarioError {}
 
-fn check(field: &str, v: f64, (lo, hi): (f64, f64), unit: &str) -> Result<(), ScenarioError> {
-    if v.is_finite() && v >= lo && v <= hi {
-        Ok(())
-    } else {
-        Err(ScenarioError {
-            field: field.to_string(),
-            allowed: format!("between {lo} and {hi}{unit}"),
-            range: Some((lo, hi)),
-        })
-    }
-}
+/// Visits one bounded number: its field's name (made only when needed), the value, its
+/// allowed range and unit. `Break` stops the walk.
+type Visit<'a> = dyn FnMut(&dyn Fn() -> String, &mut f64, (f64, f64), &str) -> ControlFlow<()> + 'a;
 
-/// Checks the terrain's parameters against their ranges; errors name the field.
-pub fn check_terrain(t: &Terrain) -> Result<(), ScenarioError> {
-    match *t {
+/// Walks the terrain's bounded numbers.
+fn walk_terrain(t: &mut Terrain, v: &mut Visit<'_>) -> ControlFlow<()> {
+    let mut visit = |c: &controls::Control, x: &mut f64| v(&|| c.field.into(), x, c.range, c.unit);
+    match t {
         Terrain::Flat => {}
         Terrain::Obstacle { x0, length, height } => {
-            check("terrain.x0", x0, (-1e4, 1e4), " mm")?;
-            check("terrain.length", length, (0.5, 1e4), " mm")?;
-            check(
-                "terrain.height",
-                height,
-                (0.0, terrain::MAX_STEP_HEIGHT),
-                " mm",
-            )?;
+            visit(&controls::TERRAIN_X0, x0)?;
+            visit(&controls::TERRAIN_LENGTH, length)?;
+            visit(&controls::OBSTACLE_HEIGHT, height)?;
         }
         Terrain::Hole { x0, length, depth } => {
-            check("terrain.x0", x0, (-1e4, 1e4), " mm")?;
-            check("terrain.length", length, (0.5, 1e4), " mm")?;
-            check(
-                "terrain.depth",
-                depth,
-                (0.0, terrain::MAX_HOLE_DEPTH),
-                " mm",
-            )?;
+            visit(&controls::TERRAIN_X0, x0)?;
+            visit(&controls::TERRAIN_LENGTH, length)?;
+            visit(&controls::HOLE_DEPTH, depth)?;
         }
         Terrain::Rough {
             amplitude,
             wavelength,
             ..
         } => {
-            check(
-                "terrain.amplitude",
-                amplitude,
-                (0.0, terrain::MAX_ROUGH_AMPLITUDE),
-                " mm",
-            )?;
-            check("terrain.wavelength", wavelength, (4.0, 200.0), " mm")?;
+            visit(&controls::ROUGH_AMPLITUDE, amplitude)?;
+            visit(&controls::ROUGH_WAVELENGTH, wavelength)?;
         }
     }
-    Ok(())
+    ControlFlow::Continue(())
+}
+
+/// The first number out of its range, as an error.
+fn first_error(walk: impl FnOnce(&mut Visit<'_>) -> ControlFlow<()>) -> Result<(), ScenarioError> {
+    let mut error = None;
+    let _ = walk(&mut |field, v, range, unit| {
+        if v.is_finite() && *v >= range.0 && *v <= range.1 {
+            ControlFlow::Continue(())
+        } else {
+            error = Some(ScenarioError {
+                field: field(),
+                allowed: controls::allowed(range, unit),
+                range: Some(range),
+            });
+            ControlFlow::Break(())
+        }
+    });
+    error.map_or(Ok(()), Err)
+}
+
+/// Checks the terrain's parameters against their ranges; errors name the field.
+pub fn check_terrain(t: &Terrain) -> Result<(), ScenarioError> {
+    first_error(|v| walk_terrain(&mut t.clone(), v))
 }
 
 impl Scenario {
-    /// Walking speed at time `t`, from the schedule.
+    /// Walking speed at time `t`, from the schedule (interventions aside: see
+    /// [`Simulation::speed`](crate::Simulation::speed)).
     pub fn speed_at(&self, t: f64) -> f64 {
         let mut prev = SpeedPoint {
             t: 0.0,
@@ -219,137 +407,243 @@ impl Scenario {
         libm::round(self.duration / self.dt) as u64
     }
 
-    /// Checks every field a user can set against its range. Errors name the field.
-    pub fn validate(&self) -> Result<(), ScenarioError> {
-        check("speed", self.speed, SPEED_RANGE, " mm/s")?;
-        check("duration", self.duration, DURATION_RANGE, " s")?;
-        check("dt", self.dt, DT_RANGE, " s")?;
+    /// Simulated time the run fingerprint covers, s: the first [`FINGERPRINT_TIME`] seconds
+    /// (at most the duration), or up to [`FINGERPRINT_TIME`] after the last intervention, so
+    /// that every change shows in it.
+    ///
+    /// [`FINGERPRINT_TIME`]: crate::trace::FINGERPRINT_TIME
+    pub fn fingerprint_time(&self) -> f64 {
+        let after = crate::trace::FINGERPRINT_TIME;
+        match self.timeline.last() {
+            Some(last) => last.t + after,
+            None => self.duration.min(after),
+        }
+    }
+
+    /// The settings alone: the same initial settings without the timeline.
+    pub fn without_timeline(&self) -> Scenario {
+        Scenario {
+            timeline: Vec::new(),
+            ..self.clone()
+        }
+    }
+
+    /// Walks every bounded number a user can set, in a fixed order (a range may depend on a
+    /// field before it). The one list [`validate`](Scenario::validate) and
+    /// [`clamp`](Scenario::clamp) share.
+    fn walk(&mut self, v: &mut Visit<'_>) -> ControlFlow<()> {
+        use controls::*;
+        let c = |c: &'static Control| move || c.field.to_string();
+        v(&c(&SPEED), &mut self.speed, SPEED.range, SPEED.unit)?;
+        v(
+            &c(&DURATION),
+            &mut self.duration,
+            DURATION.range,
+            DURATION.unit,
+        )?;
+        v(&c(&DT), &mut self.dt, DT.range, DT.unit)?;
         let mut last = 0.0;
-        for (i, p) in self.speed_schedule.iter().enumerate() {
-            check(
-                &format!("speed_schedule[{i}].speed"),
-                p.speed,
-                SPEED_RANGE,
-                " mm/s",
+        for (i, p) in self.speed_schedule.iter_mut().enumerate() {
+            v(
+                &|| format!("speed_schedule[{i}].speed"),
+                &mut p.speed,
+                SPEED.range,
+                SPEED.unit,
             )?;
-            check(
-                &format!("speed_schedule[{i}].t"),
-                p.t,
-                (last, DURATION_RANGE.1),
-                " s",
+            v(
+                &|| format!("speed_schedule[{i}].t"),
+                &mut p.t,
+                (last, DURATION.range.1),
+                "s",
             )?;
             last = p.t;
         }
-        check_terrain(&self.terrain)?;
-        if let StartPosture::Explicit { x } = &self.start {
-            for (i, (leg, &v)) in LegId::ALL.iter().zip(x).enumerate() {
+        walk_terrain(&mut self.terrain, v)?;
+        if let StartPosture::Explicit { x } = &mut self.start {
+            for (i, (leg, x)) in LegId::ALL.iter().zip(x).enumerate() {
                 let plan = self.step.plan(leg.segment());
                 let range = (
                     plan.pep - plan.length() / 4.0,
                     plan.aep + plan.length() / 4.0,
                 );
-                check(&format!("start.x[{i}]"), v, range, &format!(" mm ({leg})"))?;
+                v(
+                    &|| format!("start.x[{i}]"),
+                    x,
+                    range,
+                    &format!("mm ({leg})"),
+                )?;
             }
         }
-        for (i, h) in self.holds.iter().enumerate() {
-            check(&format!("holds[{i}].start"), h.start, DURATION_RANGE, " s")?;
-            check(
-                &format!("holds[{i}].duration"),
-                h.duration,
-                (0.0, 60.0),
-                " s",
+        for (i, h) in self.holds.iter_mut().enumerate() {
+            let r = (HOLD_START.range, HOLD_DURATION.range);
+            v(&|| format!("holds[{i}].start"), &mut h.start, r.0, "s")?;
+            v(
+                &|| format!("holds[{i}].duration"),
+                &mut h.duration,
+                r.1,
+                "s",
             )?;
         }
-        let c = &self.coordination;
-        for (name, path) in [
-            ("rule1", c.rule1),
-            ("rule1_contra", c.rule1_contra),
-            ("rule2_ipsi", c.rule2_ipsi),
-            ("rule2_contra", c.rule2_contra),
-            ("rule3_ipsi", c.rule3_ipsi),
-            ("rule3_contra", c.rule3_contra),
-            ("rule4", c.rule4),
+        let co = &mut self.coordination;
+        for ((_, name), path) in PATHS.iter().zip(co.paths_mut()) {
+            v(
+                &|| format!("coordination.{name}.gain"),
+                &mut path.gain,
+                GAIN.range,
+                GAIN.unit,
+            )?;
+        }
+        let unit = (0.0, 1.0);
+        let onset = (0.0, 0.99);
+        for (name, x, range, u) in [
+            ("rule1_tail", &mut co.rule1_tail, unit, "s"),
+            ("rule2_delay", &mut co.rule2_delay, unit, "s"),
+            ("rule2_duration", &mut co.rule2_duration, unit, "s"),
+            ("rule3_onset_slow", &mut co.rule3_onset_slow, onset, ""),
+            ("rule3_onset_fast", &mut co.rule3_onset_fast, onset, ""),
+            ("rule3_contra_onset", &mut co.rule3_contra_onset, onset, ""),
+            ("fast_speed", &mut co.fast_speed, (1.0, 1000.0), "mm/s"),
+            ("min_stance", &mut co.min_stance, (0.05, 0.9), ""),
         ] {
-            check(
-                &format!("coordination.{name}.gain"),
-                path.gain,
-                GAIN_RANGE,
-                "",
-            )?;
+            v(&|| format!("coordination.{name}"), x, range, u)?;
         }
-        check("coordination.rule1_tail", c.rule1_tail, (0.0, 1.0), " s")?;
-        check("coordination.rule2_delay", c.rule2_delay, (0.0, 1.0), " s")?;
-        check(
-            "coordination.rule2_duration",
-            c.rule2_duration,
-            (0.0, 1.0),
-            " s",
-        )?;
-        check(
-            "coordination.rule3_onset_slow",
-            c.rule3_onset_slow,
-            (0.0, 0.99),
-            "",
-        )?;
-        check(
-            "coordination.rule3_onset_fast",
-            c.rule3_onset_fast,
-            (0.0, 0.99),
-            "",
-        )?;
-        check(
-            "coordination.rule3_contra_onset",
-            c.rule3_contra_onset,
-            (0.0, 0.99),
-            "",
-        )?;
-        check(
-            "coordination.fast_speed",
-            c.fast_speed,
-            (1.0, 1000.0),
-            " mm/s",
-        )?;
-        check("coordination.min_stance", c.min_stance, (0.05, 0.9), "")?;
-        let s = &self.step;
-        check("step.swing_speed", s.swing_speed, (20.0, 2000.0), " mm/s")?;
-        check("step.tau_x", s.tau_x, (1e-3, 0.2), " s")?;
-        check("step.tau_z", s.tau_z, (1e-3, 0.2), " s")?;
-        check("step.swing_height", s.swing_height, (0.5, 15.0), " mm")?;
-        for (i, p) in s.plans.iter().enumerate() {
-            check(
-                &format!("step.plans[{i}].lateral"),
-                p.lateral,
+        let s = &mut self.step;
+        for (name, x, range, u) in [
+            ("swing_speed", &mut s.swing_speed, (20.0, 2000.0), "mm/s"),
+            ("tau_x", &mut s.tau_x, (1e-3, 0.2), "s"),
+            ("tau_z", &mut s.tau_z, (1e-3, 0.2), "s"),
+            ("swing_height", &mut s.swing_height, (0.5, 15.0), "mm"),
+        ] {
+            v(&|| format!("step.{name}"), x, range, u)?;
+        }
+        for (i, p) in s.plans.iter_mut().enumerate() {
+            v(
+                &|| format!("step.plans[{i}].lateral"),
+                &mut p.lateral,
                 (4.0, 30.0),
-                " mm",
+                "mm",
             )?;
-            check(
-                &format!("step.plans[{i}].aep"),
-                p.aep,
-                (p.pep + 2.0, p.pep + 40.0),
-                " mm (2 to 40 mm ahead of pep)",
+            let range = (p.pep + 2.0, p.pep + 40.0);
+            v(
+                &|| format!("step.plans[{i}].aep"),
+                &mut p.aep,
+                range,
+                "mm (2 to 40 mm ahead of pep)",
             )?;
         }
-        let b = &self.body;
-        check("body.rest_length", b.rest_length, (3.0, 20.0), " mm")?;
-        check("body.weight", b.weight, (0.0, 3.0 * b.rest_length), " mm")?;
-        check(
-            "body.centre_of_mass_x",
-            b.centre_of_mass_x,
-            (-20.0, 20.0),
-            " mm",
+        let b = &mut self.body;
+        v(
+            &|| "body.rest_length".into(),
+            &mut b.rest_length,
+            (3.0, 20.0),
+            "mm",
         )?;
-        check(
-            "body.tilt_regularisation",
-            b.tilt_regularisation,
+        let weight = (0.0, 3.0 * b.rest_length);
+        v(&|| "body.weight".into(), &mut b.weight, weight, "mm")?;
+        v(
+            &|| "body.centre_of_mass_x".into(),
+            &mut b.centre_of_mass_x,
+            (-20.0, 20.0),
+            "mm",
+        )?;
+        v(
+            &|| "body.tilt_regularisation".into(),
+            &mut b.tilt_regularisation,
             (0.01, 1e4),
             "",
         )?;
-        for (i, m) in self.geometry.legs.iter().enumerate() {
-            for (name, v) in [("coxa", m.coxa), ("femur", m.femur), ("tibia", m.tibia)] {
-                check(&format!("geometry.legs[{i}].{name}"), v, (0.1, 40.0), " mm")?;
+        for (i, m) in self.geometry.legs.iter_mut().enumerate() {
+            for (name, x) in [
+                ("coxa", &mut m.coxa),
+                ("femur", &mut m.femur),
+                ("tibia", &mut m.tibia),
+            ] {
+                v(
+                    &|| format!("geometry.legs[{i}].{name}"),
+                    x,
+                    (0.1, 40.0),
+                    "mm",
+                )?;
             }
         }
-        Ok(())
+        let mut last = 0.0;
+        for (i, e) in self.timeline.iter_mut().enumerate() {
+            v(
+                &|| format!("timeline[{i}].t"),
+                &mut e.t,
+                (last, AT.range.1),
+                "s",
+            )?;
+            last = e.t;
+            match &mut e.change {
+                Change::Speed { speed } => v(
+                    &|| format!("timeline[{i}].speed"),
+                    speed,
+                    SPEED.range,
+                    SPEED.unit,
+                )?,
+                Change::Gain { gain, .. } => v(
+                    &|| format!("timeline[{i}].gain"),
+                    gain,
+                    GAIN.range,
+                    GAIN.unit,
+                )?,
+                Change::Hold { duration, .. } => v(
+                    &|| format!("timeline[{i}].duration"),
+                    duration,
+                    HOLD_DURATION.range,
+                    HOLD_DURATION.unit,
+                )?,
+                Change::RulesOff { .. } => {}
+            }
+        }
+        ControlFlow::Continue(())
+    }
+
+    /// Checks every field a user can set against its range. Errors name the field.
+    pub fn validate(&self) -> Result<(), ScenarioError> {
+        for (i, e) in self.timeline.iter().enumerate() {
+            if let Change::Gain { path, .. } = e.change
+                && path >= PATHS.len()
+            {
+                return Err(ScenarioError {
+                    field: format!("timeline[{i}].path"),
+                    allowed: format!("a rule path index below {}", PATHS.len()),
+                    range: None,
+                });
+            }
+        }
+        first_error(|v| self.clone().walk(v))
+    }
+
+    /// Moves every number outside its range into it (the lower end for a non-number), and drops
+    /// interventions that name no rule path, so that the scenario is valid. Returns one line
+    /// per change, naming the field and the value it now has.
+    pub fn clamp(&mut self) -> Vec<String> {
+        let mut notes = Vec::new();
+        let before = self.timeline.len();
+        self.timeline
+            .retain(|e| !matches!(e.change, Change::Gain { path, .. } if path >= PATHS.len()));
+        if self.timeline.len() < before {
+            notes.push("timeline: a change of an unknown rule path was dropped".to_string());
+        }
+        let _ = self.walk(&mut |field, v, range, unit| {
+            if !(v.is_finite() && *v >= range.0 && *v <= range.1) {
+                let fixed = if v.is_finite() {
+                    v.clamp(range.0, range.1)
+                } else {
+                    range.0
+                };
+                notes.push(format!(
+                    "{} must be {}: clamped to {fixed}",
+                    field(),
+                    controls::allowed(range, unit)
+                ));
+                *v = fixed;
+            }
+            ControlFlow::Continue(())
+        });
+        notes
     }
 }
 

@@ -18,10 +18,10 @@
 use glam::DVec3;
 
 use crate::body::{self, Frame, Pose, Support};
-use crate::coordination::{Coordination, Neighbours, Signal};
+use crate::coordination::{Neighbours, Signal};
 use crate::geometry::{JointAngles, LegId, LegKinematics, all_legs};
 use crate::rng::SplitMix64;
-use crate::scenario::{Scenario, ScenarioError, StartPosture};
+use crate::scenario::{Change, Hold, Intervention, Scenario, ScenarioError, StartPosture};
 use crate::step_generator::{Filters, Stroke};
 use crate::terrain::Terrain;
 
@@ -93,7 +93,12 @@ const MAX_TILT: f64 = 0.35;
 /// A running simulation of one scenario.
 #[derive(Clone, Debug)]
 pub struct Simulation {
+    /// The settings in force (the initial ones as changed by the interventions so far).
     scenario: Scenario,
+    /// The experiment as given, with every intervention made so far.
+    experiment: Scenario,
+    /// The next intervention of the experiment's timeline to apply.
+    next_event: usize,
     kinematics: [LegKinematics; 6],
     neighbours: Neighbours,
     gain_x: f64,
@@ -152,7 +157,13 @@ impl Simulation {
     /// position, the body balanced on them.
     pub fn new(scenario: &Scenario) -> Result<Self, StartError> {
         scenario.validate()?;
-        let s = scenario.clone();
+        let mut s = scenario.without_timeline();
+        let holds = scenario
+            .timeline
+            .iter()
+            .filter(|e| matches!(e.change, Change::Hold { .. }))
+            .count();
+        s.holds.reserve(holds);
         let s_dt = s.dt;
         let kinematics = all_legs(&s.geometry);
         let mut rng = SplitMix64::new(s.seed);
@@ -212,6 +223,8 @@ impl Simulation {
             n_events: 0,
             frame: Frame::new(Pose::default()),
             scenario: s,
+            experiment: scenario.clone(),
+            next_event: 0,
         };
         // Settle the body on its legs (the equilibrium depends on where the tarsi stand, which
         // depends on the pose; two rounds converge to well below a micrometre).
@@ -227,44 +240,80 @@ impl Simulation {
         Ok(sim)
     }
 
+    /// The experiment: the initial settings and every intervention so far (what a link of
+    /// this run holds). The field `scenario` holds the settings in force instead.
+    #[allow(clippy::misnamed_getters)]
     pub fn scenario(&self) -> &Scenario {
+        &self.experiment
+    }
+
+    /// The settings in force now: the initial ones as changed by the interventions so far
+    /// (without the timeline).
+    pub fn settings(&self) -> &Scenario {
         &self.scenario
     }
 
-    /// Changes the walking speed from now on (the speed schedule is dropped). Out-of-range
-    /// values are clamped to the allowed range.
-    pub fn set_speed(&mut self, speed: f64) {
-        let (lo, hi) = crate::scenario::SPEED_RANGE;
-        self.scenario.speed = if speed.is_finite() {
-            speed.clamp(lo, hi)
-        } else {
-            lo
-        };
-        self.scenario.speed_schedule.clear();
-    }
-
-    /// Replaces the coordination rules from now on. Returns the validation error, and keeps
-    /// the old rules, if the new ones are out of range.
-    pub fn set_coordination(&mut self, c: Coordination) -> Result<(), ScenarioError> {
-        let mut s = self.scenario.clone();
-        s.coordination = c;
-        s.validate()?;
-        self.neighbours = Neighbours::new(&s.coordination.graph);
-        self.scenario = s;
-        Ok(())
-    }
-
-    /// Holds a leg for `duration` s from now (a perturbation, as in Fig. 4a).
-    pub fn hold(&mut self, leg: LegId, duration: f64) {
-        self.scenario.holds.push(crate::scenario::Hold {
-            leg,
-            start: self.t,
-            duration: if duration.is_finite() {
-                duration.clamp(0.0, 60.0)
-            } else {
-                0.0
+    /// A live change, from now on: it is added to the experiment's timeline at the current
+    /// time (rounded to the microsecond, which never moves it off this step), so that a
+    /// replay of the experiment makes it at the same step. Out-of-range values are clamped
+    /// (see [`crate::controls`]). Returns the intervention as recorded.
+    pub fn intervene(&mut self, change: Change) -> Intervention {
+        use crate::controls::{GAIN, HOLD_DURATION, SPEED};
+        let change = match change {
+            Change::Speed { speed } => Change::Speed {
+                speed: SPEED.clamp(speed),
             },
-        });
+            Change::Gain { path, gain } => Change::Gain {
+                path: path.min(crate::coordination::PATHS.len() - 1),
+                gain: GAIN.clamp(gain),
+            },
+            Change::Hold { leg, duration } => Change::Hold {
+                leg,
+                duration: HOLD_DURATION.clamp(duration),
+            },
+            other => other,
+        };
+        let e = Intervention {
+            t: libm::round(self.t * 1e6) / 1e6,
+            change,
+        };
+        // Interventions still to come (from a link) stay after this one.
+        self.experiment.timeline.insert(self.next_event, e);
+        self.apply_due();
+        e
+    }
+
+    /// Applies the interventions due before the next step.
+    fn apply_due(&mut self) {
+        let dt = self.scenario.dt;
+        while let Some(&e) = self.experiment.timeline.get(self.next_event) {
+            if e.step_index(dt) > self.step_index {
+                break;
+            }
+            self.next_event += 1;
+            let s = &mut self.scenario;
+            match e.change {
+                Change::Speed { speed } => {
+                    s.speed = speed;
+                    s.speed_schedule.clear();
+                }
+                Change::RulesOff { off } => {
+                    for (p, off) in s.coordination.paths_mut().into_iter().zip(off) {
+                        p.enabled = !off;
+                    }
+                }
+                Change::Gain { path, gain } => {
+                    if let Some(p) = s.coordination.paths_mut().into_iter().nth(path) {
+                        p.gain = gain;
+                    }
+                }
+                Change::Hold { leg, duration } => s.holds.push(Hold {
+                    leg,
+                    start: self.t,
+                    duration,
+                }),
+            }
+        }
     }
 
     pub fn kinematics(&self) -> &[LegKinematics; 6] {
@@ -365,6 +414,7 @@ impl Simulation {
 
     /// Advances the simulation by one fixed time step.
     pub fn step(&mut self) {
+        self.apply_due();
         self.n_events = 0;
         let dt = self.scenario.dt;
         let v = self.speed();

@@ -3,7 +3,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::geometry::LegId;
-use crate::scenario::Scenario;
+use crate::scenario::{Change, Intervention, Scenario};
 use crate::simulation::{EventKind, Simulation, StartError, StepEvent};
 
 /// One leg at one sample.
@@ -86,17 +86,24 @@ pub struct Trace {
     pub events: Vec<StepEvent>,
 }
 
-/// Simulated time a run fingerprint covers, s.
+/// Simulated time a run fingerprint covers, s: the first seconds of a run, or the seconds
+/// after its last intervention (see [`Scenario::fingerprint_time`]).
 pub const FINGERPRINT_TIME: f64 = 10.0;
 
+/// Time between the samples a fingerprint digests, s.
+const FINGERPRINT_SAMPLE: f64 = 0.01;
+
 impl Trace {
-    /// The run fingerprint of a scenario: the digest of its trace (sampled every 0.01 s) over
-    /// its first [`FINGERPRINT_TIME`] seconds. Equal fingerprints mean the same run, bit for
-    /// bit, wherever it ran.
+    /// The run fingerprint of a scenario: a digest of its run (sampled every 0.01 s, and every
+    /// event) over [`Scenario::fingerprint_time`], so over every intervention of its timeline.
+    /// Equal fingerprints mean the same run, bit for bit, wherever it ran.
     pub fn fingerprint(scenario: &Scenario) -> Result<u64, StartError> {
-        let mut s = scenario.clone();
-        s.duration = s.duration.min(FINGERPRINT_TIME);
-        Ok(Trace::record(&s, 0.01)?.digest())
+        let mut f = Fingerprinter::new(scenario)?;
+        loop {
+            if let Some(v) = f.advance(u64::MAX) {
+                return Ok(v);
+            }
+        }
     }
 
     /// Runs `scenario` to its end, sampling every `sample_interval` s (rounded to whole time
@@ -124,36 +131,10 @@ impl Trace {
     pub fn digest(&self) -> u64 {
         let mut h = Fnv::new();
         for s in &self.samples {
-            for v in [
-                s.t,
-                s.body_x,
-                s.body_z,
-                s.pitch,
-                s.roll,
-                s.speed,
-                s.stability_margin,
-            ] {
-                h.f64(v);
-            }
-            for l in &s.legs {
-                h.byte(l.state as u8);
-                h.byte(l.contact as u8);
-                for v in l.pos.iter().chain(&l.world).chain(&l.angles) {
-                    h.f64(*v);
-                }
-                h.f64(l.thresholds[0]);
-                h.f64(l.thresholds[1]);
-            }
+            h.sample(s);
         }
         for e in &self.events {
-            h.byte(e.leg.index() as u8);
-            h.byte(e.kind as u8);
-            for v in [e.t, e.threshold, e.vx, e.speed] {
-                h.f64(v);
-            }
-            for v in e.pos.to_array().iter().chain(&e.world.to_array()) {
-                h.f64(*v);
-            }
+            h.event(e);
         }
         h.0
     }
@@ -164,26 +145,107 @@ impl Trace {
     /// `_thpep`; then `speed`, `stability_margin`. Numbers are written exactly (shortest
     /// round-trip form).
     pub fn to_csv(&self) -> String {
-        let mut out = String::with_capacity(self.samples.len() * 1400 + 1024);
-        csv_header(&mut out);
-        for s in &self.samples {
-            csv_row(&mut out, s);
+        samples_csv(&self.samples)
+    }
+
+    /// The samples from time `t` on.
+    pub fn samples_since(&self, t: f64) -> &[Sample] {
+        &self.samples[self.samples.partition_point(|s| s.t < t)..]
+    }
+
+    /// The events from time `t` on.
+    pub fn events_since(&self, t: f64) -> &[StepEvent] {
+        &self.events[self.events.partition_point(|e| e.t < t)..]
+    }
+
+    /// The part of the trace from time `t` on.
+    pub fn since(&self, t: f64) -> Trace {
+        Trace {
+            dt: self.dt,
+            sample_interval: self.sample_interval,
+            samples: self.samples_since(t).to_vec(),
+            events: self.events_since(t).to_vec(),
         }
-        out
     }
 }
 
-/// Records a run a few steps at a time (so that a page can spread a run over frames).
+/// Samples as CSV (see [`Trace::to_csv`]).
+pub fn samples_csv(samples: &[Sample]) -> String {
+    let mut out = String::with_capacity(samples.len() * 1400 + 1024);
+    csv_header(&mut out);
+    for s in samples {
+        csv_row(&mut out, s);
+    }
+    out
+}
+
+/// The run fingerprint, computed step by step (so that a page can spread it over frames) and
+/// without keeping the trace: see [`Trace::fingerprint`].
+#[derive(Clone, Debug)]
+pub struct Fingerprinter {
+    sim: Simulation,
+    every: u64,
+    end: u64,
+    samples: Fnv,
+    events: Fnv,
+}
+
+impl Fingerprinter {
+    pub fn new(scenario: &Scenario) -> Result<Fingerprinter, StartError> {
+        let sim = Simulation::new(scenario)?;
+        let mut samples = Fnv::new();
+        samples.sample(&Sample::of(&sim));
+        Ok(Fingerprinter {
+            every: (libm::round(FINGERPRINT_SAMPLE / scenario.dt) as u64).max(1),
+            end: libm::round(scenario.fingerprint_time() / scenario.dt) as u64,
+            sim,
+            samples,
+            events: Fnv::new(),
+        })
+    }
+
+    /// Takes up to `steps` time steps; the fingerprint once the run is covered.
+    pub fn advance(&mut self, steps: u64) -> Option<u64> {
+        let mut n = 0;
+        while n < steps && self.sim.step_index() < self.end {
+            self.sim.step();
+            for e in self.sim.events() {
+                self.events.event(e);
+            }
+            if self.sim.step_index().is_multiple_of(self.every) {
+                self.samples.sample(&Sample::of(&self.sim));
+            }
+            n += 1;
+        }
+        (self.sim.step_index() >= self.end).then(|| {
+            let mut h = Fnv::new();
+            h.u64(self.samples.0);
+            h.u64(self.events.0);
+            h.0
+        })
+    }
+
+    /// The fraction done, 0 to 1.
+    pub fn progress(&self) -> f64 {
+        self.sim.step_index() as f64 / self.end.max(1) as f64
+    }
+}
+
+/// Records a run a few steps at a time (so that a page can spread a run over frames): either
+/// the whole run to the scenario's duration ([`Recorder::new`]), or, open-ended, a bounded
+/// window of its latest seconds ([`Recorder::windowed`]).
 #[derive(Clone, Debug)]
 pub struct Recorder {
     sim: Simulation,
     every: u64,
     trace: Trace,
+    /// Seconds kept, for an open-ended recording.
+    window: Option<f64>,
 }
 
 impl Recorder {
     /// Starts `scenario`, to be sampled every `sample_interval` s (rounded to whole time steps,
-    /// at least one).
+    /// at least one) until its duration.
     pub fn new(scenario: &Scenario, sample_interval: f64) -> Result<Recorder, StartError> {
         let sim = Simulation::new(scenario)?;
         let every = (libm::round(sample_interval / scenario.dt) as u64).max(1);
@@ -194,13 +256,36 @@ impl Recorder {
             events: Vec::new(),
         };
         trace.samples.push(Sample::of(&sim));
-        Ok(Recorder { sim, every, trace })
+        Ok(Recorder {
+            sim,
+            every,
+            trace,
+            window: None,
+        })
     }
 
-    /// Takes up to `steps` time steps; true once the scenario's duration is simulated.
+    /// Starts `scenario` open-ended (on past its duration: whoever owns time decides), keeping
+    /// the samples and events of at least the last `window` seconds (and at most twice that:
+    /// older ones are dropped in batches).
+    pub fn windowed(
+        scenario: &Scenario,
+        sample_interval: f64,
+        window: f64,
+    ) -> Result<Recorder, StartError> {
+        let mut r = Recorder::new(scenario, sample_interval)?;
+        let n = 2.0 * window / r.trace.sample_interval;
+        r.trace.samples = Vec::with_capacity((n as usize).clamp(2, 1 << 16));
+        r.trace.samples.push(Sample::of(&r.sim));
+        r.window = Some(window.max(0.0));
+        Ok(r)
+    }
+
+    /// Takes up to `steps` time steps; true once the scenario's duration is simulated (never
+    /// for an open-ended recording).
     pub fn advance(&mut self, steps: u64) -> bool {
+        let open = self.window.is_some();
         let mut n = 0;
-        while n < steps && !self.sim.finished() {
+        while n < steps && (open || !self.sim.finished()) {
             self.sim.step();
             self.trace.events.extend(self.sim.events().copied());
             if self.sim.step_index().is_multiple_of(self.every) {
@@ -208,7 +293,33 @@ impl Recorder {
             }
             n += 1;
         }
-        self.sim.finished()
+        if let Some(w) = self.window {
+            let t = self.sim.t;
+            let trace = &mut self.trace;
+            if trace.samples.first().is_some_and(|s| s.t < t - 2.0 * w) {
+                let k = trace.samples.partition_point(|s| s.t < t - w);
+                trace.samples.drain(..k);
+            }
+            if trace.events.first().is_some_and(|e| e.t < t - 2.0 * w) {
+                let k = trace.events.partition_point(|e| e.t < t - w);
+                trace.events.drain(..k);
+            }
+        }
+        !open && self.sim.finished()
+    }
+
+    /// A live change, from now on (see [`Simulation::intervene`]).
+    pub fn intervene(&mut self, change: Change) -> Intervention {
+        self.sim.intervene(change)
+    }
+
+    pub fn sim(&self) -> &Simulation {
+        &self.sim
+    }
+
+    /// What is recorded so far (for a windowed recording, its window).
+    pub fn trace(&self) -> &Trace {
+        &self.trace
     }
 
     /// The fraction of the run done, 0 to 1.
@@ -258,6 +369,7 @@ pub fn csv_row(out: &mut String, s: &Sample) {
 }
 
 /// FNV-1a, 64 bit.
+#[derive(Clone, Debug)]
 struct Fnv(u64);
 
 impl Fnv {
@@ -269,9 +381,47 @@ impl Fnv {
         self.0 = (self.0 ^ b as u64).wrapping_mul(0x0000_0100_0000_01b3);
     }
 
-    fn f64(&mut self, v: f64) {
-        for b in v.to_bits().to_le_bytes() {
+    fn u64(&mut self, v: u64) {
+        for b in v.to_le_bytes() {
             self.byte(b);
+        }
+    }
+
+    fn f64(&mut self, v: f64) {
+        self.u64(v.to_bits());
+    }
+
+    fn sample(&mut self, s: &Sample) {
+        for v in [
+            s.t,
+            s.body_x,
+            s.body_z,
+            s.pitch,
+            s.roll,
+            s.speed,
+            s.stability_margin,
+        ] {
+            self.f64(v);
+        }
+        for l in &s.legs {
+            self.byte(l.state as u8);
+            self.byte(l.contact as u8);
+            for v in l.pos.iter().chain(&l.world).chain(&l.angles) {
+                self.f64(*v);
+            }
+            self.f64(l.thresholds[0]);
+            self.f64(l.thresholds[1]);
+        }
+    }
+
+    fn event(&mut self, e: &StepEvent) {
+        self.byte(e.leg.index() as u8);
+        self.byte(e.kind as u8);
+        for v in [e.t, e.threshold, e.vx, e.speed] {
+            self.f64(v);
+        }
+        for v in e.pos.to_array().iter().chain(&e.world.to_array()) {
+            self.f64(*v);
         }
     }
 }

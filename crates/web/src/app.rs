@@ -566,7 +566,8 @@ impl App {
     pub fn hold(&mut self, leg: LegId) {
         self.warnings.clear();
         let d = self.read("hold-duration", (0.0, 60.0), 0.5);
-        self.sim.hold(leg, d);
+        self.sim
+            .intervene(carausius_sim::Change::Hold { leg, duration: d });
         self.changed();
         self.leg = leg;
         set_select(&self.doc, "leg", leg.name());

@@ -51,7 +51,7 @@ fn wire_controls(app: &Shared) {
     }
     on(app, "speed", "input", |a| {
         let v = number(&a.doc, "speed").unwrap_or(40.0);
-        a.sim.set_speed(v);
+        a.sim.intervene(carausius_sim::Change::Speed { speed: v });
         a.changed();
         set_text(&a.doc, "speed-value", &format!("{v:.0} mm/s"));
     });
@@ -59,8 +59,11 @@ fn wire_controls(app: &Shared) {
         for id in [on_id, gain_id] {
             on(app, id, "change", |a| {
                 let c = a.coordination_from_controls();
-                if let Err(e) = a.sim.set_coordination(c) {
-                    set_text(&a.doc, "status", &e.to_string());
+                let off = c.paths().map(|p| !p.enabled);
+                a.sim.intervene(carausius_sim::Change::RulesOff { off });
+                for (path, p) in c.paths().iter().enumerate() {
+                    a.sim
+                        .intervene(carausius_sim::Change::Gain { path, gain: p.gain });
                 }
                 a.changed();
             });

@@ -1,0 +1,281 @@
+//! The controls: one home for every fact of a number a user can set (its scenario field, link
+//! key, allowed range, default, unit and label). The page sets its inputs from this table, the
+//! CLI checks its flags against it, the link codec writes its keys and
+//! [`Scenario::validate`](crate::Scenario::validate) / [`Scenario::clamp`](crate::Scenario::clamp)
+//! hold scenarios to its ranges.
+
+use crate::terrain;
+
+/// A number a user can set.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Control {
+    /// The field of the scenario, as `validate` names it (`speed`, `holds[].duration`).
+    pub field: &'static str,
+    /// The key in links and in `--at` (empty when the link writes the field by its path).
+    pub key: &'static str,
+    /// What the page and the CLI call it.
+    pub label: &'static str,
+    /// Unit, for messages and labels ("" when it has none).
+    pub unit: &'static str,
+    /// Allowed values, inclusive.
+    pub range: (f64, f64),
+    /// The value a fresh scenario (or an empty control) takes.
+    pub default: f64,
+    /// The step of the page's input.
+    pub step: f64,
+}
+
+impl Control {
+    /// True if `v` is a finite number within the range.
+    pub fn contains(&self, v: f64) -> bool {
+        v.is_finite() && v >= self.range.0 && v <= self.range.1
+    }
+
+    /// `v` moved into the range (the lower end for a non-number).
+    pub fn clamp(&self, v: f64) -> f64 {
+        if v.is_finite() {
+            v.clamp(self.range.0, self.range.1)
+        } else {
+            self.range.0
+        }
+    }
+
+    /// "between LO and HI UNIT": what is allowed, for messages.
+    pub fn allowed(&self) -> String {
+        allowed(self.range, self.unit)
+    }
+
+    /// Checks `v`, with a message naming the control and what is allowed.
+    pub fn check(&self, v: f64) -> Result<f64, String> {
+        if self.contains(v) {
+            Ok(v)
+        } else {
+            Err(format!("{} must be {}", self.label, self.allowed()))
+        }
+    }
+
+    /// Parses and checks a number in text.
+    pub fn parse(&self, text: &str) -> Result<f64, String> {
+        let v: f64 = text
+            .trim()
+            .parse()
+            .map_err(|_| format!("{} must be a number", self.label))?;
+        self.check(v)
+    }
+}
+
+/// "between LO and HI UNIT".
+pub fn allowed((lo, hi): (f64, f64), unit: &str) -> String {
+    if unit.is_empty() {
+        format!("between {lo} and {hi}")
+    } else {
+        format!("between {lo} and {hi} {unit}")
+    }
+}
+
+/// Walking speed of the body. The default is a slow walk, in the wave gait of Fig. 3.
+pub const SPEED: Control = Control {
+    field: "speed",
+    key: "s",
+    label: "speed",
+    unit: "mm/s",
+    range: (0.0, 150.0),
+    default: 40.0,
+    step: 1.0,
+};
+
+/// Simulated time of a recorded run (the page walks on past it).
+pub const DURATION: Control = Control {
+    field: "duration",
+    key: "d",
+    label: "duration",
+    unit: "s",
+    range: (0.0, 3600.0),
+    default: 20.0,
+    step: 1.0,
+};
+
+/// The fixed time step.
+pub const DT: Control = Control {
+    field: "dt",
+    key: "dt",
+    label: "time step",
+    unit: "s",
+    range: (1e-4, 5e-3),
+    default: 0.001,
+    step: 1e-4,
+};
+
+/// Seed of every random choice. The page offers seeds up to a billion.
+pub const SEED: Control = Control {
+    field: "seed",
+    key: "seed",
+    label: "seed",
+    unit: "",
+    range: (0.0, 1e9),
+    default: 1.0,
+    step: 1.0,
+};
+
+/// Gain of a rule path, in step lengths (each path's default is in `Coordination::default`).
+pub const GAIN: Control = Control {
+    field: "coordination.*.gain",
+    key: "g",
+    label: "gain",
+    unit: "",
+    range: (0.0, 2.0),
+    default: 1.0,
+    step: 0.05,
+};
+
+/// When a hold starts.
+pub const HOLD_START: Control = Control {
+    field: "holds[].start",
+    key: "h",
+    label: "hold start",
+    unit: "s",
+    range: DURATION.range,
+    default: 0.0,
+    step: 0.1,
+};
+
+/// How long a hold lasts (Fig. 4a holds R2 for 0.5 s).
+pub const HOLD_DURATION: Control = Control {
+    field: "holds[].duration",
+    key: "h",
+    label: "hold duration",
+    unit: "s",
+    range: (0.0, 60.0),
+    default: 0.5,
+    step: 0.1,
+};
+
+/// Time of an intervention of the timeline.
+pub const AT: Control = Control {
+    field: "timeline[].t",
+    key: "at",
+    label: "intervention time",
+    unit: "s",
+    range: DURATION.range,
+    default: 0.0,
+    step: 0.1,
+};
+
+/// Start of an obstacle or a hole, world x (the body starts at 0).
+pub const TERRAIN_X0: Control = Control {
+    field: "terrain.x0",
+    key: "t",
+    label: "terrain x0",
+    unit: "mm",
+    range: (-1e4, 1e4),
+    default: 60.0,
+    step: 5.0,
+};
+
+/// Length of an obstacle or a hole.
+pub const TERRAIN_LENGTH: Control = Control {
+    field: "terrain.length",
+    key: "t",
+    label: "terrain length",
+    unit: "mm",
+    range: (0.5, 1e4),
+    default: 20.0,
+    step: 5.0,
+};
+
+/// Height of an obstacle (the step generator reaches over up to this).
+pub const OBSTACLE_HEIGHT: Control = Control {
+    field: "terrain.height",
+    key: "t",
+    label: "obstacle height",
+    unit: "mm",
+    range: (0.0, terrain::MAX_STEP_HEIGHT),
+    default: 4.0,
+    step: 0.5,
+};
+
+/// Depth of a hole.
+pub const HOLE_DEPTH: Control = Control {
+    field: "terrain.depth",
+    key: "t",
+    label: "hole depth",
+    unit: "mm",
+    range: (0.0, terrain::MAX_HOLE_DEPTH),
+    default: 3.0,
+    step: 0.5,
+};
+
+/// Amplitude of rough ground.
+pub const ROUGH_AMPLITUDE: Control = Control {
+    field: "terrain.amplitude",
+    key: "t",
+    label: "rough amplitude",
+    unit: "mm",
+    range: (0.0, terrain::MAX_ROUGH_AMPLITUDE),
+    default: 1.5,
+    step: 0.5,
+};
+
+/// Wavelength of rough ground.
+pub const ROUGH_WAVELENGTH: Control = Control {
+    field: "terrain.wavelength",
+    key: "t",
+    label: "rough wavelength",
+    unit: "mm",
+    range: (4.0, 200.0),
+    default: 12.0,
+    step: 1.0,
+};
+
+/// Playback rate of the page: simulated seconds per real second. Not part of the scenario.
+pub const RATE: Control = Control {
+    field: "rate",
+    key: "",
+    label: "rate",
+    unit: "×",
+    range: (0.1, 4.0),
+    default: 1.0,
+    step: 0.1,
+};
+
+/// Every control, for lists and tests.
+pub const ALL: [&Control; 15] = [
+    &SPEED,
+    &DURATION,
+    &DT,
+    &SEED,
+    &GAIN,
+    &HOLD_START,
+    &HOLD_DURATION,
+    &AT,
+    &TERRAIN_X0,
+    &TERRAIN_LENGTH,
+    &OBSTACLE_HEIGHT,
+    &HOLE_DEPTH,
+    &ROUGH_AMPLITUDE,
+    &ROUGH_WAVELENGTH,
+    &RATE,
+];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
+
+    #[test]
+    fn every_default_is_in_its_range_and_bad_values_are_named() {
+        for c in ALL {
+            assert!(c.contains(c.default), "{}", c.label);
+            assert!(c.range.0 < c.range.1 && c.step > 0.0, "{}", c.label);
+        }
+        assert_eq!(SPEED.parse("80"), Ok(80.0));
+        assert_eq!(
+            SPEED.parse("400").unwrap_err(),
+            "speed must be between 0 and 150 mm/s"
+        );
+        assert!(SPEED.parse("NaN").is_err());
+        assert_eq!(SPEED.clamp(f64::NAN), 0.0);
+        assert_eq!(HOLD_DURATION.clamp(99.0), 60.0);
+    }
+}
