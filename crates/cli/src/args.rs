@@ -2,8 +2,8 @@
 
 use std::path::PathBuf;
 
-use carausius_sim::scenario::{DURATION_RANGE, SPEED_RANGE};
-use carausius_sim::{Hold, Scenario, StartError, StartPosture, Terrain};
+use carausius_sim::controls;
+use carausius_sim::{Hold, Intervention, Scenario, StartError, StartPosture, Terrain};
 
 /// A one-line error about the command line or its input.
 #[derive(Debug)]
@@ -34,7 +34,8 @@ pub struct ScenarioArgs {
     /// Start from this scenario (JSON; fields left out take their defaults).
     #[arg(long, value_name = "FILE.json", conflicts_with_all = ["url", "preset"])]
     pub scenario: Option<PathBuf>,
-    /// Start from the scenario of a link (a whole link, or just its fragment `v1&…`).
+    /// Start from the scenario of a link (a whole link, or just its fragment `v2&…`), with its
+    /// timeline.
     #[arg(long, value_name = "LINK", conflicts_with = "preset")]
     pub url: Option<String>,
     /// Start from a preset: fig2, fig3a, fig3b, fig4a, fig4b, fig5, fig6, rule1-off,
@@ -63,6 +64,11 @@ pub struct ScenarioArgs {
     /// Coordination rules that stay on: a comma-separated subset of 1,2,3,4, or none.
     #[arg(long, value_name = "1,2,3,4|none", value_parser = rules)]
     pub rules: Option<RuleSet>,
+    /// An intervention at a simulated time: T:KEY=VALUE with the link's keys, e.g. 10:s=80,
+    /// 8:off=1,1c (these paths off, the others on), 6.4:h=R2:0.5 (hold R2 for 0.5 s),
+    /// 5:g2=0.5 (repeatable; added to the timeline of a link).
+    #[arg(long, value_name = "T:KEY=VALUE", value_parser = at, allow_negative_numbers = true)]
+    pub at: Vec<Intervention>,
 }
 
 /// A set of rule numbers.
@@ -126,50 +132,50 @@ impl ScenarioArgs {
         if let Some(RuleSet(rules)) = &self.rules {
             s.coordination.enable_only(rules);
         }
+        s.timeline.extend(self.at.iter().copied());
+        s.timeline.sort_by(|a, b| a.t.total_cmp(&b.t));
         s.validate()
             .map_err(|e| UsageError(format!("invalid scenario: {e}")))?;
         Ok(s)
     }
 }
 
-fn number(s: &str, what: &str) -> Result<f64, String> {
-    let v: f64 = s
-        .trim()
-        .parse()
-        .map_err(|_| format!("{what} must be a number"))?;
-    if v.is_finite() {
-        Ok(v)
-    } else {
-        Err(format!("{what} must be finite"))
-    }
-}
-
-fn in_range(s: &str, what: &str, range: (f64, f64), unit: &str) -> Result<f64, String> {
-    within(number(s, what)?, what, range, unit)
-}
-
-fn within(v: f64, what: &str, (lo, hi): (f64, f64), unit: &str) -> Result<f64, String> {
-    if v >= lo && v <= hi {
-        Ok(v)
-    } else {
-        Err(format!("{what} must be between {lo} and {hi}{unit}"))
-    }
+/// A number in text within the range of `control`.
+fn within(s: &str, control: &controls::Control) -> Result<f64, String> {
+    control.parse(s)
 }
 
 pub fn speed(s: &str) -> Result<f64, String> {
-    in_range(s, "speed", SPEED_RANGE, " mm/s")
+    within(s, &controls::SPEED)
 }
 
 pub fn duration(s: &str) -> Result<f64, String> {
-    in_range(s, "duration", DURATION_RANGE, " s")
+    within(s, &controls::DURATION)
 }
 
+/// Time between trace samples, s.
+const SAMPLE_INTERVAL: controls::Control = controls::Control {
+    field: "",
+    key: "",
+    label: "sample interval",
+    unit: "s",
+    range: (0.001, 1.0),
+    default: 0.01,
+    step: 0.001,
+};
+
 pub fn sample_interval(s: &str) -> Result<f64, String> {
-    in_range(s, "sample interval", (0.001, 1.0), " s")
+    within(s, &SAMPLE_INTERVAL)
 }
 
 pub fn non_negative_seconds(s: &str) -> Result<f64, String> {
-    in_range(s, "time", (0.0, DURATION_RANGE.1), " s")
+    within(
+        s,
+        &controls::Control {
+            label: "time",
+            ..controls::DURATION
+        },
+    )
 }
 
 pub fn preset(s: &str) -> Result<Scenario, String> {
@@ -185,19 +191,26 @@ pub fn preset(s: &str) -> Result<Scenario, String> {
 }
 
 pub fn start(s: &str) -> Result<StartPosture, String> {
-    match s.trim() {
-        "default" => Ok(StartPosture::Default),
-        "random" => Ok(StartPosture::Random),
-        "contralateral-equal" => Ok(StartPosture::ContralateralEqual),
-        _ => Err("start must be default, random or contralateral-equal".into()),
-    }
+    s.parse()
 }
 
 pub fn hold(s: &str) -> Result<Hold, String> {
     let h: Hold = s.parse()?;
-    within(h.start, "hold start", DURATION_RANGE, " s")?;
-    within(h.duration, "hold duration", (0.0, 60.0), " s")?;
+    controls::HOLD_START.check(h.start)?;
+    controls::HOLD_DURATION.check(h.duration)?;
     Ok(h)
+}
+
+/// An intervention (`T:KEY=VALUE`) whose values are in their ranges.
+pub fn at(s: &str) -> Result<Intervention, String> {
+    let e: Intervention = s.parse()?;
+    let one = Scenario {
+        timeline: vec![e],
+        ..Scenario::default()
+    };
+    one.validate()
+        .map_err(|e| format!("--at {s}: {}", e.to_string().replace("timeline[0].", "")))?;
+    Ok(e)
 }
 
 /// A terrain in the text form of links (see `Terrain`'s `FromStr`), inside its ranges.
@@ -245,5 +258,10 @@ mod tests {
         assert_eq!(rules("1,3").unwrap(), RuleSet(vec![1, 3]));
         assert_eq!(rules("none").unwrap(), RuleSet(vec![]));
         assert!(rules("5").is_err());
+        assert_eq!(at("10:s=80").unwrap().t, 10.0);
+        assert!(at("10:s=800").unwrap_err().contains("between 0 and 150"));
+        assert!(at("-1:s=80").unwrap_err().contains("t must be"));
+        assert!(at("6.4:h=R2:0.5").is_ok());
+        assert!(start("contra").is_ok() && start("sideways").is_err());
     }
 }

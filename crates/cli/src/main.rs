@@ -5,7 +5,8 @@
 //!               [--start default|random|contralateral-equal]
 //!               [--hold LEG:START_S:DURATION_S]...
 //!               [--terrain flat|obstacle:X0:LENGTH:HEIGHT|hole:X0:LENGTH:DEPTH|rough:AMPLITUDE]
-//!               [--rules 1,2,3,4|none] [--csv PATH] [--sample S] [--svg-dir DIR] [--summary]
+//!               [--rules 1,2,3,4|none] [--at T:KEY=VALUE]... [--url LINK]
+//!               [--csv PATH] [--sample S] [--svg-dir DIR] [--summary] [--fingerprint]
 //! ```
 //! Flags override the scenario file. Bad input gives a one-line error naming the flag and what
 //! is allowed, and exit status 2.
@@ -79,7 +80,8 @@ struct RunArgs {
     /// Print the gait metrics as JSON.
     #[arg(long)]
     summary: bool,
-    /// Print the run fingerprint: the digest of the trace over the first 10 s.
+    /// Print the run fingerprint: the digest of the run over its first 10 s, or up to 10 s
+    /// after its last intervention (the page shows the same).
     #[arg(long)]
     fingerprint: bool,
     /// Start of the window the metrics are measured over, s (default: a quarter of the run,

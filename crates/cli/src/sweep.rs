@@ -7,7 +7,8 @@ use std::io::Write;
 use std::path::PathBuf;
 
 use carausius_plot::{Figure, SweepPoint};
-use carausius_sim::{GaitMetrics, Scenario, Terrain, Trace};
+use carausius_sim::sweep::{self, SweepRun};
+use carausius_sim::{GaitMetrics, Scenario, Terrain};
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 
@@ -83,9 +84,11 @@ pub struct Speeds(pub Vec<f64>);
 
 pub fn speeds(text: &str) -> Result<Speeds, String> {
     let v = range(text, "speeds")?;
-    let (lo, hi) = carausius_sim::scenario::SPEED_RANGE;
-    if v.iter().any(|s| *s < lo || *s > hi) {
-        return Err(format!("speeds must be between {lo} and {hi} mm/s"));
+    if let Some(bad) = v.iter().find(|s| !carausius_sim::controls::SPEED.contains(**s)) {
+        return Err(format!(
+            "speeds: {bad} is not {}",
+            carausius_sim::controls::SPEED.allowed()
+        ));
     }
     Ok(Speeds(v))
 }
@@ -101,9 +104,9 @@ pub fn vary(text: &str) -> Result<Vary, String> {
                 .map(|(k, _)| *k)
                 .ok_or("vary gain: PATH must be one of 1 1c 2 2c 3 3c 4")?;
             let values = range(r, "vary gain")?;
-            let (lo, hi) = carausius_sim::scenario::GAIN_RANGE;
-            if values.iter().any(|g| *g < lo || *g > hi) {
-                return Err(format!("vary gain: gains must be between {lo} and {hi}"));
+            let gain = carausius_sim::controls::GAIN;
+            if values.iter().any(|g| !gain.contains(*g)) {
+                return Err(format!("vary gain: gains must be {}", gain.allowed()));
             }
             Ok(Vary::Gain { path, values })
         }
@@ -255,18 +258,15 @@ pub fn run(a: SweepArgs) -> Result<(), Failure> {
             pool.install(|| {
                 (0..total).into_par_iter().for_each_with(tx, |tx, i| {
                     let mut s = base.clone();
-                    s.speed = speeds[i / per_speed];
-                    s.speed_schedule.clear();
+                    let speed = speeds[i / per_speed];
                     let label = vary
                         .as_ref()
                         .map_or_else(String::new, |v| v.apply(i % per_speed, &mut s));
-                    let metrics = Trace::record(&s, 0.05)
-                        .map(|t| GaitMetrics::compute(&t, settle))
-                        .map_err(|e| e.to_string());
+                    let metrics = SweepRun::run(&s, speed, settle).map_err(|e| e.to_string());
                     let row = Row {
-                        speed: s.speed,
+                        speed,
                         label,
-                        link: carausius_sim::link::encode(&s),
+                        link: carausius_sim::link::encode(&sweep::at_speed(&s, speed)),
                         metrics,
                     };
                     let _ = tx.send((i, row));
