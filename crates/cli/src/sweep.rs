@@ -84,7 +84,10 @@ pub struct Speeds(pub Vec<f64>);
 
 pub fn speeds(text: &str) -> Result<Speeds, String> {
     let v = range(text, "speeds")?;
-    if let Some(bad) = v.iter().find(|s| !carausius_sim::controls::SPEED.contains(**s)) {
+    if let Some(bad) = v
+        .iter()
+        .find(|s| !carausius_sim::controls::SPEED.contains(**s))
+    {
         return Err(format!(
             "speeds: {bad} is not {}",
             carausius_sim::controls::SPEED.allowed()

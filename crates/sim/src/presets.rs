@@ -7,7 +7,8 @@ use crate::scenario::{Hold, Scenario, StartPosture};
 use crate::terrain::Terrain;
 
 /// How a preset is best looked at in 3D.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
 pub enum ViewHint {
     /// Free orbit around the insect.
     Orbit,

@@ -253,6 +253,23 @@ impl Simulation {
         &self.scenario
     }
 
+    /// How many interventions of the timeline have taken effect.
+    pub fn interventions_applied(&self) -> usize {
+        self.next_event
+    }
+
+    /// The settings in force now as a fresh experiment, without a timeline ("restart from
+    /// these settings"): speed and rules as they are now, holds and everything else as given.
+    pub fn settings_as_start(&self) -> Scenario {
+        let now = &self.scenario;
+        Scenario {
+            speed: now.speed,
+            speed_schedule: now.speed_schedule.clone(),
+            coordination: now.coordination.clone(),
+            ..self.experiment.without_timeline()
+        }
+    }
+
     /// A live change, from now on: it is added to the experiment's timeline at the current
     /// time (rounded to the microsecond, which never moves it off this step), so that a
     /// replay of the experiment makes it at the same step. Out-of-range values are clamped

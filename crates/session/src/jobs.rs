@@ -1,0 +1,117 @@
+//! Work a session does in the background, a fixed share per frame: the run fingerprint of the
+//! experiment and a speed sweep.
+
+use carausius_plot::SweepPoint;
+use carausius_sim::Scenario;
+use carausius_sim::sweep::SweepRun;
+use carausius_sim::trace::Fingerprinter;
+
+/// Time steps per frame for the fingerprint: a 10 s fingerprint takes three frames.
+pub const FINGERPRINT_STEPS: u64 = 4000;
+/// Time steps per frame for the sweep (about 3 ms of a frame in the page).
+pub const SWEEP_STEPS: u64 = 4000;
+
+/// The run fingerprint of an experiment, being computed.
+#[derive(Clone, Debug)]
+pub struct FingerprintJob {
+    run: Option<Fingerprinter>,
+    value: Option<u64>,
+}
+
+impl FingerprintJob {
+    pub fn new(scenario: &Scenario) -> FingerprintJob {
+        FingerprintJob {
+            run: Fingerprinter::new(scenario).ok(),
+            value: None,
+        }
+    }
+
+    /// Takes up to `steps` time steps of the fingerprint's run.
+    pub fn work(&mut self, steps: u64) {
+        if let Some(run) = self.run.as_mut()
+            && let Some(v) = run.advance(steps)
+        {
+            self.value = Some(v);
+            self.run = None;
+        }
+    }
+
+    pub fn value(&self) -> Option<u64> {
+        self.value
+    }
+
+    pub fn progress(&self) -> f64 {
+        match (&self.run, self.value) {
+            (_, Some(_)) => 1.0,
+            (Some(r), None) => r.progress(),
+            (None, None) => 0.0,
+        }
+    }
+}
+
+/// A speed sweep of an experiment: 10 to 100 mm/s in steps of 10, each run 20 s and measured
+/// from 5 s on (as the CLI's `sweep` default).
+#[derive(Clone, Debug)]
+pub struct SweepJob {
+    base: Scenario,
+    speeds: Vec<f64>,
+    next: usize,
+    current: Option<SweepRun>,
+    points: Vec<SweepPoint>,
+}
+
+/// Simulated time of each run of the page's sweep, and the start of its measuring window, s.
+const RUN: f64 = 20.0;
+const SETTLE: f64 = 5.0;
+
+impl SweepJob {
+    pub fn new(scenario: &Scenario) -> SweepJob {
+        SweepJob {
+            base: Scenario {
+                duration: RUN,
+                ..scenario.clone()
+            },
+            speeds: (1..=10).map(|k| 10.0 * k as f64).collect(),
+            next: 0,
+            current: None,
+            points: Vec::new(),
+        }
+    }
+
+    /// Takes up to about `steps` time steps of the sweep's runs.
+    pub fn work(&mut self, mut steps: u64) {
+        while steps > 0 && !self.done() {
+            let speed = self.speeds[self.next];
+            let run = match self.current.as_mut() {
+                Some(r) => r,
+                None => match SweepRun::new(&self.base, speed, SETTLE) {
+                    Ok(r) => self.current.insert(r),
+                    Err(_) => {
+                        self.next += 1;
+                        continue;
+                    }
+                },
+            };
+            let chunk = steps.min(1000);
+            steps -= chunk;
+            if let Some(m) = run.advance(chunk) {
+                self.points.push(crate::sweep_point(speed, &m));
+                self.current = None;
+                self.next += 1;
+            }
+        }
+    }
+
+    /// The runs done, and how many there are.
+    pub fn progress(&self) -> (usize, usize) {
+        (self.next, self.speeds.len())
+    }
+
+    pub fn done(&self) -> bool {
+        self.next >= self.speeds.len()
+    }
+
+    pub fn points(&self) -> &[SweepPoint] {
+        &self.points
+    }
+}

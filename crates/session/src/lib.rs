@@ -1,0 +1,607 @@
+//! # carausius-session: the page as a session you can test natively
+//!
+//! A [`Session`] is everything the page shows, without the page: the running experiment (a
+//! [`Recorder`] with a bounded window of its latest seconds), the gait metrics of the window, the
+//! run fingerprint, a background speed sweep, the view state and the playback [`Clock`]. It
+//! takes [`Command`]s (what a user does) and is advanced by elapsed time; whoever shows it (the
+//! page, a test) turns input into commands and the session's state into pixels.
+//!
+//! Every change a user makes to a running walk (speed, a rule path, a gain, a held leg) is an
+//! intervention on the experiment's timeline ([`carausius_sim::Change`]); start posture, seed and
+//! terrain restart the walk from the settings in force. So [`Session::link`] always describes
+//! the run on screen, and a session opened from it replays that run bit for bit.
+//!
+//! No web, no clock of its own: the same session runs under `cargo test` and in the browser.
+
+mod clock;
+mod jobs;
+
+use carausius_plot::{Figure, PathFrame, SweepPoint};
+use carausius_sim::controls::{self, Control};
+use carausius_sim::coordination::PATHS;
+use carausius_sim::presets::{self, ViewHint};
+use carausius_sim::trace::{Recorder, samples_csv};
+use carausius_sim::{
+    Change, EventKind, GaitMetrics, LegId, Sample, Scenario, Simulation, StartPosture, StepEvent,
+    Terrain, Trace,
+};
+use serde::{Deserialize, Serialize};
+
+pub use clock::Clock;
+pub use jobs::{FingerprintJob, SweepJob};
+
+/// Seconds of walking the live plots and the metrics show.
+pub const WINDOW: f64 = 6.0;
+/// Seconds of the run kept (for the CSV download and a history to go back through).
+pub const HISTORY: f64 = 60.0;
+/// Time between recorded samples, s.
+pub const SAMPLE: f64 = 0.01;
+/// Simulated time between two updates of the gait metrics, s.
+const METRICS_EVERY: f64 = 0.5;
+/// How many footprints the trails show.
+pub const FOOTPRINTS: usize = 72;
+
+/// What a user does. Values out of range are clamped, with a note in [`Session::status`].
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "command", rename_all = "snake_case")]
+pub enum Command {
+    /// Walking speed from now on, mm/s.
+    SetSpeed {
+        speed: f64,
+    },
+    /// Switches rule path `path` (an index into [`PATHS`]) on or off from now on.
+    SetRule {
+        path: usize,
+        on: bool,
+    },
+    /// The gain of rule path `path` from now on.
+    SetGain {
+        path: usize,
+        gain: f64,
+    },
+    /// Holds a leg for `duration` s from now.
+    Hold {
+        leg: LegId,
+        duration: f64,
+    },
+    /// Restarts from the settings in force, with this start posture.
+    SetStart {
+        start: StartPosture,
+    },
+    /// Restarts from the settings in force, with this seed.
+    SetSeed {
+        seed: u64,
+    },
+    /// Restarts from the settings in force, on this ground.
+    SetTerrain {
+        terrain: Terrain,
+    },
+    /// Restarts from the settings in force: a fresh experiment without a timeline.
+    Reset,
+    /// Opens a link (a whole URL or its fragment): its experiment, replayed from t = 0.
+    OpenLink {
+        link: String,
+    },
+    /// Opens a preset by its id.
+    ApplyPreset {
+        id: String,
+    },
+    /// Pauses and simulates one sample interval.
+    Step,
+    Play,
+    Pause,
+    TogglePlay,
+    /// Playback rate, simulated seconds per real second.
+    SetRate {
+        rate: f64,
+    },
+    /// The leg whose tarsus path and joint angles are plotted.
+    SelectLeg {
+        leg: LegId,
+    },
+    SetView {
+        view: ViewHint,
+    },
+    SetFollow {
+        follow: bool,
+    },
+    ShowContacts {
+        on: bool,
+    },
+    ShowFootprints {
+        on: bool,
+    },
+    /// Starts a speed sweep of the experiment, or stops the one running.
+    ToggleSweep,
+}
+
+/// How the page shows the insect: the page's camera follows these.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ViewState {
+    pub leg: LegId,
+    pub view: ViewHint,
+    pub follow: bool,
+    pub contacts: bool,
+    pub footprints: bool,
+}
+
+impl Default for ViewState {
+    fn default() -> Self {
+        ViewState {
+            leg: LegId::R1,
+            view: ViewHint::Orbit,
+            follow: true,
+            contacts: true,
+            footprints: false,
+        }
+    }
+}
+
+/// The page's state, free of the page.
+pub struct Session {
+    recorder: Recorder,
+    clock: Clock,
+    view: ViewState,
+    /// The preset opened last, while its experiment is unchanged.
+    preset: Option<&'static presets::Preset>,
+    /// What the last command had to say (a clamped value, a held leg).
+    status: String,
+    /// What could not be read as it was in the last link opened.
+    warnings: Vec<String>,
+    metrics: Option<GaitMetrics>,
+    since_metrics: f64,
+    fingerprint: FingerprintJob,
+    sweep: Option<SweepJob>,
+    /// Bumped whenever the experiment changes (a command) or an intervention of it takes
+    /// effect: the controls and the link are shown again.
+    revision: u64,
+    /// Bumped whenever the walk starts again from t = 0.
+    restarts: u64,
+    applied: usize,
+    /// Simulated time owed to the clock, less than one time step.
+    owed: f64,
+}
+
+impl Default for Session {
+    fn default() -> Self {
+        Session::new()
+    }
+}
+
+impl Session {
+    /// The default walk, playing.
+    pub fn new() -> Session {
+        let recorder = Recorder::windowed(&Scenario::default(), SAMPLE, HISTORY)
+            .expect("the default scenario is valid");
+        Session {
+            fingerprint: FingerprintJob::new(recorder.sim().scenario()),
+            recorder,
+            clock: Clock::default(),
+            view: ViewState::default(),
+            preset: None,
+            status: String::new(),
+            warnings: Vec::new(),
+            metrics: None,
+            since_metrics: f64::INFINITY,
+            sweep: None,
+            revision: 0,
+            restarts: 0,
+            applied: 0,
+            owed: 0.0,
+        }
+    }
+
+    /// A session of the experiment in `link` (as a fresh page opened from it).
+    pub fn from_link(link: &str) -> Session {
+        let mut s = Session::new();
+        s.apply(Command::OpenLink { link: link.into() });
+        s
+    }
+
+    /// Does what a user asked.
+    pub fn apply(&mut self, command: Command) {
+        self.status.clear();
+        match command {
+            Command::SetSpeed { speed } => {
+                let speed = self.checked(&controls::SPEED, speed);
+                self.intervene(Change::Speed { speed });
+            }
+            Command::SetRule { path, on } => {
+                if path < PATHS.len() {
+                    let mut off = self.settings().coordination.paths().map(|p| !p.enabled);
+                    off[path] = !on;
+                    self.intervene(Change::RulesOff { off });
+                }
+            }
+            Command::SetGain { path, gain } => {
+                if path < PATHS.len() {
+                    let gain = self.checked(&controls::GAIN, gain);
+                    self.intervene(Change::Gain { path, gain });
+                }
+            }
+            Command::Hold { leg, duration } => {
+                let duration = self.checked(&controls::HOLD_DURATION, duration);
+                let e = self.intervene(Change::Hold { leg, duration });
+                self.view.leg = leg;
+                if self.status.is_empty() {
+                    self.status = format!("{leg} held for {duration} s at t = {:.2} s", e.t);
+                }
+            }
+            Command::SetStart { start } => {
+                let s = Scenario {
+                    start,
+                    ..self.sim().settings_as_start()
+                };
+                self.start(s);
+            }
+            Command::SetSeed { seed } => {
+                let seed = self.checked(&controls::SEED, seed as f64) as u64;
+                let mut s = self.sim().settings_as_start();
+                s.seed = seed;
+                if let Terrain::Rough { seed: rough, .. } = &mut s.terrain {
+                    *rough = seed;
+                }
+                self.start(s);
+            }
+            Command::SetTerrain { terrain } => {
+                let s = Scenario {
+                    terrain,
+                    ..self.sim().settings_as_start()
+                };
+                self.start(s);
+            }
+            Command::Reset => {
+                let s = self.sim().settings_as_start();
+                self.start(s);
+            }
+            Command::OpenLink { link } => {
+                let d = carausius_sim::link::decode(&link);
+                self.preset = None;
+                self.start(d.scenario);
+                self.warnings = d.warnings;
+            }
+            Command::ApplyPreset { id } => match presets::find(&id) {
+                Some(p) => {
+                    self.view.leg = p.leg;
+                    self.view.view = p.view;
+                    self.view.follow = true;
+                    self.start((p.scenario)());
+                    self.preset = Some(p);
+                }
+                None => self.status = format!("no preset {id:.20}"),
+            },
+            Command::Step => {
+                self.clock.playing = false;
+                self.run_for(SAMPLE);
+            }
+            Command::Play => self.clock.playing = true,
+            Command::Pause => self.clock.playing = false,
+            Command::TogglePlay => self.clock.playing = !self.clock.playing,
+            Command::SetRate { rate } => self.clock.rate = self.checked(&controls::RATE, rate),
+            Command::SelectLeg { leg } => self.view.leg = leg,
+            Command::SetView { view } => {
+                self.view.view = view;
+                self.view.follow = true;
+            }
+            Command::SetFollow { follow } => self.view.follow = follow,
+            Command::ShowContacts { on } => self.view.contacts = on,
+            Command::ShowFootprints { on } => self.view.footprints = on,
+            Command::ToggleSweep => {
+                if self.sweep.as_ref().is_some_and(|s| !s.done()) {
+                    self.sweep = None;
+                    self.status = "sweep stopped".into();
+                } else {
+                    self.sweep = Some(SweepJob::new(self.sim().scenario()));
+                }
+            }
+        }
+    }
+
+    /// `v` if `control` allows it; otherwise the nearest allowed value (the default for a
+    /// non-number), with a note.
+    fn checked(&mut self, control: &Control, v: f64) -> f64 {
+        if control.contains(v) {
+            return v;
+        }
+        let fixed = if v.is_finite() {
+            control.clamp(v)
+        } else {
+            control.default
+        };
+        self.status = format!(
+            "{}: {v} is not {}, using {fixed}",
+            control.label,
+            control.allowed()
+        );
+        fixed
+    }
+
+    fn intervene(&mut self, change: Change) -> carausius_sim::Intervention {
+        let e = self.recorder.intervene(change);
+        self.changed();
+        e
+    }
+
+    /// The experiment changed: the link, the fingerprint and the controls follow.
+    fn changed(&mut self) {
+        self.revision += 1;
+        self.preset = None;
+        self.fingerprint = FingerprintJob::new(self.sim().scenario());
+    }
+
+    /// Starts `scenario` from t = 0 (clamped into its ranges, with notes; an experiment that
+    /// cannot start gives the default walk and says why).
+    fn start(&mut self, mut scenario: Scenario) {
+        let notes = scenario.clamp();
+        let recorder = Recorder::windowed(&scenario, SAMPLE, HISTORY).unwrap_or_else(|e| {
+            self.status = format!("{e}: using the default walk");
+            Recorder::windowed(&Scenario::default(), SAMPLE, HISTORY).expect("valid default")
+        });
+        if !notes.is_empty() {
+            self.status = notes.join("; ");
+        }
+        self.recorder = recorder;
+        self.warnings.clear();
+        self.metrics = None;
+        self.since_metrics = f64::INFINITY;
+        self.applied = 0;
+        self.owed = 0.0;
+        self.restarts += 1;
+        self.changed();
+        self.update_metrics();
+    }
+
+    /// Advances by `real_seconds` of elapsed real time: the walk by that times the playback
+    /// rate (at most [`Clock::MAX_PER_FRAME`], so a slow machine falls behind instead of
+    /// freezing), and the fingerprint and the sweep by a fixed share of work.
+    pub fn advance(&mut self, real_seconds: f64) {
+        let sim_seconds = self.clock.simulated(real_seconds);
+        self.run_for(sim_seconds);
+        self.work();
+    }
+
+    /// Simulates `seconds` at once, whatever the clock says (tests of long runs).
+    pub fn fast_forward(&mut self, seconds: f64) {
+        self.run_for(seconds.clamp(0.0, controls::DURATION.range.1));
+    }
+
+    /// The background jobs' share of one frame.
+    fn work(&mut self) {
+        self.fingerprint.work(jobs::FINGERPRINT_STEPS);
+        if let Some(s) = self.sweep.as_mut() {
+            s.work(jobs::SWEEP_STEPS);
+        }
+    }
+
+    /// Simulates `seconds` (whole time steps; the rest is owed to the next call). Two sessions
+    /// on one [`Clock`] run the same seconds.
+    pub fn run_for(&mut self, seconds: f64) {
+        let dt = self.sim().settings().dt;
+        self.owed += seconds.max(0.0);
+        let steps = libm_floor((self.owed + 1e-9) / dt);
+        self.owed = (self.owed - steps as f64 * dt).max(0.0);
+        // Whole sample intervals at a time, so the metrics keep their pace.
+        let chunk = (libm_round(METRICS_EVERY / self.sim().settings().dt)).max(1);
+        let mut left = steps;
+        while left > 0 {
+            let n = left.min(chunk);
+            self.recorder.advance(n);
+            left -= n;
+            self.since_metrics += n as f64 * self.sim().settings().dt;
+            if self.since_metrics >= METRICS_EVERY {
+                self.update_metrics();
+            }
+        }
+        let applied = self.sim().interventions_applied();
+        if applied != self.applied {
+            self.applied = applied;
+            self.revision += 1;
+        }
+    }
+
+    fn update_metrics(&mut self) {
+        self.since_metrics = 0.0;
+        let window = self.window();
+        let from = window.samples.first().map_or(0.0, |s| s.t) + 1.0;
+        self.metrics = Some(GaitMetrics::compute(&window, from));
+    }
+
+    /// Finishes the fingerprint now (tests, the CLI's equal).
+    pub fn finish_fingerprint(&mut self) -> Option<u64> {
+        self.fingerprint.work(u64::MAX);
+        self.fingerprint.value()
+    }
+
+    /// Runs the sweep to its end now (tests).
+    pub fn finish_sweep(&mut self) {
+        if let Some(s) = self.sweep.as_mut() {
+            s.work(u64::MAX);
+        }
+    }
+
+    // ----- the state the page shows -----
+
+    pub fn sim(&self) -> &Simulation {
+        self.recorder.sim()
+    }
+
+    /// The experiment: initial settings and every intervention so far.
+    pub fn scenario(&self) -> &Scenario {
+        self.sim().scenario()
+    }
+
+    /// The settings in force now.
+    pub fn settings(&self) -> &Scenario {
+        self.sim().settings()
+    }
+
+    /// What is kept of the run (at least the last [`HISTORY`] seconds).
+    pub fn history(&self) -> &Trace {
+        self.recorder.trace()
+    }
+
+    /// The last [`WINDOW`] seconds.
+    pub fn window(&self) -> Trace {
+        self.history().since(self.sim().t - WINDOW)
+    }
+
+    /// The samples of the last [`WINDOW`] seconds.
+    pub fn window_samples(&self) -> &[Sample] {
+        self.history().samples_since(self.sim().t - WINDOW)
+    }
+
+    /// The events of the last [`WINDOW`] seconds.
+    pub fn window_events(&self) -> &[StepEvent] {
+        self.history().events_since(self.sim().t - WINDOW)
+    }
+
+    /// The last [`HISTORY`] seconds as CSV (see [`Trace::to_csv`]).
+    pub fn csv(&self) -> String {
+        samples_csv(self.history().samples_since(self.sim().t - HISTORY))
+    }
+
+    /// The last [`FOOTPRINTS`] touchdowns kept, oldest first: (leg, world position).
+    pub fn footprints(&self) -> Vec<(LegId, glam::Vec3)> {
+        let mut prints: Vec<_> = self
+            .history()
+            .events
+            .iter()
+            .rev()
+            .filter(|e| e.kind == EventKind::TouchDown)
+            .take(FOOTPRINTS)
+            .map(|e| (e.leg, e.world.as_vec3()))
+            .collect();
+        prints.reverse();
+        prints
+    }
+
+    pub fn metrics(&self) -> Option<&GaitMetrics> {
+        self.metrics.as_ref()
+    }
+
+    /// The run fingerprint of the experiment once computed (see [`Trace::fingerprint`]).
+    pub fn fingerprint(&self) -> Option<u64> {
+        self.fingerprint.value()
+    }
+
+    /// The fingerprint's work done, 0 to 1.
+    pub fn fingerprint_progress(&self) -> f64 {
+        self.fingerprint.progress()
+    }
+
+    /// The link of the experiment: a fragment, without the `#`.
+    pub fn link(&self) -> String {
+        carausius_sim::link::encode(self.scenario())
+    }
+
+    pub fn clock(&self) -> &Clock {
+        &self.clock
+    }
+
+    pub fn view(&self) -> &ViewState {
+        &self.view
+    }
+
+    pub fn status(&self) -> &str {
+        &self.status
+    }
+
+    /// What could not be read as it was in the last link opened.
+    pub fn warnings(&self) -> &[String] {
+        &self.warnings
+    }
+
+    /// The preset on screen, while its experiment is unchanged.
+    pub fn preset(&self) -> Option<&'static presets::Preset> {
+        self.preset
+    }
+
+    pub fn sweep(&self) -> Option<&SweepJob> {
+        self.sweep.as_ref()
+    }
+
+    /// Changes whenever the experiment or the settings in force change.
+    pub fn revision(&self) -> u64 {
+        self.revision
+    }
+
+    /// Changes whenever the walk starts again from t = 0.
+    pub fn restarts(&self) -> u64 {
+        self.restarts
+    }
+
+    /// Held legs of the experiment (those of its settings and of its timeline).
+    pub fn held(&self) -> Vec<LegId> {
+        self.settings().holds.iter().map(|h| h.leg).collect()
+    }
+
+    /// The clock line under the view.
+    pub fn clock_text(&self) -> String {
+        format!("t = {:.2} s · {:.0} mm/s", self.sim().t, self.sim().speed())
+    }
+
+    /// Every third sample of the window: 33 points a second is smooth at plot size and cuts
+    /// the work of drawing to a third.
+    fn plot_samples(&self) -> Vec<Sample> {
+        self.window_samples().iter().step_by(3).copied().collect()
+    }
+
+    pub fn step_pattern_svg(&self) -> String {
+        carausius_plot::step_pattern(
+            &self.plot_samples(),
+            &self.settings().step,
+            &Figure::new(720.0, 330.0, "Step pattern: leg-tip x, return stroke up"),
+        )
+    }
+
+    pub fn tarsus_svg(&self) -> String {
+        let leg = self.view.leg;
+        carausius_plot::tarsus_path(
+            &self.plot_samples(),
+            leg,
+            PathFrame::Body,
+            &self.settings().terrain,
+            &Figure::new(360.0, 260.0, format!("{leg} tarsus, side view")),
+        )
+    }
+
+    pub fn angles_svg(&self) -> String {
+        let leg = self.view.leg;
+        carausius_plot::joint_angles(
+            &self.plot_samples(),
+            leg,
+            &Figure::new(360.0, 260.0, format!("{leg} joint angles")),
+        )
+    }
+
+    pub fn sweep_svg(&self) -> Option<String> {
+        let s = self.sweep.as_ref()?;
+        Some(carausius_plot::sweep(
+            s.points(),
+            &Figure::new(720.0, 280.0, "Speed sweep: stance and swing duration, TCS"),
+        ))
+    }
+}
+
+fn libm_round(v: f64) -> u64 {
+    libm_floor(v + 0.5)
+}
+
+fn libm_floor(v: f64) -> u64 {
+    if v.is_finite() && v > 0.0 {
+        v as u64
+    } else {
+        0
+    }
+}
+
+/// Points of a sweep for its figure.
+pub fn sweep_point(speed: f64, m: &GaitMetrics) -> SweepPoint {
+    SweepPoint {
+        speed,
+        group: String::new(),
+        swing: m.swing_duration,
+        stance: m.stance_duration,
+        tcs: m.tcs,
+    }
+}

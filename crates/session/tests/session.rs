@@ -1,0 +1,214 @@
+//! The session, driven as a user drives the page: commands at chosen times, frames of elapsed
+//! time in between; then its link, a fresh session from that link alone, and the same run.
+
+use carausius_session::{Command, HISTORY, SAMPLE, Session};
+use carausius_sim::sweep::SweepRun;
+use carausius_sim::{LegId, Scenario, StartPosture, Terrain};
+
+#[cfg(target_arch = "wasm32")]
+use wasm_bindgen_test::wasm_bindgen_test as test;
+
+const FRAME: f64 = 1.0 / 60.0;
+
+/// Plays `session` frame by frame until simulated time `until`, giving each command when its
+/// time has come.
+fn play(session: &mut Session, script: &[(f64, Command)], until: f64) {
+    let mut next = 0;
+    while session.sim().t < until {
+        while next < script.len() && script[next].0 <= session.sim().t {
+            session.apply(script[next].1.clone());
+            next += 1;
+        }
+        session.advance(FRAME);
+    }
+}
+
+/// The digest of what both sessions keep of the run since `from`.
+fn digest_since(s: &Session, from: f64) -> u64 {
+    s.history().since(from).digest()
+}
+
+fn script() -> Vec<(f64, Command)> {
+    vec![
+        (1.005, Command::SetSpeed { speed: 70.0 }),
+        (2.21, Command::SetRule { path: 2, on: false }),
+        (3.1, Command::SetGain { path: 4, gain: 0.4 }),
+        (
+            4.05,
+            Command::Hold {
+                leg: LegId::R2,
+                duration: 0.5,
+            },
+        ),
+        (5.0, Command::SetRate { rate: 2.0 }),
+        (6.01, Command::SetRule { path: 2, on: true }),
+        (7.3, Command::SetSpeed { speed: 25.0 }),
+        (9.0, Command::Pause),
+        (9.0, Command::Step),
+        (9.0, Command::Play),
+    ]
+}
+
+#[test]
+fn a_scripted_session_replays_from_its_link_alone() {
+    for start in [
+        Command::Reset,
+        Command::ApplyPreset { id: "fig5".into() },
+        Command::SetStart {
+            start: StartPosture::Random,
+        },
+        Command::OpenLink {
+            link: "https://example.org/#v1&seed=3&st=contra".into(),
+        },
+    ] {
+        let mut live = Session::new();
+        live.apply(start.clone());
+        play(&mut live, &script(), 12.0);
+        let t = live.sim().t;
+        let link = live.link();
+        assert!(link.contains("&at=1.016:s=70&"), "{start:?}: {link}");
+        assert_eq!(live.scenario().timeline.len(), 6, "{start:?}: {link}");
+
+        let mut fresh = Session::from_link(&format!("http://127.0.0.1:8080/#{link}"));
+        assert!(fresh.warnings().is_empty(), "{:?}", fresh.warnings());
+        assert_eq!(fresh.scenario(), live.scenario(), "{start:?}");
+        fresh.fast_forward(t);
+        assert_eq!(fresh.sim().t, t);
+        assert_eq!(fresh.settings(), live.settings(), "{start:?}");
+        assert_eq!(
+            digest_since(&fresh, t - 11.0),
+            digest_since(&live, t - 11.0),
+            "{start:?}: the same run"
+        );
+        assert_eq!(fresh.link(), link);
+        let f = live.finish_fingerprint();
+        assert!(f.is_some());
+        assert_eq!(
+            fresh.finish_fingerprint(),
+            f,
+            "{start:?}: the same fingerprint"
+        );
+    }
+}
+
+#[test]
+fn a_late_change_changes_the_fingerprint_and_reset_starts_afresh() {
+    let mut s = Session::new();
+    play(&mut s, &[], 12.0);
+    let before = s.finish_fingerprint().unwrap();
+    s.apply(Command::SetSpeed { speed: 41.0 });
+    assert_eq!(s.fingerprint(), None, "recomputed for the new timeline");
+    let after = s.finish_fingerprint().unwrap();
+    assert_ne!(before, after);
+    s.apply(Command::SetRule { path: 6, on: false });
+    s.apply(Command::Reset);
+    assert_eq!(s.sim().t, 0.0);
+    assert!(s.scenario().timeline.is_empty());
+    assert_eq!(
+        s.scenario().speed,
+        41.0,
+        "restarted from the settings in force"
+    );
+    assert!(!s.scenario().coordination.rule4.enabled);
+    assert_eq!(s.link(), "v2&s=41&off=4");
+}
+
+#[test]
+fn bad_values_are_clamped_and_said() {
+    let mut s = Session::new();
+    s.apply(Command::SetSpeed { speed: 900.0 });
+    assert_eq!(s.settings().speed, 150.0);
+    assert!(s.status().contains("speed"), "{}", s.status());
+    s.apply(Command::SetGain {
+        path: 1,
+        gain: f64::NAN,
+    });
+    assert!(s.status().contains("gain"), "{}", s.status());
+    assert!(s.settings().coordination.rule1_contra.gain.is_finite());
+    s.apply(Command::SetRate { rate: 99.0 });
+    assert_eq!(s.clock().rate, 4.0);
+    s.apply(Command::SetTerrain {
+        terrain: Terrain::Obstacle {
+            x0: 60.0,
+            length: 20.0,
+            height: 99.0,
+        },
+    });
+    assert!(s.status().contains("terrain.height"), "{}", s.status());
+    assert!(s.scenario().validate().is_ok());
+    s.apply(Command::OpenLink {
+        link: "#v2&s=abc&at=1:s=fast".into(),
+    });
+    assert_eq!(s.warnings().len(), 2, "{:?}", s.warnings());
+    assert_eq!(s.scenario(), &Scenario::default());
+    s.apply(Command::ApplyPreset { id: "nope".into() });
+    assert!(s.status().contains("nope"));
+    s.advance(f64::NAN);
+    s.advance(-1.0);
+    assert_eq!(s.sim().t, 0.0);
+}
+
+#[test]
+fn the_windows_stay_bounded_over_a_long_walk() {
+    let mut s = Session::new();
+    s.apply(Command::ShowFootprints { on: true });
+    for _ in 0..10 {
+        s.fast_forward(60.0);
+    }
+    assert!((s.sim().t - 600.0).abs() < 1e-6);
+    let kept = s.history().samples.len() as f64;
+    assert!(kept <= 2.0 * HISTORY / SAMPLE + 2.0, "{kept} samples kept");
+    assert!(s.history().samples[0].t <= s.sim().t - HISTORY);
+    let window = s.window_samples();
+    assert!(
+        (window.len() as f64 - 600.0).abs() <= 1.0,
+        "{}",
+        window.len()
+    );
+    assert_eq!(s.footprints().len(), carausius_session::FOOTPRINTS);
+    let csv = s.csv();
+    assert_eq!(csv.lines().count(), 6002, "header and 60 s of samples");
+    let m = s.metrics().unwrap();
+    assert!(m.swing_duration > 0.0);
+}
+
+#[test]
+fn the_page_sweep_measures_what_the_cli_sweep_measures() {
+    let mut s = Session::new();
+    s.apply(Command::ApplyPreset { id: "fig3b".into() });
+    s.apply(Command::ToggleSweep);
+    let mut frames = 0;
+    while !s.sweep().unwrap().done() {
+        s.advance(FRAME);
+        frames += 1;
+        assert!(frames < 100_000);
+    }
+    assert!(frames > 10, "spread over frames: {frames}");
+    let points = s.sweep().unwrap().points();
+    assert_eq!(points.len(), 10);
+    let mut base = s.scenario().clone();
+    base.duration = 20.0;
+    for p in [points[0].clone(), points[9].clone()] {
+        let m = SweepRun::run(&base, p.speed, 5.0).unwrap();
+        assert_eq!((m.swing_duration, m.tcs), (p.swing, p.tcs), "{}", p.speed);
+    }
+    assert!(s.sweep_svg().unwrap().contains("<svg"));
+}
+
+#[test]
+fn commands_have_a_text_form_for_lessons() {
+    for (_, c) in script() {
+        let json = serde_json::to_string(&c).unwrap();
+        let back: Command = serde_json::from_str(&json).unwrap();
+        assert_eq!(back, c, "{json}");
+    }
+    let c: Command = serde_json::from_str(r#"{"command":"hold","leg":"R2","duration":0.5}"#)
+        .expect("a hand-written command");
+    assert_eq!(
+        c,
+        Command::Hold {
+            leg: LegId::R2,
+            duration: 0.5
+        }
+    );
+}
