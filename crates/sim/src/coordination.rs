@@ -6,24 +6,28 @@
 //! moves thPEP forward, so the power stroke ends earlier.
 //! - **Rule 1** (ipsilateral, rostrally directed): while the next caudal leg is in its return
 //!   stroke, the start of this leg's return stroke is inhibited (thPEP shifted back), with a
-//!   short decaying tail after the sender's touchdown. The 1992 paper names only rules 2 and 3
-//!   as contralateral; Cruse et al. (1995, Walknet) let rule 1 act between the two legs of a
-//!   segment too (Dürr 2005, Fig. 2), and so do we, as its own path: without it a hind leg may
-//!   lift while both its rostral and its contralateral neighbour swing, and the body is left on
-//!   legs that cannot hold it.
+//!   short decaying tail after the sender's touchdown. The 1992 paper has rule 1 between
+//!   ipsilateral neighbours only, and so does the default. Cruse et al. (1995, Walknet) also let
+//!   it act between the two legs of a segment (Dürr 2005, Fig. 2); that path (`1c`) exists as a
+//!   switch, off by default.
 //! - **Rule 2** (ipsilateral rostrally directed, and contralateral): when the sender begins its
 //!   power stroke (touchdown), this leg's return stroke is excited (thPEP shifted forward) for a
 //!   short time.
 //! - **Rule 3** (ipsilateral caudally directed, and contralateral): thPEP shifted forward
-//!   according to the sender's position: once the sender's power stroke has progressed past an
-//!   onset point, this leg lifts earlier. Ipsilaterally the onset moves from late in the
-//!   sender's stance at slow walking to early at fast walking (Dean 1991c; Walknet): the
-//!   caudal leg then lifts about one return stroke before its rostral neighbour, which is the
-//!   back-to-front wave. Contralaterally the onset is mid-stance, which makes the two sides
-//!   alternate.
+//!   according to the sender's position, graded as in Dean's model (Dean 1991b): once the
+//!   sender's power stroke has progressed past an onset point, the shift grows linearly with
+//!   the sender's further progress and reaches the rule's gain at the sender's thPEP; the
+//!   further back the sender, the earlier this leg lifts. Ipsilaterally the onset moves from
+//!   late in the sender's stance at slow walking to early at fast walking (Dean 1991c;
+//!   Walknet): the caudal leg then lifts about one return stroke before its rostral neighbour,
+//!   which is the back-to-front wave. Contralaterally the onset is mid-stance, which makes the
+//!   two sides alternate.
 //! - **Rule 4**, *targeting* (ipsilateral, caudally directed): this leg's thAEP follows the
 //!   next rostral leg's tarsus, moving by the sender's displacement from its own thPEP, so that
-//!   it steps where that leg stands.
+//!   it steps where that leg stands. While the sender is itself in its return stroke, the
+//!   target is the place where the sender last stood (its lift-off point): the caudal leg is
+//!   aimed at the rostral leg's last foothold, as the hind leg's AEP follows the middle leg's
+//!   position in the animal (Cruse 1979; Dean & Wendler 1983), rather than losing its target.
 //!
 //! The shifted thPEP stays at least L/6 behind thAEP.
 
@@ -121,6 +125,9 @@ pub struct Signal {
     pub progress: f64,
     /// Its unshifted thPEP.
     pub pep: f64,
+    /// Where it stands (tarsus x in its power stroke) or last stood (its lift-off x, in its
+    /// return stroke): the target of rule 4.
+    pub foothold: f64,
 }
 
 /// Parameters of the coordination rules.
@@ -132,7 +139,8 @@ pub struct Signal {
 /// `tests/`). Each value, and how it compares with Walknet's:
 /// - rule 1: −1.0 L while the sender swings (Walknet −0.7 L: a full step length makes the
 ///   inhibition absolute, which random starts need to sort themselves out within five steps),
-///   decaying over 0.03 s after its touchdown; the contralateral path the same;
+///   decaying over 0.03 s after its touchdown; the contralateral path (not the paper's, off by
+///   default) the same;
 /// - rule 2: +0.35 L ipsilateral (Walknet +0.5 L: larger gains trigger extra short steps in
 ///   the slow wave gait), +0.14 L contralateral (Walknet), from 0.005 s to 0.085 s after the
 ///   sender's touchdown;
@@ -175,7 +183,10 @@ impl Default for Coordination {
     fn default() -> Self {
         Coordination {
             rule1: RulePath::on(1.0),
-            rule1_contra: RulePath::on(1.0),
+            rule1_contra: RulePath {
+                enabled: false,
+                gain: 1.0,
+            },
             rule1_tail: 0.03,
             rule2_ipsi: RulePath::on(0.35),
             rule2_contra: RulePath::on(0.14),
@@ -239,11 +250,12 @@ impl Coordination {
         self.paths_mut().into_iter().nth(i)
     }
 
-    /// Switches rules on or off as a set: `rules` lists the rule numbers to keep on.
+    /// Switches rules on or off as a set: `rules` lists the rule numbers to keep on. The extra
+    /// path `1c` is switched off with rule 1 but never on by this.
     pub fn enable_only(&mut self, rules: &[u8]) {
         let on = |n: u8| rules.contains(&n);
         self.rule1.enabled = on(1);
-        self.rule1_contra.enabled = on(1);
+        self.rule1_contra.enabled &= on(1);
         self.rule2_ipsi.enabled = on(2);
         self.rule2_contra.enabled = on(2);
         self.rule3_ipsi.enabled = on(3);
@@ -258,7 +270,8 @@ impl Coordination {
     }
 
     /// The receiver's shifted thresholds (thAEP, thPEP), from its plan and its neighbours'
-    /// signals.
+    /// signals, and each rule path's share of the shift in mm, in the order of [`PATHS`]
+    /// (rule 4: its shift of thAEP; the others: of thPEP, before the L/6 limit).
     pub fn thresholds(
         &self,
         receiver: usize,
@@ -266,34 +279,32 @@ impl Coordination {
         neighbours: &Neighbours,
         signals: &[Signal; 6],
         onset: f64,
-    ) -> (f64, f64) {
+    ) -> (f64, f64, [f64; 7]) {
         let l = plan.length();
-        let mut pep_shift = 0.0;
-        let mut aep_shift = 0.0;
+        let mut shifts = [0.0; 7];
         let each = |mask: u8| (0..6).filter(move |i| mask & (1 << i) != 0);
 
         for s in each(neighbours.caudal[receiver]) {
             let sig = &signals[s];
-            pep_shift -= self.rule1.value() * l * self.rule1_inhibition(sig);
-            pep_shift += self.rule2_ipsi.value() * l * self.rule2_window(sig);
+            shifts[0] -= self.rule1.value() * l * self.rule1_inhibition(sig);
+            shifts[2] += self.rule2_ipsi.value() * l * self.rule2_window(sig);
         }
         for s in each(neighbours.contra[receiver]) {
             let sig = &signals[s];
-            pep_shift -= self.rule1_contra.value() * l * self.rule1_inhibition(sig);
-            pep_shift += self.rule2_contra.value() * l * self.rule2_window(sig);
-            pep_shift += self.rule3_contra.value() * l * rule3_drive(sig, self.rule3_contra_onset);
+            shifts[1] -= self.rule1_contra.value() * l * self.rule1_inhibition(sig);
+            shifts[3] += self.rule2_contra.value() * l * self.rule2_window(sig);
+            shifts[5] += self.rule3_contra.value() * l * rule3_drive(sig, self.rule3_contra_onset);
         }
         for s in each(neighbours.rostral[receiver]) {
             let sig = &signals[s];
-            pep_shift += self.rule3_ipsi.value() * l * rule3_drive(sig, onset);
-            // Rule 4, targeting: aim where the rostral leg stands.
-            if !sig.swinging {
-                aep_shift = (self.rule4.value() * (sig.x - sig.pep)).clamp(-l / 4.0, l / 4.0);
-            }
+            shifts[4] += self.rule3_ipsi.value() * l * rule3_drive(sig, onset);
+            // Rule 4, targeting: aim where the rostral leg stands, or last stood.
+            shifts[6] = (self.rule4.value() * (sig.foothold - sig.pep)).clamp(-l / 4.0, l / 4.0);
         }
-        let aep = plan.aep + aep_shift;
+        let pep_shift: f64 = shifts[..6].iter().sum();
+        let aep = plan.aep + shifts[6];
         let pep = (plan.pep + pep_shift).min(aep - self.min_stance * l);
-        (aep, pep)
+        (aep, pep, shifts)
     }
 
     /// Rule 1's inhibition from a sender: 1 during its return stroke, decaying linearly to 0
@@ -319,12 +330,13 @@ impl Coordination {
     }
 }
 
-/// Rule 3's drive from a sender: 1 once its power stroke has progressed past the onset, else 0.
+/// Rule 3's drive from a sender, graded with its position (Dean's model): 0 until its power
+/// stroke has progressed past the onset, then rising linearly to 1 at its thPEP.
 fn rule3_drive(sig: &Signal, onset: f64) -> f64 {
-    if !sig.swinging && sig.progress >= onset {
-        1.0
-    } else {
+    if sig.swinging {
         0.0
+    } else {
+        ((sig.progress - onset) / (1.0 - onset).max(1e-9)).clamp(0.0, 1.0)
     }
 }
 
@@ -341,6 +353,7 @@ mod tests {
             x,
             progress: 0.5,
             pep: -8.0,
+            foothold: x,
         }
     }
 
@@ -354,13 +367,13 @@ mod tests {
             pep: -8.0,
         };
         let mut s = [standing(0.0); 6];
-        let (_, pep_free) = c.thresholds(LegId::L2.index(), &plan, &n, &s, 0.9);
+        let (_, pep_free, _) = c.thresholds(LegId::L2.index(), &plan, &n, &s, 0.9);
         s[LegId::L3.index()].swinging = true;
-        let (_, pep_inhibited) = c.thresholds(LegId::L2.index(), &plan, &n, &s, 0.9);
+        let (_, pep_inhibited, _) = c.thresholds(LegId::L2.index(), &plan, &n, &s, 0.9);
         assert!(pep_inhibited < pep_free - 10.0);
         let mut off = c.clone();
         off.rule1.enabled = false;
-        let (_, pep_off) = off.thresholds(LegId::L2.index(), &plan, &n, &s, 0.9);
+        let (_, pep_off, _) = off.thresholds(LegId::L2.index(), &plan, &n, &s, 0.9);
         assert_eq!(pep_off, pep_free);
     }
 
@@ -377,7 +390,7 @@ mod tests {
         s[LegId::L3.index()].since_touchdown = 0.02;
         s[LegId::R2.index()].since_touchdown = 0.02;
         s[LegId::R2.index()].progress = 1.0;
-        let (aep, pep) = c.thresholds(LegId::L2.index(), &plan, &n, &s, 0.5);
+        let (aep, pep, _) = c.thresholds(LegId::L2.index(), &plan, &n, &s, 0.5);
         assert!(pep > plan.pep);
         assert!(pep <= aep - plan.length() / 6.0 + 1e-12);
     }

@@ -151,8 +151,16 @@ pub struct GaitMetrics {
     pub swing_duration: f64,
     pub stance_duration: f64,
     pub period: f64,
-    /// Lowest static stability margin over the window, mm.
+    /// Lowest static stability margin over the window, mm: the worst margin.
     pub min_stability_margin: f64,
+    /// Time over the window with the centre of mass outside the support polygon, s.
+    pub time_unsupported: f64,
+    /// Times static support was lost in the window.
+    pub support_losses: usize,
+    /// Steps to recovery: the fewest steps n such that, once every leg has made n steps, no
+    /// ipsilateral neighbours swing together and support is never lost to the end of the run
+    /// (whole run, not only the window); `None` if that never happens.
+    pub steps_to_recovery: Option<usize>,
     pub body_height_min: f64,
     pub body_height_max: f64,
     pub body_height_mean: f64,
@@ -220,7 +228,17 @@ impl GaitMetrics {
         let heights = window.iter().map(|s| s.body_z);
         let ipsilateral_overlaps = ipsilateral_overlaps(&all_swings, from);
         let tcs = tcs(&all_swings, from, to);
+        let time_unsupported =
+            window.iter().filter(|s| !s.supported).count() as f64 * trace.sample_interval;
+        let support_losses = trace
+            .events
+            .iter()
+            .filter(|e| e.kind == EventKind::SupportLost && e.t >= from)
+            .count();
         let mut m = GaitMetrics {
+            time_unsupported,
+            support_losses,
+            steps_to_recovery: steps_to_recovery(trace, &all_swings, &lifts),
             from,
             to,
             swing_duration: mean(legs.iter().map(|l| l.swing_duration)),
@@ -260,6 +278,37 @@ impl GaitMetrics {
             "wave"
         }
     }
+}
+
+/// See [`GaitMetrics::steps_to_recovery`].
+fn steps_to_recovery(
+    trace: &Trace,
+    swings: &[Vec<Swing>; 6],
+    lifts: &[Vec<f64>; 6],
+) -> Option<usize> {
+    let steps = lifts.iter().map(|l| l.len()).min().unwrap_or(0);
+    // The last moment anything abnormal happened: an ipsilateral overlap's later lift-off, or
+    // a sample without support.
+    let mut last_bad = f64::NEG_INFINITY;
+    for leg in LegId::ALL {
+        if let Some(c) = leg.caudal() {
+            for a in &swings[leg.index()] {
+                for b in swings[c.index()]
+                    .iter()
+                    .filter(|b| b.lift_off < a.touchdown && a.lift_off < b.touchdown)
+                {
+                    last_bad = last_bad.max(a.lift_off.max(b.lift_off));
+                }
+            }
+        }
+    }
+    if let Some(s) = trace.samples.iter().rev().find(|s| !s.supported) {
+        last_bad = last_bad.max(s.t);
+    }
+    (1..steps).find(|&n| {
+        let done = lifts.iter().map(|l| l[n - 1]).fold(0.0, f64::max);
+        done > last_bad
+    })
 }
 
 /// Fraction of [from, to] with k legs swinging, and the most at once.

@@ -85,8 +85,13 @@ pub struct Scenario {
     pub duration: f64,
     /// Fixed time step, s.
     pub dt: f64,
-    /// Seed of every random choice (random starts; rough ground takes its own).
+    /// Seed of every random choice (random starts, step-to-step variability; rough ground
+    /// takes its own).
     pub seed: u64,
+    /// Step-to-step variability of the legs, in units of the stick insect's (1 = the scatter
+    /// of PEP and AEP in the walking animal, see [`StepParams`]; 0 = the noise-free model).
+    /// Range [`VARIABILITY_RANGE`].
+    pub variability: f64,
     pub terrain: Terrain,
     pub start: StartPosture,
     pub holds: Vec<Hold>,
@@ -104,6 +109,7 @@ impl Default for Scenario {
             duration: 20.0,
             dt: 0.001,
             seed: 1,
+            variability: 1.0,
             terrain: Terrain::Flat,
             start: StartPosture::Default,
             holds: Vec::new(),
@@ -121,6 +127,8 @@ pub const SPEED_RANGE: (f64, f64) = (0.0, 150.0);
 pub const DURATION_RANGE: (f64, f64) = (0.0, 3600.0);
 pub const DT_RANGE: (f64, f64) = (1e-4, 5e-3);
 pub const GAIN_RANGE: (f64, f64) = (0.0, 2.0);
+/// Range of [`Scenario::variability`]: up to three times the animal's scatter.
+pub const VARIABILITY_RANGE: (f64, f64) = (0.0, 3.0);
 
 /// A field of a scenario outside its allowed range.
 #[derive(Clone, Debug, PartialEq)]
@@ -224,6 +232,7 @@ impl Scenario {
         check("speed", self.speed, SPEED_RANGE, " mm/s")?;
         check("duration", self.duration, DURATION_RANGE, " s")?;
         check("dt", self.dt, DT_RANGE, " s")?;
+        check("variability", self.variability, VARIABILITY_RANGE, "")?;
         let mut last = 0.0;
         for (i, p) in self.speed_schedule.iter().enumerate() {
             check(
@@ -315,6 +324,9 @@ impl Scenario {
         check("step.tau_x", s.tau_x, (1e-3, 0.2), " s")?;
         check("step.tau_z", s.tau_z, (1e-3, 0.2), " s")?;
         check("step.swing_height", s.swing_height, (0.5, 15.0), " mm")?;
+        check("step.pep_scatter", s.pep_scatter, (0.0, 5.0), " mm")?;
+        check("step.aep_scatter", s.aep_scatter, (0.0, 5.0), " mm")?;
+        check("step.leg_scatter", s.leg_scatter, (0.0, 5.0), " mm")?;
         for (i, p) in s.plans.iter().enumerate() {
             check(
                 &format!("step.plans[{i}].lateral"),

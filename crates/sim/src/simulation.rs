@@ -12,6 +12,15 @@
 //!    stay on the surface.
 //! 4. **touch**: swing tarsi that meet the surface while descending touch down (the touchdown
 //!    signal); while rising they are kept above it. The body is kept above the ground.
+//! 5. **support**: whether the centre of mass projects inside the polygon of the tarsi on the
+//!    ground; a change is an event ([`EventKind::SupportLost`], [`EventKind::SupportRegained`]).
+//!
+//! **When support is lost** the body has no standing pose on its legs. The model is
+//! quasi-static and does not simulate a fall; its documented choice is that the body sinks
+//! towards the ground with the settling time of its balance ([`crate::body::BodyParams`]),
+//! pitch and roll held, until it rests on its belly or a touchdown restores support, and then
+//! rises back onto its legs. Nothing is hidden: the trace carries the flag and the events, the
+//! metrics the time unsupported and the worst margin.
 //!
 //! A step allocates nothing; events of the step are kept in a fixed buffer.
 
@@ -20,9 +29,9 @@ use glam::DVec3;
 use crate::body::{self, Frame, Pose, Support};
 use crate::coordination::{Coordination, Neighbours, Signal};
 use crate::geometry::{JointAngles, LegId, LegKinematics, all_legs};
-use crate::rng::SplitMix64;
+use crate::rng::{self, SplitMix64};
 use crate::scenario::{Scenario, ScenarioError, StartPosture};
-use crate::step_generator::{Filters, Stroke};
+use crate::step_generator::{Filters, StepPlan, Stroke};
 use crate::terrain::Terrain;
 
 /// The state of one leg.
@@ -47,6 +56,14 @@ pub struct LegState {
     pub dragging: bool,
     /// Held by a perturbation this step.
     pub held: bool,
+    /// Each rule path's current shift of this leg's threshold, mm, in the order of
+    /// [`crate::coordination::PATHS`] (rule 4: of thAEP; the others: of thPEP).
+    pub shifts: [f64; 7],
+    /// This step's random offsets of thPEP and thAEP (step-to-step variability), mm.
+    pub pep_noise: f64,
+    pub aep_noise: f64,
+    /// Where the tarsus stands, or stood at its last lift-off (rule 4's target), body x.
+    pub foothold: f64,
 }
 
 /// What happened to a leg during a step.
@@ -65,6 +82,12 @@ pub enum EventKind {
     AnteriorTurn,
     /// A stance leg reached full extension and started its return stroke.
     ExtendedLiftOff,
+    /// The centre of mass left the support polygon (static support lost). `leg` is the leg
+    /// whose lift-off or touchdown in this step changed the support (L1 if none did),
+    /// `threshold` the stability margin, mm.
+    SupportLost,
+    /// The centre of mass is back inside the support polygon; fields as for `SupportLost`.
+    SupportRegained,
 }
 
 /// One event of one leg.
@@ -109,6 +132,14 @@ pub struct Simulation {
     /// The body frame of the last pose whose angles were evaluated (a cache: the
     /// trigonometry of pitch and roll is the costliest part of a step).
     frame: Frame,
+    /// Each leg's own stream of step-to-step variability, from the scenario's seed.
+    noise: [SplitMix64; 6],
+    /// Each leg's fixed thPEP offset (its own step length), mm.
+    leg_offset: [f64; 6],
+    /// The centre of mass projects inside the support polygon (stage 5 of the last step).
+    supported: bool,
+    /// Static stability margin at the end of the last step, mm.
+    margin: f64,
 }
 
 /// Why a simulation cannot start.
@@ -175,6 +206,13 @@ impl Simulation {
             }
         };
         let h0 = s.body.nominal_height();
+        // Each leg's own noise stream: the seed hashed with the leg's number, so that legs,
+        // seeds and the random start draw independent sequences.
+        let mut noise = LegId::ALL
+            .map(|l| SplitMix64::new(rng::mix(s.seed ^ (0xA5A5_0000 + l.index() as u64))));
+        let vary = s.variability;
+        let leg_offset =
+            LegId::ALL.map(|l| vary * s.step.leg_scatter * gauss(&mut noise[l.index()]));
         let legs = LegId::ALL.map(|l| {
             let plan = s.step.plan(l.segment());
             let pos = DVec3::new(start_x[l.index()], l.sign() * plan.lateral, -h0);
@@ -191,6 +229,10 @@ impl Simulation {
                 since_lift_off: 1e3,
                 dragging: false,
                 held: false,
+                shifts: [0.0; 7],
+                pep_noise: vary * s.step.pep_scatter * gauss(&mut noise[l.index()]),
+                aep_noise: vary * s.step.aep_scatter * gauss(&mut noise[l.index()]),
+                foothold: pos.x,
             }
         });
         let mut sim = Simulation {
@@ -212,6 +254,10 @@ impl Simulation {
             n_events: 0,
             frame: Frame::new(Pose::default()),
             scenario: s,
+            noise,
+            leg_offset,
+            supported: true,
+            margin: 0.0,
         };
         // Settle the body on its legs (the equilibrium depends on where the tarsi stand, which
         // depends on the pose; two rounds converge to well below a micrometre).
@@ -224,6 +270,8 @@ impl Simulation {
                 return Err(StartError::OutOfReach(LegId::from_index(i)));
             }
         }
+        sim.margin = sim.stability_margin();
+        sim.supported = sim.margin >= 0.0;
         Ok(sim)
     }
 
@@ -305,6 +353,19 @@ impl Simulation {
         self.frame.moved_to(self.pose)
     }
 
+    /// Each rule path's current shift of `leg`'s threshold, mm, in the order of
+    /// [`crate::coordination::PATHS`]: rule 4's is its shift of thAEP, the others' of thPEP
+    /// (before thPEP is kept L/6 behind thAEP).
+    pub fn rule_shifts(&self, leg: LegId) -> [f64; 7] {
+        self.legs[leg.index()].shifts
+    }
+
+    /// True while the centre of mass projects inside the support polygon (as of the end of the
+    /// last step).
+    pub fn supported(&self) -> bool {
+        self.supported
+    }
+
     /// Static stability margin now (see [`body::stability_margin`]).
     pub fn stability_margin(&self) -> f64 {
         let mut pts = [(0.0, 0.0); 6];
@@ -335,6 +396,7 @@ impl Simulation {
             x: leg.pos.x,
             progress: ((plan.aep - leg.pos.x) / plan.length()).clamp(0.0, 1.0),
             pep: plan.pep,
+            foothold: leg.foothold,
         }
     }
 
@@ -389,6 +451,30 @@ impl Simulation {
         // 4. touch
         self.touch(v);
         self.keep_body_above_ground();
+        // 5. support
+        self.margin = self.stability_margin();
+        let supported = self.margin >= 0.0;
+        if supported != self.supported {
+            self.supported = supported;
+            let leg = self.events[..self.n_events]
+                .iter()
+                .flatten()
+                .rev()
+                .find(|e| {
+                    matches!(
+                        e.kind,
+                        EventKind::LiftOff | EventKind::ExtendedLiftOff | EventKind::TouchDown
+                    )
+                })
+                .map_or(0, |e| e.leg.index());
+            let kind = if supported {
+                EventKind::SupportRegained
+            } else {
+                EventKind::SupportLost
+            };
+            let (pos, margin) = (self.legs[leg].pos, self.margin.max(-1e3));
+            self.push(leg, kind, pos, margin, 0.0, v);
+        }
         for leg in &mut self.legs {
             leg.since_touchdown += dt;
             leg.since_lift_off += dt;
@@ -402,10 +488,16 @@ impl Simulation {
     fn step_leg(&mut self, i: usize, v: f64, signals: &[Signal; 6], onset: f64) {
         let leg_id = LegId::from_index(i);
         let plan = *self.scenario.step.plan(leg_id.segment());
-        let (aep, pep) =
+        // This leg's own plan for this step: its fixed offset and this step's scatter.
+        let own = StepPlan {
+            aep: plan.aep + self.legs[i].aep_noise,
+            pep: plan.pep + self.leg_offset[i] + self.legs[i].pep_noise,
+            ..plan
+        };
+        let (aep, pep, shifts) =
             self.scenario
                 .coordination
-                .thresholds(i, &plan, &self.neighbours, signals, onset);
+                .thresholds(i, &own, &self.neighbours, signals, onset);
         let swing_speed = self.scenario.step.swing_speed;
         let (gain_x, gain_z) = (self.gain_x, self.gain_z);
         let dt = self.scenario.dt;
@@ -424,6 +516,7 @@ impl Simulation {
         };
         leg.th_aep = aep;
         leg.th_pep = pep;
+        leg.shifts = shifts;
         leg.dragging = false;
         let vx_before = leg.filters.velocity(swing_speed, v);
 
@@ -483,6 +576,18 @@ impl Simulation {
             note(EventKind::AnteriorTurn, aep, next);
         }
         leg.pos = next;
+        if leg.contact {
+            leg.foothold = leg.pos.x;
+        }
+        let lifted = events
+            .iter()
+            .flatten()
+            .any(|e| matches!(e.0, EventKind::LiftOff | EventKind::ExtendedLiftOff));
+        if lifted {
+            // A new return stroke: where it will end scatters afresh.
+            let sd = self.scenario.variability * self.scenario.step.aep_scatter;
+            leg.aep_noise = sd * gauss(&mut self.noise[i]);
+        }
         self.legs[i] = leg;
         for (kind, threshold, at) in events.into_iter().flatten() {
             self.push(i, kind, at, threshold, vx, v);
@@ -505,12 +610,15 @@ impl Simulation {
             };
             n += 1;
         }
-        // Where no standing pose exists (see `body::equilibrium`) the insect is statically
-        // unstable and would begin to fall. The model is kinematic and cannot say how; the
-        // body keeps its last pose, as its inertia would for the few milliseconds until the
-        // next touchdown restores support. Tilts beyond the small-angle range are not trusted.
+        // Without static support (the centre of mass outside the polygon of the tarsi, stage 5
+        // of the last step) the body sinks towards the ground (see the module's doc); it stops
+        // on its belly (`keep_body_above_ground`). Where a standing pose exists (see
+        // `body::equilibrium`) the body settles into it; tilts beyond the small-angle range
+        // are not trusted and keep the last pose.
         let b = &self.scenario.body;
-        if let Some((h, pitch, roll)) = body::equilibrium(b, &supports[..n]) {
+        if !self.supported {
+            self.pose.height -= self.pose.height * self.gain_body;
+        } else if let Some((h, pitch, roll)) = body::equilibrium(b, &supports[..n]) {
             let sane = (0.3 * b.rest_length..=1.5 * b.rest_length).contains(&h)
                 && pitch.abs() <= MAX_TILT
                 && roll.abs() <= MAX_TILT;
@@ -545,6 +653,9 @@ impl Simulation {
                 if leg.stroke == Stroke::Power {
                     leg.contact = true;
                     leg.since_touchdown = 0.0;
+                    // A new power stroke: where it will end scatters afresh.
+                    let sd = self.scenario.variability * self.scenario.step.pep_scatter;
+                    leg.pep_noise = sd * gauss(&mut self.noise[i]);
                     let vx = leg.filters.velocity(swing_speed, v);
                     let (th, at) = (leg.th_aep, leg.pos);
                     self.push(i, EventKind::TouchDown, at, th, vx, v);
@@ -621,6 +732,13 @@ fn place_on_ground(terrain: &Terrain, frame: &Frame, leg: &mut LegState) {
         leg.pos.z += 1.5 * below + 1e-12;
         leg.world = frame.to_world(leg.pos);
     }
+}
+
+/// A standard normal deviate, approximated by the sum of four uniform ones (Irwin–Hall;
+/// bounded at ±3.5): cheap, and the same bits on every platform.
+fn gauss(rng: &mut SplitMix64) -> f64 {
+    let sum = rng.next_f64() + rng.next_f64() + rng.next_f64() + rng.next_f64();
+    (sum - 2.0) * 1.732_050_807_568_877_2
 }
 
 /// The power → return change: the height filter is rectified and the tarsus leaves the ground.

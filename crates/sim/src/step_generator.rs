@@ -73,6 +73,14 @@ impl StepPlan {
 /// - τx = 12 ms, τz = 14 ms: the turning points fall a millimetre or so beyond the thresholds
 ///   and the velocity reference crosses zero just above the ground, as in Fig. 2b.
 /// - Swing height 5 mm above the lift-off level: clears the 4 mm obstacle of Fig. 5.
+/// - Variability (MODEL.md section 3, "Legs are not identical clocks"): in the walking animal
+///   PEP and AEP scatter from step to step by a few millimetres, the AEP less than the PEP,
+///   since targeting places each touchdown near the rostral leg's tarsus (Cruse 1976b, 1979;
+///   Dean & Wendler 1983; Dürr 2005). We take a standard deviation of 2 mm for thPEP and 1 mm
+///   for thAEP, drawn afresh for every step, and a fixed offset of each leg's thPEP with a
+///   standard deviation of 1 mm (left and right legs, and individuals, differ: Cruse 1976b),
+///   which gives each leg its own step length and so its own free period. All are scaled by
+///   [`crate::Scenario::variability`].
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct StepParams {
@@ -87,6 +95,12 @@ pub struct StepParams {
     /// Height of the return stroke above the lift-off level, mm (the filtered reference's
     /// scale: the tarsus approaches this height, and descends as far below it).
     pub swing_height: f64,
+    /// Standard deviation of thPEP from step to step, mm (at variability 1).
+    pub pep_scatter: f64,
+    /// Standard deviation of thAEP from step to step, mm (at variability 1).
+    pub aep_scatter: f64,
+    /// Standard deviation of each leg's fixed thPEP offset, mm (at variability 1).
+    pub leg_scatter: f64,
 }
 
 impl Default for StepParams {
@@ -113,6 +127,9 @@ impl Default for StepParams {
             tau_x: 0.012,
             tau_z: 0.014,
             swing_height: 5.0,
+            pep_scatter: 2.0,
+            aep_scatter: 1.0,
+            leg_scatter: 1.0,
         }
     }
 }

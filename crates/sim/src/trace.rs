@@ -21,6 +21,9 @@ pub struct LegSample {
     pub angles: [f64; 3],
     /// Shifted thresholds (thAEP, thPEP), body x, mm.
     pub thresholds: [f64; 2],
+    /// Each rule path's shift of this leg's threshold, mm, in the order of
+    /// [`crate::coordination::PATHS`] (see [`Simulation::rule_shifts`]).
+    pub rule_shifts: [f32; 7],
 }
 
 /// The insect at one instant.
@@ -38,6 +41,8 @@ pub struct Sample {
     /// Static stability margin, mm (negative outside the support polygon; −∞ on fewer than
     /// three legs).
     pub stability_margin: f64,
+    /// The centre of mass projects inside the support polygon (static support).
+    pub supported: bool,
     pub legs: [LegSample; 6],
 }
 
@@ -54,6 +59,7 @@ impl Sample {
                 world: l.world.to_array(),
                 angles: [q.alpha, q.beta, q.gamma],
                 thresholds: [l.th_aep, l.th_pep],
+                rule_shifts: sim.rule_shifts(id).map(|x| x as f32),
             }
         });
         Sample {
@@ -64,6 +70,7 @@ impl Sample {
             roll: sim.pose.roll,
             speed: sim.speed(),
             stability_margin: sim.stability_margin(),
+            supported: sim.supported(),
             legs,
         }
     }
@@ -143,7 +150,11 @@ impl Trace {
                 }
                 h.f64(l.thresholds[0]);
                 h.f64(l.thresholds[1]);
+                for v in l.rule_shifts {
+                    h.f64(v as f64);
+                }
             }
+            h.byte(s.supported as u8);
         }
         for e in &self.events {
             h.byte(e.leg.index() as u8);
@@ -161,7 +172,9 @@ impl Trace {
     /// The trace as CSV: a header row, then one row per sample. Columns: `t`, `body_x`,
     /// `body_z`, `pitch`, `roll`; for each leg L1 … R3: `_state`, `_contact`, `_x`, `_y`, `_z`
     /// (body frame), `_wx`, `_wy`, `_wz` (world), `_alpha`, `_beta`, `_gamma`, `_thaep`,
-    /// `_thpep`; then `speed`, `stability_margin`. Numbers are written exactly (shortest
+    /// `_thpep`; then `speed`, `stability_margin`, `supported` (1 or 0); then for each leg
+    /// L1 … R3 and each rule path of [`crate::coordination::PATHS`] its shift, mm:
+    /// `L1_shift1`, `L1_shift1c`, … `R3_shift4`. Numbers are written exactly (shortest
     /// round-trip form).
     pub fn to_csv(&self) -> String {
         let mut out = String::with_capacity(self.samples.len() * 1400 + 1024);
@@ -236,7 +249,16 @@ pub fn csv_header(out: &mut String) {
             out.push_str(col);
         }
     }
-    out.push_str(",speed,stability_margin\n");
+    out.push_str(",speed,stability_margin,supported");
+    for leg in LegId::ALL {
+        for (key, _) in crate::coordination::PATHS {
+            out.push(',');
+            out.push_str(leg.name());
+            out.push_str("_shift");
+            out.push_str(key);
+        }
+    }
+    out.push('\n');
 }
 
 /// One CSV row (see [`Trace::to_csv`]).
@@ -254,7 +276,17 @@ pub fn csv_row(out: &mut String, s: &Sample) {
         }
         let _ = write!(out, ",{},{}", l.thresholds[0], l.thresholds[1]);
     }
-    let _ = writeln!(out, ",{},{}", s.speed, s.stability_margin);
+    let _ = write!(
+        out,
+        ",{},{},{}",
+        s.speed, s.stability_margin, s.supported as u8
+    );
+    for l in &s.legs {
+        for v in l.rule_shifts {
+            let _ = write!(out, ",{v}");
+        }
+    }
+    out.push('\n');
 }
 
 /// FNV-1a, 64 bit.
