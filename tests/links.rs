@@ -33,7 +33,7 @@ const GOLDEN: &[(&str, &str)] = &[
     ("fig5", "v2&s=20&t=obstacle:60:20:4"),
     ("fig6", "v2"),
     ("rule1-off", "v2&off=1,1c"),
-    ("no-targeting", "v2&off=4"),
+    ("no-targeting", "v2&off=1c,4"),
     ("rough", "v2&s=30&t=rough:2:12:5"),
 ];
 
@@ -45,19 +45,31 @@ fn golden_links_of_every_preset_decode_to_the_same_scenario() {
         assert_eq!(id, id1);
         let p = presets::find(id).unwrap();
         let s = (p.scenario)();
-        for link in [link, link1] {
-            let d = decode(link);
-            assert!(d.warnings.is_empty(), "{id}: {:?}", d.warnings);
-            assert_eq!(d.scenario, s, "{id}: {link}");
-        }
+        let d = decode(link);
+        assert!(d.warnings.is_empty(), "{id}: {:?}", d.warnings);
+        assert_eq!(d.scenario, s, "{id}: {link}");
         assert_eq!(&encode(&s), link, "{id}: the link format changed");
+        // The v1 link opens the preset as it was when v1 links were written: the legs without
+        // scatter and every rule path on that the link does not switch off.
+        let mut then = s.clone();
+        then.variability = 0.0;
+        then.coordination.rule1_contra.enabled = !link1.contains("1c");
+        let d = decode(link1);
+        assert!(d.warnings.is_empty(), "{id}: {:?}", d.warnings);
+        assert_eq!(d.scenario, then, "{id}: {link1}");
     }
 }
 
 #[test]
 fn a_v1_link_means_the_defaults_of_its_time() {
     let all_on = |s: &Scenario| s.coordination.paths().iter().all(|p| p.enabled);
-    assert!(all_on(&decode("v1&s=70").scenario));
+    let old = decode("v1&s=70").scenario;
+    assert!(all_on(&old));
+    assert_eq!(old.variability, 0.0);
+    assert!(
+        !all_on(&decode("v2&s=70").scenario),
+        "1c is off by default now"
+    );
     let d = decode("v1&off=1c");
     assert!(d.warnings.is_empty());
     let on: Vec<bool> = d

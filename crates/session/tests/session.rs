@@ -110,7 +110,7 @@ fn a_late_change_changes_the_fingerprint_and_reset_starts_afresh() {
         "restarted from the settings in force"
     );
     assert!(!s.scenario().coordination.rule4.enabled);
-    assert_eq!(s.link(), "v2&s=41&off=4");
+    assert_eq!(s.link(), "v2&s=41&off=1c,4");
 }
 
 #[test]

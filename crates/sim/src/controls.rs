@@ -106,6 +106,18 @@ pub const DT: Control = Control {
     step: 1e-4,
 };
 
+/// Step-to-step variability of the legs, in units of the stick insect's scatter (1 = the
+/// walking animal's, 0 = the noise-free model; up to three times the animal's).
+pub const VARIABILITY: Control = Control {
+    field: "variability",
+    key: "variability",
+    label: "variability",
+    unit: "",
+    range: (0.0, 3.0),
+    default: 1.0,
+    step: 0.1,
+};
+
 /// Seed of every random choice. The page offers seeds up to a billion.
 pub const SEED: Control = Control {
     field: "seed",
@@ -239,8 +251,9 @@ pub const RATE: Control = Control {
 };
 
 /// Every control, for lists and tests.
-pub const ALL: [&Control; 15] = [
+pub const ALL: [&Control; 16] = [
     &SPEED,
+    &VARIABILITY,
     &DURATION,
     &DT,
     &SEED,

@@ -36,9 +36,12 @@ use crate::terrain::Terrain;
 pub const VERSION: u32 = 2;
 
 /// The scenario a v1 link was written against: the defaults of that version, in which every
-/// rule path was on.
+/// rule path was on (rule 1's contralateral path too) and the legs stepped without scatter.
 pub fn v1_defaults() -> Scenario {
-    let mut s = Scenario::default();
+    let mut s = Scenario {
+        variability: 0.0,
+        ..Scenario::default()
+    };
     for p in s.coordination.paths_mut() {
         p.enabled = true;
     }

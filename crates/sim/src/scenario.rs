@@ -267,8 +267,13 @@ pub struct Scenario {
     pub duration: f64,
     /// Fixed time step, s.
     pub dt: f64,
-    /// Seed of every random choice (random starts; rough ground takes its own).
+    /// Seed of every random choice (random starts, step-to-step variability; rough ground
+    /// takes its own).
     pub seed: u64,
+    /// Step-to-step variability of the legs, in units of the stick insect's (1 = the scatter
+    /// of PEP and AEP in the walking animal, see [`StepParams`]; 0 = the noise-free model).
+    /// Range [`VARIABILITY_RANGE`].
+    pub variability: f64,
     pub terrain: Terrain,
     pub start: StartPosture,
     pub holds: Vec<Hold>,
@@ -288,6 +293,7 @@ impl Default for Scenario {
             duration: controls::DURATION.default,
             dt: controls::DT.default,
             seed: controls::SEED.default as u64,
+            variability: controls::VARIABILITY.default,
             terrain: Terrain::Flat,
             start: StartPosture::Default,
             holds: Vec::new(),
@@ -307,6 +313,7 @@ pub const SPEED_RANGE: (f64, f64) = controls::SPEED.range;
 pub const DURATION_RANGE: (f64, f64) = controls::DURATION.range;
 pub const DT_RANGE: (f64, f64) = controls::DT.range;
 pub const GAIN_RANGE: (f64, f64) = controls::GAIN.range;
+pub const VARIABILITY_RANGE: (f64, f64) = controls::VARIABILITY.range;
 
 /// A field of a scenario outside its allowed range.
 #[derive(Clone, Debug, PartialEq)]
@@ -442,6 +449,12 @@ impl Scenario {
             DURATION.unit,
         )?;
         v(&c(&DT), &mut self.dt, DT.range, DT.unit)?;
+        v(
+            &c(&VARIABILITY),
+            &mut self.variability,
+            VARIABILITY.range,
+            VARIABILITY.unit,
+        )?;
         let mut last = 0.0;
         for (i, p) in self.speed_schedule.iter_mut().enumerate() {
             v(
@@ -513,6 +526,9 @@ impl Scenario {
             ("tau_x", &mut s.tau_x, (1e-3, 0.2), "s"),
             ("tau_z", &mut s.tau_z, (1e-3, 0.2), "s"),
             ("swing_height", &mut s.swing_height, (0.5, 15.0), "mm"),
+            ("pep_scatter", &mut s.pep_scatter, (0.0, 5.0), "mm"),
+            ("aep_scatter", &mut s.aep_scatter, (0.0, 5.0), "mm"),
+            ("leg_scatter", &mut s.leg_scatter, (0.0, 5.0), "mm"),
         ] {
             v(&|| format!("step.{name}"), x, range, u)?;
         }
