@@ -17,7 +17,7 @@ step "lint, native"
 cargo clippy --workspace --all-targets --locked -- -D warnings
 
 step "lint, wasm32"
-cargo clippy -p carausius-sim -p carausius-plot -p carausius-render -p carausius-web \
+cargo clippy -p carausius-sim -p carausius-plot -p carausius-session -p carausius-render -p carausius-web \
   --all-targets --target wasm32-unknown-unknown --locked -- -D warnings
 
 step "tests, native (the paper's results, properties, CLI, renderer golden image)"
@@ -27,6 +27,7 @@ step "tests, wasm32 in node (the simulation crate's tests in WebAssembly; digest
 CARAUSIUS_NATIVE_FINGERPRINTS="$(cargo run -q --release --locked -p carausius-cli -- fingerprints --random 8)"
 export CARAUSIUS_NATIVE_FINGERPRINTS
 cargo test -p carausius-sim --target wasm32-unknown-unknown --locked
+cargo test -p carausius-session --target wasm32-unknown-unknown --locked
 
 step "tests, wasm32 in headless Chromium (the renderer on WebGPU and WebGL2)"
 cargo test -p carausius-render --target wasm32-unknown-unknown --locked --test browser

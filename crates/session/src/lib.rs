@@ -149,6 +149,8 @@ pub struct Session {
     /// What could not be read as it was in the last link opened.
     warnings: Vec<String>,
     metrics: Option<GaitMetrics>,
+    /// Simulated time of the metrics.
+    metrics_t: f64,
     since_metrics: f64,
     fingerprint: FingerprintJob,
     sweep: Option<SweepJob>,
@@ -182,6 +184,7 @@ impl Session {
             status: String::new(),
             warnings: Vec::new(),
             metrics: None,
+            metrics_t: f64::NAN,
             since_metrics: f64::INFINITY,
             sweep: None,
             revision: 0,
@@ -404,6 +407,7 @@ impl Session {
         let window = self.window();
         let from = window.samples.first().map_or(0.0, |s| s.t) + 1.0;
         self.metrics = Some(GaitMetrics::compute(&window, from));
+        self.metrics_t = self.sim().t;
     }
 
     /// Finishes the fingerprint now (tests, the CLI's equal).
@@ -477,6 +481,11 @@ impl Session {
 
     pub fn metrics(&self) -> Option<&GaitMetrics> {
         self.metrics.as_ref()
+    }
+
+    /// Simulated time the metrics were measured at (they change when it does).
+    pub fn metrics_time(&self) -> f64 {
+        self.metrics_t
     }
 
     /// The run fingerprint of the experiment once computed (see [`Trace::fingerprint`]).

@@ -1,296 +1,225 @@
-//! The page's state: the running simulation, the bounded windows the plots draw from, the
-//! controls, and the 3D view. The app owns time; the model knows nothing of it.
+//! The page over its session: the session's state shown as DOM, SVG and frames, each in one
+//! place. The page keeps nothing of the experiment itself; it keeps what only a page has (the
+//! document, the canvas and its camera, its own timing figures) and what it has last shown.
 
 use std::collections::VecDeque;
 
-use carausius_plot::{Figure, PathFrame};
 use carausius_render::{SceneOptions, View};
-use carausius_sim::coordination::Coordination;
-use carausius_sim::scenario::GAIN_RANGE;
-use carausius_sim::{
-    GaitMetrics, LegId, Sample, Scenario, Simulation, StartPosture, StepEvent, Terrain, Trace,
-};
+use carausius_session::{Command, Session, ViewState};
+use carausius_sim::LegId;
+use carausius_sim::presets::ViewHint;
 use web_sys::Document;
 
+use crate::controls;
 use crate::dom::*;
 use crate::view3d::View3d;
-use carausius_sim::presets::{self, Preset, ViewHint};
 
-/// Seconds of walking the live plots show.
-pub const WINDOW: f64 = 6.0;
-/// Seconds of the run kept for the CSV download.
-pub const CSV_WINDOW: f64 = 60.0;
-/// Time between plotted samples, s.
-pub const SAMPLE: f64 = 0.01;
-/// At most this much simulated time per animation frame, s: a slow machine or a hidden tab
-/// falls behind real time instead of freezing the page.
-const MAX_PER_FRAME: f64 = 0.25;
+/// Simulated time between two redraws of a plot, s (one plot per redraw, in turn, so no frame
+/// pays for all three).
+const PLOT_EVERY: f64 = 0.05;
+/// Real time between two rewrites of the address bar's link, s.
+const LINK_EVERY: f64 = 0.3;
 
-/// The rule paths' controls, in the order of `coordination::PATHS`: (checkbox id, gain input
-/// id).
-pub const PATHS: [(&str, &str); 7] = [
-    ("rule1", "gain-rule1"),
-    ("rule1-contra", "gain-rule1-contra"),
-    ("rule2", "gain-rule2"),
-    ("rule2-contra", "gain-rule2-contra"),
-    ("rule3", "gain-rule3"),
-    ("rule3-contra", "gain-rule3-contra"),
-    ("rule4", "gain-rule4"),
-];
-
-pub struct App {
+pub struct Page {
     pub doc: Document,
-    pub sim: Simulation,
-    samples: VecDeque<Sample>,
-    history: VecDeque<Sample>,
-    events: VecDeque<StepEvent>,
-    pub playing: bool,
-    last_frame: Option<f64>,
-    owed: f64,
-    since_sample: f64,
-    since_plots: f64,
-    since_metrics: f64,
-    /// Which plot the next frame redraws: one per frame, so no frame pays for all three.
-    next_plot: usize,
-    pub leg: LegId,
+    pub session: Session,
     pub view: Option<View3d>,
+    last_frame: Option<f64>,
+    /// What was last shown: the session's revision, restart, view, fingerprint, metrics and
+    /// sweep progress.
+    shown_revision: Option<u64>,
+    shown_restarts: u64,
+    shown_view: Option<ViewState>,
+    shown_fingerprint: Option<Option<u64>>,
+    shown_metrics: Option<f64>,
+    shown_sweep: Option<(usize, usize)>,
+    shown_status: String,
+    link_written: Option<u64>,
+    since_link: f64,
+    last_plot_t: f64,
+    next_plot: usize,
     /// Main-thread milliseconds of the last frames (for the page's own figures).
     pub frame_ms: VecDeque<f64>,
     /// `performance.now()` when the first frame with the insect was drawn.
     pub first_insect_frame: Option<f64>,
-    pub metrics: Option<GaitMetrics>,
-    warnings: Vec<String>,
-    /// The link needs rewriting (the scenario changed); done at most a few times a second.
-    link_dirty: bool,
-    since_link: f64,
-    /// Run fingerprint of the scenario in the link.
-    pub fingerprint: Option<String>,
-    pub sweep: Option<SweepJob>,
-    /// Main-thread milliseconds spent, summed over frames: simulating, drawing in 3D, plotting
-    /// (with the sweep), and the number of frames.
+    /// Main-thread milliseconds spent, summed over frames: simulating (with the background
+    /// jobs), drawing in 3D, showing the rest, and the number of frames.
     pub frame_parts: [f64; 4],
-    /// The last touchdowns, for the trails: (leg, world position).
-    footprints: VecDeque<(LegId, glam::Vec3)>,
 }
 
-/// How many footprints the trails keep.
-const FOOTPRINTS: usize = 72;
-
-/// A speed sweep running in the background of the page, a few milliseconds per frame.
-pub struct SweepJob {
-    base: Scenario,
-    speeds: Vec<f64>,
-    next: usize,
-    current: Option<carausius_sim::trace::Recorder>,
-    pub points: Vec<carausius_plot::SweepPoint>,
+fn now_ms() -> f64 {
+    web_sys::window()
+        .and_then(|w| w.performance())
+        .map_or(0.0, |p| p.now())
 }
 
-/// Main-thread milliseconds a frame may spend on a sweep.
-const SWEEP_BUDGET_MS: f64 = 4.0;
-/// Simulated time of each run of a sweep, and the start of its measuring window, s.
-const SWEEP_RUN: f64 = 20.0;
-const SWEEP_SETTLE: f64 = 5.0;
-
-impl App {
-    pub fn new(doc: Document) -> App {
-        let sim =
-            Simulation::new(&Self::default_scenario()).expect("the default scenario is valid");
-        let mut app = App {
+impl Page {
+    pub fn new(doc: Document) -> Page {
+        controls::init(&doc);
+        let mut page = Page {
             doc,
-            sim,
-            samples: VecDeque::new(),
-            history: VecDeque::new(),
-            events: VecDeque::new(),
-            playing: true,
-            last_frame: None,
-            owed: 0.0,
-            since_sample: 0.0,
-            since_plots: 0.0,
-            since_metrics: 0.0,
-            next_plot: 0,
-            leg: LegId::R1,
+            session: Session::new(),
             view: None,
+            last_frame: None,
+            shown_revision: None,
+            shown_restarts: 0,
+            shown_view: None,
+            shown_fingerprint: None,
+            shown_metrics: None,
+            shown_sweep: None,
+            shown_status: String::new(),
+            link_written: None,
+            since_link: 0.0,
+            last_plot_t: f64::NEG_INFINITY,
+            next_plot: 0,
             frame_ms: VecDeque::new(),
             first_insect_frame: None,
-            metrics: None,
-            warnings: Vec::new(),
-            link_dirty: true,
-            since_link: 0.0,
-            fingerprint: None,
-            sweep: None,
             frame_parts: [0.0; 4],
-            footprints: VecDeque::new(),
         };
-        app.reset();
-        app
+        page.show();
+        page
     }
 
-    /// The page walks on past a scenario's duration: it owns time, and the duration only
-    /// bounds recorded runs (and so the link leaves it at its default).
-    fn default_scenario() -> Scenario {
-        Scenario::default()
+    /// Does what the user asked, and shows the result.
+    pub fn command(&mut self, c: Command) {
+        let redraw = matches!(c, Command::Step | Command::SelectLeg { .. });
+        let restarts = self.session.restarts();
+        self.session.apply(c);
+        if redraw || restarts != self.session.restarts() {
+            self.draw_plots();
+        }
+        self.show();
     }
 
-    /// The number in `id`, clamped to `range`; a warning names the field when it was not
-    /// usable as given.
-    fn read(&mut self, id: &str, range: (f64, f64), default: f64) -> f64 {
-        match number(&self.doc, id) {
-            Some(v) if v >= range.0 && v <= range.1 => v,
-            Some(v) => {
-                let c = v.clamp(range.0, range.1);
-                self.warnings.push(format!(
-                    "{id}: {v} is outside {}–{}, using {c}",
-                    range.0, range.1
-                ));
-                set_number(&self.doc, id, c);
-                c
-            }
-            None => {
-                self.warnings
-                    .push(format!("{id}: not a number, using {default}"));
-                set_number(&self.doc, id, default);
-                default
-            }
+    /// Opens a link: the session replays its experiment, the controls follow it.
+    pub fn open_link(&mut self, link: &str) {
+        set_select(&self.doc, "preset", "");
+        self.command(Command::OpenLink { link: link.into() });
+    }
+
+    /// One animation frame at `now` (ms).
+    pub fn frame(&mut self, now: f64) {
+        let t0 = now_ms();
+        if let Some(last) = self.last_frame {
+            self.session.advance((now - last) / 1000.0);
+        }
+        self.last_frame = Some(now);
+        self.since_link += 1.0 / 60.0;
+        let t1 = now_ms();
+        self.draw_3d();
+        let t2 = now_ms();
+        self.show();
+        let t = self.session.sim().t;
+        if t - self.last_plot_t >= PLOT_EVERY || t < self.last_plot_t {
+            self.last_plot_t = t;
+            self.draw_plot(self.next_plot);
+            self.next_plot = (self.next_plot + 1) % 3;
+        }
+        let t3 = now_ms();
+        for (part, ms) in self
+            .frame_parts
+            .iter_mut()
+            .zip([t1 - t0, t2 - t1, t3 - t2, 1.0])
+        {
+            *part += ms;
         }
     }
 
-    pub fn coordination_from_controls(&mut self) -> Coordination {
-        let mut c = Coordination::default();
-        let defaults: Vec<f64> = c.paths().iter().map(|p| p.gain).collect();
-        let values: Vec<(bool, f64)> = PATHS
-            .iter()
-            .zip(&defaults)
-            .map(|((on, gain), d)| (checked(&self.doc, on), self.read(gain, GAIN_RANGE, *d)))
-            .collect();
-        for (p, (on, gain)) in c.paths_mut().into_iter().zip(values) {
-            p.enabled = on;
-            p.gain = gain;
-        }
-        c
-    }
-
-    /// The scenario the controls describe: the running one (which may hold fields from a link
-    /// that no control shows) with the controls' values.
-    pub fn scenario_from_controls(&mut self) -> Scenario {
-        let mut s = self.sim.scenario().clone();
-        s.speed = self.read("speed", carausius_sim::scenario::SPEED_RANGE, 40.0);
-        s.start = match select_value(&self.doc, "start").as_str() {
-            "random" => StartPosture::Random,
-            "contralateral-equal" => StartPosture::ContralateralEqual,
-            _ => StartPosture::Default,
-        };
-        s.seed = self.read("seed", (0.0, 1e9), 1.0) as u64;
-        let x0 = self.read("terrain-x0", (-1e3, 1e4), 60.0);
-        let length = self.read("terrain-length", (0.5, 1e4), 20.0);
-        s.terrain = match select_value(&self.doc, "terrain").as_str() {
-            "obstacle" => Terrain::Obstacle {
-                x0,
-                length,
-                height: self.read(
-                    "terrain-size",
-                    (0.0, carausius_sim::terrain::MAX_STEP_HEIGHT),
-                    4.0,
-                ),
-            },
-            "hole" => Terrain::Hole {
-                x0,
-                length,
-                depth: self.read(
-                    "terrain-size",
-                    (0.0, carausius_sim::terrain::MAX_HOLE_DEPTH),
-                    3.0,
-                ),
-            },
-            "rough" => Terrain::Rough {
-                amplitude: self.read(
-                    "terrain-size",
-                    (0.0, carausius_sim::terrain::MAX_ROUGH_AMPLITUDE),
-                    1.5,
-                ),
-                wavelength: 12.0,
-                seed: s.seed,
-            },
-            _ => Terrain::Flat,
-        };
-        s.coordination = self.coordination_from_controls();
-        s
-    }
-
-    /// Sets the controls to show `s`.
-    fn show_scenario(&self, s: &Scenario) {
+    /// Shows what changed in the session since it was last shown: controls, link, status,
+    /// fingerprint, metrics, sweep, and the camera's view.
+    pub fn show(&mut self) {
+        let s = &self.session;
         let d = &self.doc;
-        set_number(d, "speed", s.speed);
-        set_text(d, "speed-value", &format!("{:.0} mm/s", s.speed));
-        set_select(
-            d,
-            "start",
-            match s.start {
-                StartPosture::Random => "random",
-                StartPosture::ContralateralEqual => "contralateral-equal",
-                _ => "default",
-            },
-        );
-        set_number(d, "seed", s.seed as f64);
-        let (kind, x0, length, size) = match s.terrain {
-            Terrain::Flat => ("flat", 60.0, 20.0, 4.0),
-            Terrain::Obstacle { x0, length, height } => ("obstacle", x0, length, height),
-            Terrain::Hole { x0, length, depth } => ("hole", x0, length, depth),
-            Terrain::Rough { amplitude, .. } => ("rough", 60.0, 20.0, amplitude),
-        };
-        set_select(d, "terrain", kind);
-        set_number(d, "terrain-x0", x0);
-        set_number(d, "terrain-length", length);
-        set_number(d, "terrain-size", size);
-        for ((on, gain), p) in PATHS.iter().zip(s.coordination.paths()) {
-            set_checked(d, on, p.enabled);
-            set_number(d, gain, p.gain);
-        }
-        set_select(d, "leg", self.leg.name());
-    }
-
-    /// Restarts from the controls.
-    pub fn reset(&mut self) {
-        self.warnings.clear();
-        let s = self.scenario_from_controls();
-        self.start(s);
-    }
-
-    /// Starts `scenario`; an invalid one gives a warning and the default walk.
-    pub fn start(&mut self, scenario: Scenario) {
-        match Simulation::new(&scenario) {
-            Ok(sim) => self.sim = sim,
-            Err(e) => {
-                self.warnings.push(format!("{e}: using the default walk"));
-                self.sim = Simulation::new(&Self::default_scenario()).expect("valid default");
+        if self.shown_revision != Some(s.revision()) {
+            self.shown_revision = Some(s.revision());
+            controls::show(d, s);
+            set_text(d, "warning", &s.warnings().join(" · "));
+            show(d, "warning", !s.warnings().is_empty());
+            set_text(d, "caption", s.preset().map_or("", |p| p.caption));
+            if let Some(p) = s.preset() {
+                set_select(d, "preset", p.id);
             }
         }
-        self.show_scenario(&self.sim.scenario().clone());
-        self.samples.clear();
-        self.history.clear();
-        self.events.clear();
-        self.footprints.clear();
-        let first = Sample::of(&self.sim);
-        self.samples.push_back(first);
-        self.history.push_back(first);
-        self.owed = 0.0;
-        self.since_sample = 0.0;
-        self.since_plots = f64::INFINITY;
-        self.since_metrics = f64::INFINITY;
-        set_text(&self.doc, "status", &self.warnings.join("; "));
-        self.changed();
-        self.draw_plots();
+        set_text(d, "play", if s.clock().playing { "Pause" } else { "Play" });
+        if self.shown_status != s.status() {
+            self.shown_status = s.status().to_string();
+            set_text(d, "status", s.status());
+        }
+        if self.shown_restarts != s.restarts() {
+            self.shown_restarts = s.restarts();
+            self.last_plot_t = f64::NEG_INFINITY;
+        }
+        if self.shown_fingerprint != Some(s.fingerprint()) {
+            self.shown_fingerprint = Some(s.fingerprint());
+            let text = s
+                .fingerprint()
+                .map_or("…".to_string(), |f| format!("{f:016x}"));
+            set_text(d, "fingerprint", &text);
+        }
+        if let Some(m) = s.metrics()
+            && self.shown_metrics != Some(s.metrics_time())
+        {
+            self.shown_metrics = Some(s.metrics_time());
+            set_text(d, "gait", &m.gait);
+            set_text(d, "tcs", &format!("{:.2}", m.tcs));
+            set_text(d, "swing", &format!("{:.3} s", m.swing_duration));
+            set_text(d, "stance", &format!("{:.3} s", m.stance_duration));
+            set_text(d, "in-swing", &m.max_legs_in_swing.to_string());
+            let phases: Vec<String> = m
+                .legs
+                .iter()
+                .map(|l| format!("{} {:.2}", l.leg, l.phase))
+                .collect();
+            set_text(d, "phases", &phases.join("  "));
+        }
+        let sweep = s.sweep().map(|j| j.progress());
+        if self.shown_sweep != sweep {
+            let was_running = self.shown_sweep.is_some_and(|(done, total)| done < total);
+            self.shown_sweep = sweep;
+            match (sweep, s.sweep_svg()) {
+                (Some((done, total)), Some(svg)) => {
+                    set_html(d, "sweep", &svg);
+                    set_text(d, "sweep-progress", &format!("{done} of {total} runs"));
+                    let label = if done < total {
+                        "Stop"
+                    } else {
+                        "Run speed sweep"
+                    };
+                    set_text(d, "sweep-run", label);
+                }
+                _ => {
+                    if was_running {
+                        set_text(d, "sweep-progress", "stopped");
+                    }
+                    set_text(d, "sweep-run", "Run speed sweep");
+                }
+            }
+        }
+        if self.shown_view.as_ref() != Some(s.view()) {
+            let v = s.view().clone();
+            if let Some(view) = self.view.as_mut() {
+                let old = self.shown_view.as_ref();
+                if old.is_none_or(|o| o.view != v.view || o.follow != v.follow) {
+                    view.camera.view = match v.view {
+                        ViewHint::Orbit => View::Orbit,
+                        ViewHint::Side => View::Side,
+                        ViewHint::Top => View::Top,
+                    };
+                    view.camera.follow = v.follow;
+                }
+                self.shown_view = Some(v);
+            }
+        }
+        if self.link_written != Some(s.revision()) && self.since_link >= LINK_EVERY {
+            self.write_link();
+        }
     }
 
-    /// The scenario changed: the link and the fingerprint follow.
-    pub fn changed(&mut self) {
-        self.link_dirty = true;
-    }
-
-    /// Rewrites the page's link (`history.replaceState`) and the run fingerprint.
-    pub fn update_link(&mut self) {
-        self.link_dirty = false;
+    /// Rewrites the page's link (`history.replaceState`) to the session's.
+    pub fn write_link(&mut self) {
+        self.link_written = Some(self.session.revision());
         self.since_link = 0.0;
-        let fragment = carausius_sim::link::encode(self.sim.scenario());
+        let fragment = self.session.link();
         if let Some(w) = web_sys::window() {
             let href = w.location().href().unwrap_or_default();
             let base = href.split('#').next().unwrap_or_default().to_string();
@@ -302,291 +231,49 @@ impl App {
                 i.set_value(&url);
             }
         }
-        self.fingerprint = carausius_sim::Trace::fingerprint(self.sim.scenario())
-            .ok()
-            .map(|f| format!("{f:016x}"));
-        set_text(
-            &self.doc,
-            "fingerprint",
-            self.fingerprint.as_deref().unwrap_or("–"),
-        );
-    }
-
-    /// Opens a link: its scenario, every control set from it, and a visible warning for
-    /// anything that could not be read as it was.
-    pub fn open_link(&mut self, link: &str) {
-        let d = carausius_sim::link::decode(link);
-        set_text(&self.doc, "warning", &d.warnings.join(" · "));
-        show(&self.doc, "warning", !d.warnings.is_empty());
-        set_text(&self.doc, "caption", "");
-        set_select(&self.doc, "preset", "");
-        self.warnings.clear();
-        self.start(d.scenario);
-    }
-
-    pub fn apply_preset(&mut self, preset: &Preset) {
-        self.warnings.clear();
-        self.leg = preset.leg;
-        if let Some(v) = self.view.as_mut() {
-            v.camera.view = match preset.view {
-                ViewHint::Orbit => View::Orbit,
-                ViewHint::Side => View::Side,
-                ViewHint::Top => View::Top,
-            };
-            v.camera.follow = true;
-        }
-        set_text(&self.doc, "caption", preset.caption);
-        set_select(&self.doc, "preset", preset.id);
-        self.start((preset.scenario)());
-    }
-
-    pub fn apply_preset_id(&mut self, id: &str) {
-        if let Some(p) = presets::find(id) {
-            self.apply_preset(p);
-        } else {
-            set_text(&self.doc, "caption", "");
-        }
-    }
-
-    /// Steps the simulation through `seconds` of simulated time (at most `MAX_PER_FRAME` unless
-    /// `unbounded`).
-    pub fn advance(&mut self, seconds: f64, unbounded: bool) {
-        let dt = self.sim.scenario().dt;
-        self.owed += if unbounded {
-            seconds
-        } else {
-            seconds.min(MAX_PER_FRAME)
-        };
-        while self.owed >= dt {
-            self.owed -= dt;
-            self.sim.step();
-            self.events.extend(self.sim.events().copied());
-            for e in self
-                .sim
-                .events()
-                .filter(|e| e.kind == carausius_sim::EventKind::TouchDown)
-            {
-                self.footprints.push_back((e.leg, e.world.as_vec3()));
-                if self.footprints.len() > FOOTPRINTS {
-                    self.footprints.pop_front();
-                }
-            }
-            self.since_sample += dt;
-            self.since_plots += dt;
-            self.since_metrics += dt;
-            if self.since_sample >= SAMPLE - 1e-9 {
-                self.since_sample = 0.0;
-                let s = Sample::of(&self.sim);
-                self.samples.push_back(s);
-                self.history.push_back(s);
-            }
-            let t = self.sim.t;
-            while self.samples.front().is_some_and(|s| s.t < t - WINDOW) {
-                self.samples.pop_front();
-            }
-            while self.history.front().is_some_and(|s| s.t < t - CSV_WINDOW) {
-                self.history.pop_front();
-            }
-            while self.events.front().is_some_and(|e| e.t < t - WINDOW) {
-                self.events.pop_front();
-            }
-        }
-    }
-
-    /// One animation frame at `now_ms`.
-    pub fn frame(&mut self, now_ms: f64) {
-        let perf = web_sys::window().and_then(|w| w.performance());
-        let clock = || perf.as_ref().map_or(0.0, |p| p.now());
-        let t0 = clock();
-        let rate = number(&self.doc, "rate").unwrap_or(1.0).clamp(0.1, 4.0);
-        if let (true, Some(last)) = (self.playing, self.last_frame) {
-            self.advance(((now_ms - last) / 1000.0).max(0.0) * rate, false);
-        }
-        self.last_frame = Some(now_ms);
-        self.since_link += 1.0 / 60.0;
-        if self.link_dirty && self.since_link >= 0.3 {
-            self.update_link();
-        }
-        let t1 = clock();
-        self.draw_3d();
-        let t2 = clock();
-        self.work_on_sweep();
-        if self.since_plots >= 0.05 {
-            self.since_plots = 0.0;
-            self.draw_plot(self.next_plot);
-            self.next_plot = (self.next_plot + 1) % 3;
-        }
-        let t3 = clock();
-        for (part, ms) in self
-            .frame_parts
-            .iter_mut()
-            .zip([t1 - t0, t2 - t1, t3 - t2, 1.0])
-        {
-            *part += ms;
-        }
     }
 
     pub fn draw_3d(&mut self) {
+        let s = &self.session;
         let options = SceneOptions {
-            contacts: checked(&self.doc, "contacts"),
-            highlight: Some(self.leg),
+            contacts: s.view().contacts,
+            highlight: Some(s.view().leg),
         };
         if let Some(view) = self.view.as_mut() {
-            let mut scene = carausius_render::scene(&self.sim, &options);
-            if checked(&self.doc, "trails") {
-                let prints: Vec<_> = self.footprints.iter().copied().collect();
-                carausius_render::scene::add_footprints(&mut scene, &prints);
+            let mut scene = carausius_render::scene(s.sim(), &options);
+            if s.view().footprints {
+                carausius_render::scene::add_footprints(&mut scene, &s.footprints());
             }
             view.draw(&scene);
             if self.first_insect_frame.is_none() {
-                self.first_insect_frame = web_sys::window()
-                    .and_then(|w| w.performance())
-                    .map(|p| p.now());
+                self.first_insect_frame = Some(now_ms());
             }
         }
     }
 
-    fn window_samples(&self) -> Vec<Sample> {
-        self.samples.iter().copied().collect()
-    }
-
-    /// Every third sample of the window: 33 points a second is smooth at plot size and cuts
-    /// the work of drawing to a third.
-    fn plot_samples(&self) -> Vec<Sample> {
-        self.samples.iter().step_by(3).copied().collect()
-    }
-
-    pub fn step_pattern_svg(&self) -> String {
-        carausius_plot::step_pattern(
-            &self.plot_samples(),
-            &self.sim.scenario().step,
-            &Figure::new(720.0, 330.0, "Step pattern: leg-tip x, return stroke up"),
-        )
-    }
-
-    pub fn tarsus_svg(&self) -> String {
-        carausius_plot::tarsus_path(
-            &self.plot_samples(),
-            self.leg,
-            PathFrame::Body,
-            &self.sim.scenario().terrain,
-            &Figure::new(360.0, 260.0, format!("{} tarsus, side view", self.leg)),
-        )
-    }
-
-    pub fn angles_svg(&self) -> String {
-        carausius_plot::joint_angles(
-            &self.plot_samples(),
-            self.leg,
-            &Figure::new(360.0, 260.0, format!("{} joint angles", self.leg)),
-        )
-    }
-
-    pub fn csv(&self) -> String {
-        let mut out = String::new();
-        carausius_sim::trace::csv_header(&mut out);
-        for s in &self.history {
-            carausius_sim::trace::csv_row(&mut out, s);
-        }
-        out
-    }
-
-    /// Redraws all plots and the metrics.
+    /// Redraws every plot.
     pub fn draw_plots(&mut self) {
         for k in 0..3 {
             self.draw_plot(k);
         }
     }
 
-    /// Redraws plot `k` (0 step pattern, 1 tarsus path, 2 joint angles) and the clock; the
-    /// metrics twice a second.
+    /// Redraws plot `k` (0 step pattern, 1 tarsus path, 2 joint angles) and the clock.
     fn draw_plot(&mut self, k: usize) {
+        let s = &self.session;
         match k {
-            0 => set_html(&self.doc, "step-pattern", &self.step_pattern_svg()),
-            1 => set_html(&self.doc, "tarsus-path", &self.tarsus_svg()),
-            _ => set_html(&self.doc, "joint-angles", &self.angles_svg()),
+            0 => set_html(&self.doc, "step-pattern", &s.step_pattern_svg()),
+            1 => set_html(&self.doc, "tarsus-path", &s.tarsus_svg()),
+            _ => set_html(&self.doc, "joint-angles", &s.angles_svg()),
         }
-        set_text(
-            &self.doc,
-            "clock",
-            &format!("t = {:.2} s · {:.0} mm/s", self.sim.t, self.sim.speed()),
-        );
-        if self.since_metrics >= 0.5 {
-            self.since_metrics = 0.0;
-            self.show_metrics();
-        }
-    }
-
-    fn show_metrics(&mut self) {
-        let samples = self.window_samples();
-        let from = samples.first().map_or(0.0, |s| s.t) + 1.0;
-        let trace = Trace {
-            dt: self.sim.scenario().dt,
-            sample_interval: SAMPLE,
-            samples,
-            events: self.events.iter().copied().collect(),
-        };
-        let m = GaitMetrics::compute(&trace, from);
-        let d = &self.doc;
-        set_text(d, "gait", &m.gait);
-        set_text(d, "tcs", &format!("{:.2}", m.tcs));
-        set_text(d, "swing", &format!("{:.3} s", m.swing_duration));
-        set_text(d, "stance", &format!("{:.3} s", m.stance_duration));
-        set_text(d, "in-swing", &m.max_legs_in_swing.to_string());
-        let phases: Vec<String> = m
-            .legs
-            .iter()
-            .map(|l| format!("{} {:.2}", l.leg, l.phase))
-            .collect();
-        set_text(d, "phases", &phases.join("  "));
-        self.metrics = Some(m);
-    }
-
-    pub fn toggle(&mut self) {
-        self.playing = !self.playing;
-        self.last_frame = None;
-        set_text(
-            &self.doc,
-            "play",
-            if self.playing { "Pause" } else { "Play" },
-        );
-    }
-
-    pub fn single_step(&mut self) {
-        if self.playing {
-            self.toggle();
-        }
-        self.advance(SAMPLE, false);
-        self.since_plots = f64::INFINITY;
-        self.since_metrics = f64::INFINITY;
-        self.draw_plots();
-    }
-
-    /// Holds `leg` for the duration in the hold control, from now.
-    pub fn hold(&mut self, leg: LegId) {
-        self.warnings.clear();
-        let d = self.read("hold-duration", (0.0, 60.0), 0.5);
-        self.sim
-            .intervene(carausius_sim::Change::Hold { leg, duration: d });
-        self.changed();
-        self.leg = leg;
-        set_select(&self.doc, "leg", leg.name());
-        set_text(
-            &self.doc,
-            "status",
-            &if self.warnings.is_empty() {
-                format!("{leg} held for {d} s at t = {:.2} s", self.sim.t)
-            } else {
-                self.warnings.join("; ")
-            },
-        );
+        set_text(&self.doc, "clock", &s.clock_text());
     }
 
     /// The leg drawn under the canvas pixel (x, y) in CSS pixels, if any.
     pub fn leg_at(&self, x: f32, y: f32) -> Option<LegId> {
         let view = self.view.as_ref()?;
         let size = view.css_size();
-        let joints = carausius_render::scene::leg_joints(&self.sim);
+        let joints = carausius_render::scene::leg_joints(self.session.sim());
         carausius_render::pick_leg(
             &joints,
             |p| view.camera.project(p, size),
@@ -598,105 +285,18 @@ impl App {
     /// Where the middle of `leg`'s tibia is drawn, CSS pixels on the canvas.
     pub fn leg_position(&self, leg: LegId) -> Option<glam::Vec2> {
         let view = self.view.as_ref()?;
-        let j = carausius_render::scene::leg_joints(&self.sim)[leg.index()];
+        let j = carausius_render::scene::leg_joints(self.session.sim())[leg.index()];
         view.camera.project((j[2] + j[3]) * 0.5, view.css_size())
-    }
-
-    /// Starts a speed sweep of the current scenario: 10 to 100 mm/s in steps of 10.
-    pub fn start_sweep(&mut self) {
-        let mut base = self.sim.scenario().clone();
-        base.duration = SWEEP_RUN;
-        base.holds.clear();
-        base.speed_schedule.clear();
-        self.sweep = Some(SweepJob {
-            base,
-            speeds: (1..=10).map(|k| 10.0 * k as f64).collect(),
-            next: 0,
-            current: None,
-            points: Vec::new(),
-        });
-        set_text(&self.doc, "sweep-progress", "0 of 10 runs");
-        set_text(&self.doc, "sweep-run", "Stop");
-    }
-
-    pub fn toggle_sweep(&mut self) {
-        if self.sweep.as_ref().is_some_and(|s| s.next < s.speeds.len()) {
-            self.sweep = None;
-            set_text(&self.doc, "sweep-progress", "stopped");
-            set_text(&self.doc, "sweep-run", "Run speed sweep");
-        } else {
-            self.start_sweep();
-        }
-    }
-
-    /// Works on the sweep for at most `SWEEP_BUDGET_MS` of this frame.
-    fn work_on_sweep(&mut self) {
-        let Some(job) = self.sweep.as_mut() else {
-            return;
-        };
-        if job.next >= job.speeds.len() {
-            return;
-        }
-        let Some(perf) = web_sys::window().and_then(|w| w.performance()) else {
-            return;
-        };
-        let t0 = perf.now();
-        let mut finished_run = false;
-        while perf.now() - t0 < SWEEP_BUDGET_MS && job.next < job.speeds.len() {
-            if job.current.is_none() {
-                let mut s = job.base.clone();
-                s.speed = job.speeds[job.next];
-                match carausius_sim::trace::Recorder::new(&s, 0.05) {
-                    Ok(r) => job.current = Some(r),
-                    Err(_) => {
-                        job.next += 1;
-                        continue;
-                    }
-                }
-            }
-            let done = job.current.as_mut().is_some_and(|r| r.advance(500));
-            if done && let Some(r) = job.current.take() {
-                let m = GaitMetrics::compute(&r.finish(), SWEEP_SETTLE);
-                job.points.push(carausius_plot::SweepPoint {
-                    speed: job.speeds[job.next],
-                    group: String::new(),
-                    swing: m.swing_duration,
-                    stance: m.stance_duration,
-                    tcs: m.tcs,
-                });
-                job.next += 1;
-                finished_run = true;
-            }
-        }
-        if finished_run {
-            let (done, total) = (job.next, job.speeds.len());
-            let svg = carausius_plot::sweep(
-                &job.points,
-                &Figure::new(720.0, 280.0, "Speed sweep: stance and swing duration, TCS"),
-            );
-            set_html(&self.doc, "sweep", &svg);
-            set_text(
-                &self.doc,
-                "sweep-progress",
-                &format!("{done} of {total} runs"),
-            );
-            if done == total {
-                set_text(&self.doc, "sweep-run", "Run speed sweep");
-            }
-        }
     }
 
     /// Where the middle of the body is drawn, CSS pixels on the canvas.
     pub fn body_position(&self) -> Option<glam::Vec2> {
         let view = self.view.as_ref()?;
-        let p = self.sim.frame().to_world(glam::DVec3::new(-15.0, 0.0, 0.0));
+        let p = self
+            .session
+            .sim()
+            .frame()
+            .to_world(glam::DVec3::new(-15.0, 0.0, 0.0));
         view.camera.project(p.as_vec3(), view.css_size())
-    }
-
-    pub fn set_view(&mut self, v: View) {
-        if let Some(view) = self.view.as_mut() {
-            view.camera.view = v;
-            view.camera.follow = true;
-        }
     }
 }

@@ -1,12 +1,15 @@
 //! # carausius-web: the walking model in the page
 //!
-//! A thin wasm-bindgen layer over `carausius-sim`, `carausius-plot` and `carausius-render`: it
-//! owns time (a `requestAnimationFrame` loop stepping the simulation at its fixed time step, in
-//! real time times the playback rate), reads the controls of `web/index.html`, and draws the
-//! insect in 3D, the live plots and the gait metrics. Nothing here changes the model.
+//! A thin wasm-bindgen adapter over a [`carausius_session::Session`]: DOM events of
+//! `web/index.html` become the session's commands, a `requestAnimationFrame` loop gives it the
+//! elapsed time, and its state becomes DOM, SVG and frames of the 3D view (`carausius-render`).
+//! The experiment, its windows, metrics, link and sweep live in the session, which runs natively
+//! under `cargo test` too.
 
 #[cfg(target_arch = "wasm32")]
 mod app;
+#[cfg(target_arch = "wasm32")]
+mod controls;
 #[cfg(target_arch = "wasm32")]
 mod dom;
 #[cfg(target_arch = "wasm32")]

@@ -4,27 +4,29 @@
 use std::cell::RefCell;
 use std::rc::Rc;
 
-use carausius_render::View;
+use carausius_session::Command;
 use carausius_sim::LegId;
+use carausius_sim::presets::ViewHint;
 use wasm_bindgen::JsCast;
 use wasm_bindgen::prelude::*;
 use web_sys::{HtmlCanvasElement, PointerEvent, WheelEvent};
 
-use crate::app::{self, App};
+use crate::app::Page;
+use crate::controls;
 use crate::dom::*;
 use crate::view3d;
 use carausius_sim::presets;
 
-type Shared = Rc<RefCell<App>>;
+type Shared = Rc<RefCell<Page>>;
 type FrameCallback = Rc<RefCell<Option<Closure<dyn Fn(f64)>>>>;
 
 thread_local! {
-    /// The running app, for the functions exported to JavaScript (tests, the console).
+    /// The running page, for the functions exported to JavaScript (tests, the console).
     static APP: RefCell<Option<Shared>> = const { RefCell::new(None) };
 }
 
-/// Calls `handler` on the app when element `id` fires `event`.
-fn on(app: &Shared, id: &str, event: &str, handler: impl Fn(&mut App) + 'static) {
+/// Calls `handler` on the page when element `id` fires `event`.
+fn on(app: &Shared, id: &str, event: &str, handler: impl Fn(&mut Page) + 'static) {
     let doc = app.borrow().doc.clone();
     let Some(target) = doc.get_element_by_id(id) else {
         return;
@@ -35,55 +37,35 @@ fn on(app: &Shared, id: &str, event: &str, handler: impl Fn(&mut App) + 'static)
     closure.forget();
 }
 
-fn wire_controls(app: &Shared) {
-    on(app, "play", "click", App::toggle);
-    on(app, "step", "click", App::single_step);
-    on(app, "reset", "click", App::reset);
-    for id in [
-        "start",
-        "seed",
-        "terrain",
-        "terrain-x0",
-        "terrain-length",
-        "terrain-size",
-    ] {
-        on(app, id, "change", App::reset);
-    }
-    on(app, "speed", "input", |a| {
-        let v = number(&a.doc, "speed").unwrap_or(40.0);
-        a.sim.intervene(carausius_sim::Change::Speed { speed: v });
-        a.changed();
-        set_text(&a.doc, "speed-value", &format!("{v:.0} mm/s"));
-    });
-    for (on_id, gain_id) in app::PATHS {
-        for id in [on_id, gain_id] {
-            on(app, id, "change", |a| {
-                let c = a.coordination_from_controls();
-                let off = c.paths().map(|p| !p.enabled);
-                a.sim.intervene(carausius_sim::Change::RulesOff { off });
-                for (path, p) in c.paths().iter().enumerate() {
-                    a.sim
-                        .intervene(carausius_sim::Change::Gain { path, gain: p.gain });
-                }
-                a.changed();
-            });
+/// Gives the session the command of input `id` whenever it fires `event`.
+fn on_input(app: &Shared, id: &'static str, event: &str) {
+    on(app, id, event, move |p| {
+        if let Some(c) = controls::command(&p.doc, &p.session, id) {
+            p.command(c);
         }
+    });
+}
+
+fn wire_controls(app: &Shared) {
+    on(app, "play", "click", |p| p.command(Command::TogglePlay));
+    on(app, "step", "click", |p| p.command(Command::Step));
+    on(app, "reset", "click", |p| p.command(Command::Reset));
+    on(app, "sweep-run", "click", |p| {
+        p.command(Command::ToggleSweep)
+    });
+    on_input(app, "speed", "input");
+    for id in controls::RULES.iter().flat_map(|(on, gain)| [*on, *gain]) {
+        on_input(app, id, "change");
     }
-    on(app, "hold", "click", |a| {
-        let leg = LegId::parse(&select_value(&a.doc, "leg")).unwrap_or(LegId::R2);
-        a.hold(leg);
-    });
-    on(app, "leg", "change", |a| {
-        a.leg = LegId::parse(&select_value(&a.doc, "leg")).unwrap_or(a.leg);
-        a.draw_plots();
-    });
-    on(app, "preset", "change", |a| {
-        let id = select_value(&a.doc, "preset");
-        a.apply_preset_id(&id);
-    });
-    on(app, "sweep-run", "click", App::toggle_sweep);
+    for id in controls::RESTARTING {
+        on_input(app, id, "change");
+    }
+    for id in ["rate", "leg", "preset", "follow", "contacts", "trails"] {
+        on_input(app, id, "change");
+    }
+    on_input(app, "hold", "click");
     on(app, "copy-link", "click", |a| {
-        a.update_link();
+        a.write_link();
         let url = input(&a.doc, "link").map(|i| i.value()).unwrap_or_default();
         let copied = web_sys::window()
             .map(|w| w.navigator())
@@ -107,31 +89,29 @@ fn wire_controls(app: &Shared) {
             },
         );
     });
-    on(app, "view-orbit", "click", |a| a.set_view(View::Orbit));
-    on(app, "view-side", "click", |a| a.set_view(View::Side));
-    on(app, "view-top", "click", |a| a.set_view(View::Top));
-    on(app, "follow", "change", |a| {
-        let f = checked(&a.doc, "follow");
-        if let Some(v) = a.view.as_mut() {
-            v.camera.follow = f;
-        }
-    });
+    for (id, view) in [
+        ("view-orbit", ViewHint::Orbit),
+        ("view-side", ViewHint::Side),
+        ("view-top", ViewHint::Top),
+    ] {
+        on(app, id, "click", move |p| {
+            p.command(Command::SetView { view })
+        });
+    }
     on(app, "download-steps", "click", |a| {
-        let _ = download(
-            &a.doc,
-            "step-pattern.svg",
-            "image/svg+xml",
-            &a.step_pattern_svg(),
-        );
+        let svg = a.session.step_pattern_svg();
+        let _ = download(&a.doc, "step-pattern.svg", "image/svg+xml", &svg);
     });
     on(app, "download-tarsus", "click", |a| {
-        let _ = download(&a.doc, "tarsus-path.svg", "image/svg+xml", &a.tarsus_svg());
+        let svg = a.session.tarsus_svg();
+        let _ = download(&a.doc, "tarsus-path.svg", "image/svg+xml", &svg);
     });
     on(app, "download-angles", "click", |a| {
-        let _ = download(&a.doc, "joint-angles.svg", "image/svg+xml", &a.angles_svg());
+        let svg = a.session.angles_svg();
+        let _ = download(&a.doc, "joint-angles.svg", "image/svg+xml", &svg);
     });
     on(app, "download-csv", "click", |a| {
-        let _ = download(&a.doc, "carausius-run.csv", "text/csv", &a.csv());
+        let _ = download(&a.doc, "carausius-run.csv", "text/csv", &a.session.csv());
     });
     on(app, "download-png", "click", |a| {
         // Drawn and read in the same task, while the canvas still holds the frame.
@@ -156,10 +136,10 @@ fn wire_keys(app: &Shared, doc: &web_sys::Document) -> Result<(), JsValue> {
         match e.key().as_str() {
             " " => {
                 e.prevent_default();
-                a.toggle();
+                a.command(Command::TogglePlay);
             }
-            "ArrowRight" => a.single_step(),
-            "r" => a.reset(),
+            "ArrowRight" => a.command(Command::Step),
+            "r" => a.command(Command::Reset),
             _ => {}
         }
     });
@@ -246,7 +226,8 @@ fn wire_pointer(app: &Shared, canvas: &HtmlCanvasElement) -> Result<(), JsValue>
                 if is_up && was_click {
                     let mut a = app.borrow_mut();
                     if let Some(leg) = a.leg_at(e.offset_x() as f32, e.offset_y() as f32) {
-                        a.hold(leg);
+                        let duration = number(&a.doc, "hold-duration").unwrap_or(f64::NAN);
+                        a.command(Command::Hold { leg, duration });
                     }
                 }
             }),
@@ -323,7 +304,7 @@ pub fn start() -> Result<(), JsValue> {
             select.append_child(&option)?;
         }
     }
-    let app: Shared = Rc::new(RefCell::new(App::new(doc.clone())));
+    let app: Shared = Rc::new(RefCell::new(Page::new(doc.clone())));
     APP.with(|a| *a.borrow_mut() = Some(app.clone()));
     wire_controls(&app);
     wire_keys(&app, &doc)?;
@@ -349,7 +330,8 @@ pub fn start() -> Result<(), JsValue> {
         .split('&')
         .find_map(|kv| kv.strip_prefix("preset="))
     {
-        app.borrow_mut().apply_preset_id(id);
+        app.borrow_mut()
+            .command(Command::ApplyPreset { id: id.to_string() });
     }
     if let Some(canvas) = element::<HtmlCanvasElement>(&doc, "view") {
         wire_pointer(&app, &canvas)?;
@@ -359,8 +341,8 @@ pub fn start() -> Result<(), JsValue> {
                 Ok(view) => {
                     let mut a = app.borrow_mut();
                     set_text(&a.doc, "renderer", &format!("3D view: {}", view.backend));
-                    let v = a.view.insert(view);
-                    v.camera.follow = true;
+                    a.view = Some(view);
+                    a.show();
                     a.draw_3d();
                 }
                 Err(e) => {
@@ -382,7 +364,7 @@ pub fn start() -> Result<(), JsValue> {
     Ok(())
 }
 
-fn with_app<T>(f: impl FnOnce(&mut App) -> T) -> Option<T> {
+fn with_app<T>(f: impl FnOnce(&mut Page) -> T) -> Option<T> {
     APP.with(|a| a.borrow().as_ref().map(|app| f(&mut app.borrow_mut())))
 }
 
@@ -402,28 +384,25 @@ pub fn carausius_state() -> JsValue {
             first_insect_frame_ms: Option<f64>,
             frame_ms_p95: f64,
             frames: usize,
-            metrics: &'a Option<carausius_sim::GaitMetrics>,
+            metrics: Option<&'a carausius_sim::GaitMetrics>,
             held: Vec<&'static str>,
-            fingerprint: Option<&'a str>,
+            fingerprint: Option<String>,
+            /// The link of the experiment (a fragment).
+            link: String,
             /// Mean main-thread ms per frame: simulating, drawing in 3D, plotting.
             frame_mean_ms: [f64; 3],
         }
         let state = State {
-            t: a.sim.t,
-            playing: a.playing,
+            t: a.session.sim().t,
+            playing: a.session.clock().playing,
             renderer: a.view.as_ref().map(|v| v.backend.as_str()),
             first_insect_frame_ms: a.first_insect_frame,
             frame_ms_p95: p95,
             frames: frames.len(),
-            metrics: &a.metrics,
-            held: a
-                .sim
-                .scenario()
-                .holds
-                .iter()
-                .map(|h| h.leg.name())
-                .collect(),
-            fingerprint: a.fingerprint.as_deref(),
+            metrics: a.session.metrics(),
+            held: a.session.held().iter().map(|l| l.name()).collect(),
+            fingerprint: a.session.fingerprint().map(|f| format!("{f:016x}")),
+            link: a.session.link(),
             frame_mean_ms: {
                 let [sim, view, plots, n] = a.frame_parts;
                 let n = n.max(1.0);
@@ -440,7 +419,8 @@ pub fn carausius_state() -> JsValue {
 #[wasm_bindgen]
 pub fn carausius_fast_forward(seconds: f64) {
     with_app(|a| {
-        a.advance(seconds.clamp(0.0, 3600.0), true);
+        a.session.fast_forward(seconds);
+        a.show();
         a.draw_plots();
     });
 }
