@@ -38,6 +38,9 @@ pub struct ScenarioArgs {
     /// timeline.
     #[arg(long, value_name = "LINK", conflicts_with = "preset")]
     pub url: Option<String>,
+    /// Which insect of a comparison's link (`v2&…&vs&v2&…`) to run: a or b.
+    #[arg(long, value_name = "a|b", requires = "url", default_value = "a")]
+    pub side: carausius_session::compare::Side,
     /// Start from a preset: fig2, fig3a, fig3b, fig4a, fig4b, fig5, fig6, rule1-off,
     /// no-targeting, rough.
     #[arg(long, value_name = "ID", value_parser = preset)]
@@ -80,7 +83,9 @@ impl ScenarioArgs {
     pub fn build(&self) -> Result<Scenario, UsageError> {
         let mut s = match &self.scenario {
             None if self.url.is_some() => {
-                let d = carausius_sim::link::decode(self.url.as_deref().unwrap_or_default());
+                let url = self.url.as_deref().unwrap_or_default();
+                let d =
+                    carausius_sim::link::decode(carausius_session::compare::side(url, self.side));
                 if !d.warnings.is_empty() {
                     return Err(UsageError(format!("--url: {}", d.warnings.join("; "))));
                 }

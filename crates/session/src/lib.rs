@@ -14,7 +14,10 @@
 //! No web, no clock of its own: the same session runs under `cargo test` and in the browser.
 
 mod clock;
+pub mod compare;
+pub mod describe;
 mod jobs;
+pub mod lesson;
 
 use carausius_plot::{Figure, PathFrame, SweepPoint};
 use carausius_sim::controls::{self, Control};
@@ -553,6 +556,12 @@ impl Session {
     /// the work of drawing to a third.
     fn plot_samples(&self) -> Vec<Sample> {
         self.window_samples().iter().step_by(3).copied().collect()
+    }
+
+    /// What the step pattern shows now, in words (its text alternative), at the metrics' pace.
+    pub fn step_pattern_text(&self) -> String {
+        self.metrics()
+            .map_or_else(|| "no steps yet".into(), describe::step_pattern)
     }
 
     pub fn step_pattern_svg(&self) -> String {

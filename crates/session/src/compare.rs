@@ -1,0 +1,171 @@
+//! Compare mode: two insects, A and B, each its own experiment, on one clock. They start
+//! together at t = 0, play, pause, step and change rate together, so what differs between
+//! their step patterns is what differs between their experiments.
+//!
+//! A comparison's link is A's link and B's joined by [`JOIN`]: `v2&…&vs&v2&off=1,1c`. Either
+//! side opens alone too ([`split`]), which is how the CLI runs one side of such a link.
+
+use crate::{Command, Session};
+
+/// What joins A's link to B's in the link of a comparison.
+pub const JOIN: &str = "&vs&";
+
+/// Which insect a command is for.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Side {
+    #[default]
+    Both,
+    A,
+    B,
+}
+
+impl std::str::FromStr for Side {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Side, String> {
+        match s.to_ascii_lowercase().as_str() {
+            "a" => Ok(Side::A),
+            "b" => Ok(Side::B),
+            "both" => Ok(Side::Both),
+            other => Err(format!("no side {other:.10} (a, b or both)")),
+        }
+    }
+}
+
+impl std::fmt::Display for Side {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Side::Both => "both",
+            Side::A => "a",
+            Side::B => "b",
+        })
+    }
+}
+
+/// A link split into A's part and, for a comparison, B's.
+pub fn split(link: &str) -> (&str, Option<&str>) {
+    let link = link.trim();
+    let link = link.split_once('#').map_or(link, |(_, f)| f);
+    match link.split_once(JOIN) {
+        Some((a, b)) => (a, Some(b)),
+        None => (link, None),
+    }
+}
+
+/// One side of a link: A's or B's experiment (B of a single link is that link).
+pub fn side(link: &str, side: Side) -> &str {
+    match (split(link), side) {
+        ((_, Some(b)), Side::B) => b,
+        ((a, _), _) => a,
+    }
+}
+
+/// The link of a comparison.
+pub fn link(a: &Session, b: &Session) -> String {
+    format!("{}{JOIN}{}", a.link(), b.link())
+}
+
+/// The sessions of a link (as a fresh page opened from it): A, and B for a comparison.
+pub fn open(link: &str) -> (Session, Option<Session>) {
+    let (la, lb) = split(link);
+    let a = Session::from_link(la);
+    let b = lb.map(|lb| {
+        let mut b = Session::from_link(lb);
+        follow_clock(&a, &mut b);
+        b
+    });
+    (a, b)
+}
+
+/// Starts comparing: A's experiment restarts from t = 0 and B starts as its copy, on A's clock.
+pub fn begin(a: &mut Session) -> Session {
+    let link = a.link();
+    let preset = a.preset().map(|p| p.id);
+    match preset {
+        Some(id) => a.apply(Command::ApplyPreset { id: id.into() }),
+        None => a.apply(Command::OpenLink { link: link.clone() }),
+    }
+    let mut b = Session::from_link(&link);
+    follow_clock(a, &mut b);
+    b
+}
+
+/// Sets B's clock (playing, rate) to A's.
+pub fn follow_clock(a: &Session, b: &mut Session) {
+    b.apply(Command::SetRate {
+        rate: a.clock().rate,
+    });
+    b.apply(if a.clock().playing {
+        Command::Play
+    } else {
+        Command::Pause
+    });
+}
+
+/// True for the commands of the shared clock and of the whole page (they go to both insects,
+/// whatever side is chosen).
+fn shared(c: &Command) -> bool {
+    matches!(
+        c,
+        Command::Play
+            | Command::Pause
+            | Command::TogglePlay
+            | Command::Step
+            | Command::SetRate { .. }
+            | Command::SelectLeg { .. }
+            | Command::SetView { .. }
+            | Command::SetFollow { .. }
+            | Command::ShowContacts { .. }
+            | Command::ShowFootprints { .. }
+    )
+}
+
+/// Gives `command` to the insects of `side`. Commands of the clock go to both; a restart of
+/// one side (reset, a new start or ground, a link, a preset) restarts the other with it, so
+/// the two stay on one clock from t = 0.
+pub fn apply(a: &mut Session, b: &mut Session, side: Side, command: Command) {
+    if shared(&command) || side == Side::Both {
+        a.apply(command.clone());
+        b.apply(command);
+        follow_clock(a, b);
+        return;
+    }
+    let (target, other) = match side {
+        Side::B => (b, a),
+        _ => (a, b),
+    };
+    let restarts = target.restarts();
+    target.apply(command);
+    if target.restarts() != restarts {
+        // The other insect restarts at t = 0 with its own experiment.
+        let link = other.link();
+        other.apply(Command::OpenLink { link });
+    }
+}
+
+/// Advances both insects by `real_seconds` on one clock (A's, which B follows).
+pub fn advance(a: &mut Session, b: &mut Session, real_seconds: f64) {
+    a.advance(real_seconds);
+    b.advance(real_seconds);
+}
+
+/// What differs between the two experiments, in the link's words ("off=1,1c" on B), or
+/// "the same experiment".
+pub fn difference(a: &Session, b: &Session) -> String {
+    let pa: Vec<String> = a.link().split('&').skip(1).map(String::from).collect();
+    let pb: Vec<String> = b.link().split('&').skip(1).map(String::from).collect();
+    let only = |x: &[String], y: &[String]| -> Vec<String> {
+        x.iter().filter(|p| !y.contains(p)).cloned().collect()
+    };
+    let (oa, ob) = (only(&pa, &pb), only(&pb, &pa));
+    if oa.is_empty() && ob.is_empty() {
+        return "the same experiment".into();
+    }
+    let words = |v: Vec<String>| {
+        if v.is_empty() {
+            "defaults".to_string()
+        } else {
+            v.join(" ")
+        }
+    };
+    format!("A: {} · B: {}", words(oa), words(ob))
+}
