@@ -264,7 +264,7 @@ test('a link carries the experiment: same controls and same fingerprint in a fre
     await first.page.click('#copy-link');
     link = await first.page.inputValue('#link');
     fingerprint = await first.page.textContent('#fingerprint');
-    assert.match(link, /#v1&/);
+    assert.match(link, /#v2&/);
     assert.match(link, /s=70/);
     assert.equal(new URL(first.page.url()).hash, new URL(link).hash, 'the address bar holds the link');
     assert.match(fingerprint, /^[0-9a-f]{16}$/);
@@ -281,6 +281,55 @@ test('a link carries the experiment: same controls and same fingerprint in a fre
     assert.equal(Number(await p.inputValue('#gain-rule3')), 0.4);
     assert.equal(await p.inputValue('#terrain'), 'obstacle');
     assert.equal(await p.textContent('#fingerprint'), fingerprint, 'the same run');
+    assert.equal(await p.isHidden('#warning'), true);
+    assert.deepEqual(second.errors, []);
+  } finally { await second.browser.close(); }
+});
+
+test('live changes are in the link: a fresh page replays the run, same fingerprint and step pattern', async () => {
+  const first = await open('webgl');
+  let link, fingerprint, t, steps;
+  const hex = (p) => p.waitForFunction(() => /^[0-9a-f]{16}$/.test(document.getElementById('fingerprint').textContent), null, { timeout: 20000 });
+  try {
+    const p = first.page;
+    await p.waitForTimeout(700);
+    await p.$eval('#speed', (e) => { e.value = '70'; e.dispatchEvent(new Event('input')); });
+    await p.waitForTimeout(500);
+    await p.uncheck('#rule2');
+    await p.waitForTimeout(300);
+    await p.keyboard.press(' ');
+    await p.click('#view-side');
+    await p.waitForTimeout(200);
+    const [x, y] = await first.at('R2');
+    const box = await p.locator('#view').boundingBox();
+    await p.mouse.click(box.x + x, box.y + y);
+    await p.waitForTimeout(100);
+    assert.match(await p.textContent('#status'), /R2 held/);
+    await first.forward(5);
+    await p.click('#copy-link');
+    link = await p.inputValue('#link');
+    assert.match(link, /#v2&.*at=[0-9.]+:s=70&at=[0-9.]+:off=1c,2&at=[0-9.]+:h=R2:0\.5/);
+    await hex(p);
+    fingerprint = await p.textContent('#fingerprint');
+    t = (await first.state()).t;
+    steps = await p.innerHTML('#step-pattern');
+    assert.ok(t > 5, `t = ${t}`);
+    assert.deepEqual(first.errors, []);
+  } finally { await first.browser.close(); }
+
+  const second = await open('webgl', '', new URL(link).hash);
+  try {
+    const p = second.page;
+    await p.keyboard.press(' ');
+    await hex(p);
+    assert.equal(await p.textContent('#fingerprint'), fingerprint, 'the same run');
+    assert.ok((await second.state()).t < t, 'the fresh page is behind');
+    await p.evaluate((x) => window.wasmBindings.carausius_run_to(x), t);
+    assert.equal((await second.state()).t, t);
+    assert.equal(await p.innerHTML('#step-pattern'), steps, 'the same step pattern');
+    assert.equal(await p.inputValue('#speed'), '70');
+    assert.equal(await p.isChecked('#rule2'), false);
+    assert.ok((await second.state()).held.includes('R2'));
     assert.equal(await p.isHidden('#warning'), true);
     assert.deepEqual(second.errors, []);
   } finally { await second.browser.close(); }

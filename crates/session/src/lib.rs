@@ -368,6 +368,15 @@ impl Session {
         self.run_for(seconds.clamp(0.0, controls::DURATION.range.1));
     }
 
+    /// Simulates up to simulated time `t` (to the nearest step; nothing if it has passed),
+    /// whatever the clock says.
+    pub fn run_to(&mut self, t: f64) {
+        let dt = self.sim().settings().dt;
+        let t = t.min(self.sim().t + controls::DURATION.range.1);
+        self.owed = 0.0;
+        self.run_steps(libm_round((t - self.sim().t) / dt));
+    }
+
     /// The background jobs' share of one frame.
     fn work(&mut self) {
         self.fingerprint.work(jobs::FINGERPRINT_STEPS);
@@ -383,6 +392,10 @@ impl Session {
         self.owed += seconds.max(0.0);
         let steps = libm_floor((self.owed + 1e-9) / dt);
         self.owed = (self.owed - steps as f64 * dt).max(0.0);
+        self.run_steps(steps);
+    }
+
+    fn run_steps(&mut self, steps: u64) {
         // Whole sample intervals at a time, so the metrics keep their pace.
         let chunk = (libm_round(METRICS_EVERY / self.sim().settings().dt)).max(1);
         let mut left = steps;

@@ -72,7 +72,7 @@ fn a_scripted_session_replays_from_its_link_alone() {
         let mut fresh = Session::from_link(&format!("http://127.0.0.1:8080/#{link}"));
         assert!(fresh.warnings().is_empty(), "{:?}", fresh.warnings());
         assert_eq!(fresh.scenario(), live.scenario(), "{start:?}");
-        fresh.fast_forward(t);
+        fresh.run_to(t);
         assert_eq!(fresh.sim().t, t);
         assert_eq!(fresh.settings(), live.settings(), "{start:?}");
         assert_eq!(

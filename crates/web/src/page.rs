@@ -425,6 +425,16 @@ pub fn carausius_fast_forward(seconds: f64) {
     });
 }
 
+/// Simulates up to simulated time `t` (to the nearest step), to compare pages at one moment.
+#[wasm_bindgen]
+pub fn carausius_run_to(t: f64) {
+    with_app(|a| {
+        a.session.run_to(t);
+        a.show();
+        a.draw_plots();
+    });
+}
+
 /// Where something is drawn on the canvas, CSS pixels `[x, y]`, or null: `"body"` for the
 /// middle of the body, a leg name (`"R2"`) for the middle of that leg's tibia.
 #[wasm_bindgen]
