@@ -229,6 +229,7 @@ fn write_figures(dir: &Path, scenario: &Scenario, trace: &Trace) -> Result<(), F
             "tarsus_path_R1.svg",
             carausius_plot::tarsus_path(
                 s,
+                &trace.events,
                 LegId::R1,
                 PathFrame::Body,
                 &scenario.terrain,
@@ -239,6 +240,7 @@ fn write_figures(dir: &Path, scenario: &Scenario, trace: &Trace) -> Result<(), F
             "tarsus_world_R1.svg",
             carausius_plot::tarsus_path(
                 s,
+                &trace.events,
                 LegId::R1,
                 PathFrame::World,
                 &scenario.terrain,

@@ -5,7 +5,8 @@
 //!   (Müller-Wilm et al. 1992, Figs. 3 and 4);
 //! - [`podogram`]: stance as black bars, one row per leg;
 //! - [`tarsus_path`]: the tarsus path of one leg in side view (Fig. 2b; over terrain, Fig. 5);
-//! - [`joint_angles`]: α, β, γ of one leg against time (Fig. 6).
+//! - [`joint_angles`]: α, β, γ of one leg against time (Fig. 6);
+//! - [`stability_margin`]: the static stability margin against time, red where negative.
 //!
 //! They take a slice of samples, so the same functions draw a whole trace in the CLI and a
 //! scrolling window in the page.
@@ -13,7 +14,7 @@
 pub mod svg;
 
 use carausius_sim::step_generator::StepParams;
-use carausius_sim::{LegId, Sample, Terrain};
+use carausius_sim::{EventKind, LegId, Sample, StepEvent, Terrain};
 
 use svg::{LEG_COLOURS, MARGINS, Scale, Svg};
 
@@ -52,6 +53,12 @@ const ROWS: [LegId; 6] = LegId::ALL;
 /// The step pattern (Figs. 3, 4): for each leg the tarsus x in the body frame against time,
 /// scaled within its own band from its plan's thPEP − L/3 to thAEP + L/3, so that the return
 /// stroke is an upward deflection and the power stroke a downward one.
+///
+/// Each band also shows the leg's two thresholds over time, as its neighbours shift them: thAEP
+/// dotted and thPEP dashed, in grey. The power stroke ends where the trace meets the thPEP line,
+/// the return stroke where it meets the thAEP line, so a threshold that jumps when a neighbour
+/// lifts off or touches down shows the coordination at work. A threshold shifted beyond the
+/// band is drawn on its edge.
 pub fn step_pattern(samples: &[Sample], step: &StepParams, fig: &Figure) -> String {
     let mut svg = Svg::new(fig.width, fig.height, &fig.title);
     heading(&mut svg, fig);
@@ -59,13 +66,8 @@ pub fn step_pattern(samples: &[Sample], step: &StepParams, fig: &Figure) -> Stri
     let top = MARGINS.top;
     let band = (fig.height - MARGINS.top - MARGINS.bottom) / ROWS.len() as f64;
     for (row, leg) in ROWS.iter().enumerate() {
-        let plan = step.plan(leg.segment());
-        let pad = plan.length() / 3.0;
         let y0 = top + band * row as f64;
-        let y = Scale::new(
-            (plan.pep - pad, plan.aep + pad),
-            (y0 + band - 2.0, y0 + 2.0),
-        );
+        let y = leg_band(step, *leg, y0, band);
         if row > 0 {
             svg.line(
                 MARGINS.left,
@@ -82,15 +84,90 @@ pub fn step_pattern(samples: &[Sample], step: &StepParams, fig: &Figure) -> Stri
             12.0,
             leg.name(),
         );
-        let colour = LEG_COLOURS[leg.index()];
+        let i = leg.index();
+        let inside = |v: f64| v.clamp(y.d0, y.d1);
+        for (k, (name, dash)) in [("thAEP", "1 2"), ("thPEP", "4 2")].into_iter().enumerate() {
+            svg.polyline(
+                samples
+                    .iter()
+                    .map(|s| (time.at(s.t), y.at(inside(s.legs[i].thresholds[k])))),
+                &format!(
+                    r##"stroke="#666" stroke-width="0.8" stroke-dasharray="{dash}" class="threshold" data-leg="{leg}" data-name="{name}""##
+                ),
+            );
+        }
+        let colour = LEG_COLOURS[i];
         svg.polyline(
             samples
                 .iter()
-                .map(|s| (time.at(s.t), y.at(s.legs[leg.index()].pos[0]))),
+                .map(|s| (time.at(s.t), y.at(s.legs[i].pos[0]))),
             &format!(r#"stroke="{colour}" stroke-width="1.5" class="leg-trace" data-leg="{leg}""#),
         );
     }
     svg.x_axis(&time, fig.height - MARGINS.bottom, "time (s)");
+    svg.finish()
+}
+
+/// The vertical scale of `leg`'s band in a step pattern whose band starts at `y0` and is `band`
+/// pixels high: body x from the plan's thPEP − L/3 (bottom) to thAEP + L/3 (top).
+fn leg_band(step: &StepParams, leg: LegId, y0: f64, band: f64) -> Scale {
+    let plan = step.plan(leg.segment());
+    let pad = plan.length() / 3.0;
+    Scale::new(
+        (plan.pep - pad, plan.aep + pad),
+        (y0 + band - 2.0, y0 + 2.0),
+    )
+}
+
+/// The static stability margin against time (mm): the distance of the centre of mass inside
+/// the support polygon of the stance legs. Where it is negative (the centre of mass outside the
+/// polygon, or fewer than three legs on the ground) the trace is red; a margin of −∞ is drawn
+/// at the bottom of the axes.
+pub fn stability_margin(samples: &[Sample], fig: &Figure) -> String {
+    let mut svg = Svg::new(fig.width, fig.height, &fig.title);
+    heading(&mut svg, fig);
+    let time = time_scale(samples, fig);
+    let finite = samples
+        .iter()
+        .map(|s| s.stability_margin)
+        .filter(|m| m.is_finite());
+    let (lo, hi) = finite.fold((0.0f64, 1.0f64), |(a, b), m| (a.min(m), b.max(m)));
+    let pad = 0.05 * (hi - lo);
+    let y = Scale::new(
+        (lo - pad, hi + pad),
+        (fig.height - MARGINS.bottom, MARGINS.top),
+    );
+    let at = |s: &Sample| {
+        let m = s.stability_margin;
+        (time.at(s.t), y.at(if m.is_nan() { m } else { m.max(y.d0) }))
+    };
+    svg.line(
+        MARGINS.left,
+        y.at(0.0),
+        fig.width - MARGINS.right,
+        y.at(0.0),
+        r##"stroke="#999" stroke-dasharray="3 3""##,
+    );
+    // Runs of samples on one side of zero, each drawn in its colour; a run includes the first
+    // sample of the next, so that the trace is unbroken.
+    let mut start = 0;
+    for k in 1..=samples.len() {
+        let negative = |j: usize| samples[j].stability_margin < 0.0;
+        if k == samples.len() || negative(k) != negative(start) {
+            let style = if negative(start) {
+                r##"stroke="#d7191c" stroke-width="2" class="margin-negative""##
+            } else {
+                r##"stroke="#1a9641" stroke-width="1.5" class="margin-positive""##
+            };
+            svg.polyline(
+                samples[start..(k + 1).min(samples.len())].iter().map(at),
+                style,
+            );
+            start = k;
+        }
+    }
+    svg.x_axis(&time, fig.height - MARGINS.bottom, "time (s)");
+    svg.y_axis(&y, MARGINS.left, "stability margin (mm)");
     svg.finish()
 }
 
@@ -147,11 +224,13 @@ pub enum PathFrame {
 }
 
 /// The tarsus path of `leg` in side view (x against z). Lift-offs (PEP) are marked by open
-/// circles, touchdowns (AEP) by filled ones; in the body frame the mean thresholds thAEP and
-/// thPEP at the switches are dashed lines; in the world frame the ground is drawn from
+/// circles, touchdowns (AEP) by filled ones; in the body frame the mean thresholds in force at
+/// the switches (thPEP at the lift-offs, thAEP where the return stroke ended, from `events`)
+/// are dashed lines, always inside the axes; in the world frame the ground is drawn from
 /// `terrain`.
 pub fn tarsus_path(
     samples: &[Sample],
+    events: &[StepEvent],
     leg: LegId,
     frame: PathFrame,
     terrain: &Terrain,
@@ -164,6 +243,23 @@ pub fn tarsus_path(
         PathFrame::Body => (s.legs[i].pos[0], s.legs[i].pos[2]),
         PathFrame::World => (s.legs[i].world[0], s.legs[i].world[2]),
     };
+    // The thresholds in force when the leg switched, over the samples' time span.
+    let span = samples.first().zip(samples.last()).map(|(a, b)| (a.t, b.t));
+    let mean_threshold = |kind: EventKind| {
+        let (n, sum) = events
+            .iter()
+            .filter(|e| e.leg == leg && e.kind == kind && e.threshold.is_finite())
+            .filter(|e| span.is_some_and(|(t0, t1)| (t0..=t1).contains(&e.t)))
+            .fold((0usize, 0.0), |(n, sum), e| (n + 1, sum + e.threshold));
+        (n > 0).then(|| sum / n as f64)
+    };
+    let thresholds = match frame {
+        PathFrame::Body => vec![
+            (mean_threshold(EventKind::AepReached), "thAEP"),
+            (mean_threshold(EventKind::LiftOff), "thPEP"),
+        ],
+        PathFrame::World => Vec::new(),
+    };
     let (mut x0, mut x1, mut z0, mut z1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
     for s in samples {
         let (x, z) = point(s);
@@ -174,6 +270,10 @@ pub fn tarsus_path(
     }
     if samples.is_empty() {
         (x0, x1, z0, z1) = (0.0, 1.0, 0.0, 1.0);
+    }
+    for v in thresholds.iter().filter_map(|(v, _)| *v) {
+        x0 = x0.min(v);
+        x1 = x1.max(v);
     }
     if frame == PathFrame::World {
         z0 = z0.min(terrain_min(terrain, x0, x1));
@@ -197,30 +297,20 @@ pub fn tarsus_path(
             }),
             r##"stroke="#8c6d31" stroke-width="2""##,
         );
-    } else {
-        let mean_at = |k: usize, on_lift: bool| {
-            let v: Vec<f64> = samples
-                .windows(2)
-                .filter(|w| {
-                    let (a, b) = (w[0].legs[i].contact, w[1].legs[i].contact);
-                    if on_lift { a && !b } else { !a && b }
-                })
-                .map(|w| w[0].legs[i].thresholds[k])
-                .collect();
-            (!v.is_empty()).then(|| v.iter().sum::<f64>() / v.len() as f64)
-        };
-        for (value, name) in [(mean_at(0, false), "thAEP"), (mean_at(1, true), "thPEP")] {
-            if let Some(v) = value {
-                let px = x.at(v);
-                svg.line(
-                    px,
-                    z.p1,
-                    px,
-                    z.p0,
-                    r##"stroke="#777" stroke-dasharray="4 3""##,
-                );
-                svg.text(px, z.p1 + 10.0, "middle", 10.0, name);
-            }
+    }
+    for (value, name) in thresholds {
+        if let Some(v) = value {
+            let px = x.at(v);
+            svg.line(
+                px,
+                z.p1,
+                px,
+                z.p0,
+                &format!(
+                    r##"stroke="#777" stroke-dasharray="4 3" class="threshold" data-name="{name}""##
+                ),
+            );
+            svg.text(px, z.p1 + 10.0, "middle", 10.0, name);
         }
     }
     let colour = LEG_COLOURS[i];
@@ -440,6 +530,7 @@ pub fn sweep(points: &[SweepPoint], fig: &Figure) -> String {
 mod tests {
     use super::*;
     use carausius_sim::{Scenario, Trace};
+    use svg::MARGINS;
 
     fn trace() -> (Scenario, Trace) {
         let s = Scenario {
@@ -493,10 +584,115 @@ mod tests {
         for samples in [&t.samples[..], &[][..]] {
             let fig = Figure::new(400.0, 300.0, "x");
             for frame in [PathFrame::Body, PathFrame::World] {
-                let out = tarsus_path(samples, LegId::R3, frame, &Terrain::Flat, &fig);
+                let out = tarsus_path(samples, &t.events, LegId::R3, frame, &Terrain::Flat, &fig);
                 assert!(!out.contains("NaN"));
             }
             assert!(!joint_angles(samples, LegId::L3, &fig).contains("NaN"));
         }
+    }
+
+    /// The `x1` of every threshold line named `name` in a tarsus path.
+    fn threshold_x(svg: &str, name: &str) -> Vec<f64> {
+        svg.split("<line ")
+            .filter(|l| l.contains(&format!(r#"data-name="{name}""#)))
+            .map(|l| {
+                let v = l.split(r#"x1=""#).nth(1).unwrap();
+                v[..v.find('"').unwrap()].parse().unwrap()
+            })
+            .collect()
+    }
+
+    #[test]
+    fn tarsus_thresholds_are_drawn_inside_the_axes_for_every_window() {
+        // The presets the thresholds went missing or astray in, and rough ground of several
+        // seeds; each cut into 6 s windows of every third sample, as the page shows them.
+        let mut scenarios: Vec<(String, Scenario, LegId)> = ["fig2", "fig5", "rough", "fig3a"]
+            .iter()
+            .map(|id| {
+                let p = carausius_sim::presets::find(id).unwrap();
+                (id.to_string(), (p.scenario)(), p.leg)
+            })
+            .collect();
+        for seed in 0..6 {
+            let s = Scenario {
+                terrain: Terrain::Rough {
+                    amplitude: 2.5,
+                    wavelength: 12.0,
+                    seed,
+                },
+                speed: 20.0 + 15.0 * seed as f64,
+                ..Scenario::default()
+            };
+            scenarios.push((format!("rough seed {seed}"), s, LegId::ALL[seed as usize]));
+        }
+        let fig = Figure::new(360.0, 260.0, "x");
+        let mut windows = 0;
+        for (name, mut s, leg) in scenarios {
+            s.duration = 24.0;
+            let t = Trace::record(&s, 0.01).unwrap();
+            for w in t.samples[..2400].chunks(600) {
+                let plot: Vec<Sample> = w.iter().step_by(3).copied().collect();
+                let out = tarsus_path(&plot, &t.events, leg, PathFrame::Body, &s.terrain, &fig);
+                for th in ["thAEP", "thPEP"] {
+                    let xs = threshold_x(&out, th);
+                    assert_eq!(xs.len(), 1, "{name} at {}: one {th} line", w[0].t);
+                    assert!(
+                        xs[0] > MARGINS.left + 1.0 && xs[0] < fig.width - MARGINS.right - 1.0,
+                        "{name} at {}: {th} at x = {} px, outside the axes",
+                        w[0].t,
+                        xs[0]
+                    );
+                }
+                windows += 1;
+            }
+        }
+        assert_eq!(windows, 10 * 4);
+    }
+
+    #[test]
+    fn step_pattern_thresholds_stay_in_their_band() {
+        let (s, t) = trace();
+        let fig = Figure::new(800.0, 400.0, "Fig. 3");
+        let out = step_pattern(&t.samples, &s.step, &fig);
+        let band = (fig.height - MARGINS.top - MARGINS.bottom) / 6.0;
+        for (row, leg) in LegId::ALL.iter().enumerate() {
+            for name in ["thAEP", "thPEP"] {
+                let tag = format!(r#"class="threshold" data-leg="{leg}" data-name="{name}""#);
+                let path = out
+                    .split("<path ")
+                    .find(|p| p.contains(&tag))
+                    .unwrap_or_else(|| panic!("no {name} line for {leg}"));
+                let d = path.split(r#"d=""#).nth(1).unwrap();
+                let d = &d[..d.find('"').unwrap()];
+                let top = MARGINS.top + band * row as f64;
+                for point in d.split(['M', 'L']).filter(|p| !p.is_empty()) {
+                    let y: f64 = point.split(',').nth(1).unwrap().parse().unwrap();
+                    assert!(
+                        (top..=top + band).contains(&y),
+                        "{leg} {name} at y = {y} outside its band"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn stability_margin_is_red_exactly_where_negative() {
+        let (_, t) = trace();
+        let fig = Figure::new(600.0, 200.0, "margin");
+        let walking = stability_margin(&t.samples, &fig);
+        let negative = t.samples.iter().any(|s| s.stability_margin < 0.0);
+        assert_eq!(walking.contains("margin-negative"), negative);
+        // Made negative in the middle, and −∞ (fewer than three legs) at the end.
+        let mut samples = t.samples.clone();
+        let n = samples.len();
+        for s in &mut samples[n / 3..n / 2] {
+            s.stability_margin = -2.0;
+        }
+        samples[n - 1].stability_margin = f64::NEG_INFINITY;
+        let out = stability_margin(&samples, &fig);
+        assert_eq!(out.matches("margin-negative").count(), 2);
+        assert!(!out.contains("NaN") && !out.contains("inf"));
+        assert!(!stability_margin(&[], &fig).contains("NaN"));
     }
 }

@@ -465,8 +465,10 @@ impl App {
     }
 
     pub fn tarsus_svg(&self) -> String {
+        let events: Vec<_> = self.events.iter().copied().collect();
         carausius_plot::tarsus_path(
             &self.plot_samples(),
+            &events,
             self.leg,
             PathFrame::Body,
             &self.sim.scenario().terrain,
