@@ -39,7 +39,9 @@ impl Default for Camera {
             view: View::Orbit,
             target: Vec3::new(0.0, 0.0, 5.0),
             yaw: -0.6,
-            pitch: 0.45,
+            // High enough that the legs on the far side are seen against the ground beside
+            // the body, not behind it.
+            pitch: 0.6,
             distance: 140.0,
             fov: 0.7,
             follow: true,
@@ -107,6 +109,42 @@ impl Camera {
         self.target += (-right * dx + true_up * dy) * scale;
     }
 
+    /// Frames a box (lowest and highest corner, world mm) around `target` in an image of
+    /// aspect `aspect` (width / height): the distance at which every corner of the box lies
+    /// within the middle `fill` (0 to 1) of the image, in this view's direction. The insect
+    /// then fills the view whatever the canvas's shape.
+    pub fn frame(&mut self, (lo, hi): (Vec3, Vec3), aspect: f32, fill: f32) {
+        let valid = lo.is_finite() && hi.is_finite() && lo.cmple(hi).all();
+        if !valid || !aspect.is_finite() || aspect <= 0.0 {
+            return;
+        }
+        let corners = (0..8).map(|k| {
+            Vec3::new(
+                if k & 1 == 0 { lo.x } else { hi.x },
+                if k & 2 == 0 { lo.y } else { hi.y },
+                if k & 4 == 0 { lo.z } else { hi.z },
+            )
+        });
+        let fits = |c: &Camera| {
+            let m = c.view_projection(aspect);
+            corners.clone().all(|p| {
+                let clip = m * p.extend(1.0);
+                clip.w > 0.0 && (clip.xy() / clip.w).abs().max_element() <= fill
+            })
+        };
+        let (mut near, mut far) = (MIN_DISTANCE, MAX_DISTANCE);
+        let mut probe = *self;
+        for _ in 0..30 {
+            probe.distance = 0.5 * (near + far);
+            if fits(&probe) {
+                far = probe.distance;
+            } else {
+                near = probe.distance;
+            }
+        }
+        self.distance = far;
+    }
+
     /// Follows the insect: the target moves to `focus` (in follow mode only).
     pub fn track(&mut self, focus: Vec3) {
         if self.follow {
@@ -172,6 +210,49 @@ mod tests {
                 "{view:?}: {p}"
             );
         }
+    }
+
+    #[test]
+    fn framing_fits_the_box_snugly_in_every_view_and_aspect() {
+        let bounds = (Vec3::new(-70.0, -30.0, -1.0), Vec3::new(25.0, 30.0, 12.0));
+        for view in [View::Orbit, View::Side, View::Top] {
+            for aspect in [0.6, 1.0, 1.6, 2.4] {
+                let mut c = Camera {
+                    view,
+                    target: Vec3::new(-22.0, 0.0, 5.0),
+                    ..Camera::default()
+                };
+                c.frame(bounds, aspect, 0.9);
+                let size = Vec2::new(1000.0 * aspect, 1000.0);
+                let (mut lo, mut hi) = (Vec2::splat(f32::MAX), Vec2::splat(f32::MIN));
+                for k in 0..8 {
+                    let p = Vec3::new(
+                        if k & 1 == 0 { bounds.0.x } else { bounds.1.x },
+                        if k & 2 == 0 { bounds.0.y } else { bounds.1.y },
+                        if k & 4 == 0 { bounds.0.z } else { bounds.1.z },
+                    );
+                    let px = c.project(p, size).unwrap();
+                    lo = lo.min(px);
+                    hi = hi.max(px);
+                }
+                // Inside the image, and touching the 90 % frame on one side or another.
+                assert!(
+                    lo.cmpge(Vec2::ZERO).all() && hi.cmple(size).all(),
+                    "{view:?} {aspect}"
+                );
+                let reach = ((hi - lo) / size).max_element();
+                assert!(reach > 0.5, "{view:?} {aspect}: spans only {reach}");
+                let edge = (lo / size)
+                    .min_element()
+                    .min((1.0 - hi / size).min_element());
+                assert!(edge < 0.06, "{view:?} {aspect}: {edge} from the edge");
+            }
+        }
+        // Nonsense leaves the camera as it was.
+        let mut c = Camera::default();
+        c.frame((Vec3::splat(f32::NAN), Vec3::ONE), 1.0, 0.9);
+        c.frame((Vec3::ONE, Vec3::ZERO), 1.0, 0.9);
+        assert_eq!(c, Camera::default());
     }
 
     #[test]

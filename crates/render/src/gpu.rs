@@ -81,6 +81,7 @@ pub struct Renderer {
     camera_buffer: wgpu::Buffer,
     camera_group: wgpu::BindGroup,
     cylinder: Mesh,
+    cone: Mesh,
     sphere: Mesh,
     ground: Option<Ground>,
     instances: wgpu::Buffer,
@@ -173,6 +174,7 @@ impl Renderer {
         let instances = Self::instance_buffer(&device, capacity);
         Renderer {
             cylinder: Mesh::new(&device, &queue, &mesh::cylinder(16), "cylinder"),
+            cone: Mesh::new(&device, &queue, &mesh::cone(12), "cone"),
             sphere: Mesh::new(&device, &queue, &mesh::sphere(10, 16), "sphere"),
             ground: None,
             instances,
@@ -223,29 +225,28 @@ impl Renderer {
         self.queue
             .write_buffer(&self.camera_buffer, 0, bytemuck::bytes_of(&uniform));
 
-        // Instances: the ground first, then cylinders, then spheres.
+        // Instances: the ground first, then each shape's parts in turn.
+        const SHAPES: [Shape; 3] = [Shape::Cylinder, Shape::Cone, Shape::Sphere];
         let mut data = Vec::with_capacity(scene.parts.len() + 1);
         data.push(Instance {
             model: Mat4::IDENTITY.to_cols_array_2d(),
             colour: [GROUND_COLOUR[0], GROUND_COLOUR[1], GROUND_COLOUR[2], 0.0],
         });
-        for shape in [Shape::Cylinder, Shape::Sphere] {
+        let mut ranges = [0..0, 0..0, 0..0];
+        for (shape, range) in SHAPES.iter().zip(&mut ranges) {
+            let start = data.len() as u32;
             data.extend(
                 scene
                     .parts
                     .iter()
-                    .filter(|p| p.shape == shape)
+                    .filter(|p| p.shape == *shape)
                     .map(|p| Instance {
                         model: p.model.to_cols_array_2d(),
                         colour: p.colour,
                     }),
             );
+            *range = start..data.len() as u32;
         }
-        let cylinders = scene
-            .parts
-            .iter()
-            .filter(|p| p.shape == Shape::Cylinder)
-            .count() as u32;
         if data.len() > self.capacity {
             self.capacity = data.len().next_power_of_two();
             self.instances = Self::instance_buffer(&self.device, self.capacity);
@@ -290,11 +291,12 @@ impl Renderer {
             pass.set_pipeline(&self.pipeline);
             pass.set_bind_group(0, &self.camera_group, &[]);
             pass.set_vertex_buffer(1, self.instances.slice(..));
-            let total = data.len() as u32;
+            let [cylinders, cones, spheres] = ranges;
             let draws = [
                 (self.ground.as_ref().map(|g| &g.mesh), 0..1),
-                (Some(&self.cylinder), 1..1 + cylinders),
-                (Some(&self.sphere), 1 + cylinders..total),
+                (Some(&self.cylinder), cylinders),
+                (Some(&self.cone), cones),
+                (Some(&self.sphere), spheres),
             ];
             for (mesh, range) in draws {
                 let Some(mesh) = mesh else { continue };

@@ -18,7 +18,7 @@ pub mod scene;
 
 pub use camera::{Camera, View};
 pub use gpu::{OFFSCREEN_FORMAT, Offscreen, Renderer};
-pub use scene::{Scene, SceneOptions, pick_leg, scene};
+pub use scene::{RuleArrow, Scene, SceneOptions, add_rule_arrows, pick_leg, rule_arrows, scene};
 
 /// Requests a device on `adapter` with limits the adapter (WebGL2 included) can give.
 pub async fn device_for(adapter: &wgpu::Adapter) -> Result<(wgpu::Device, wgpu::Queue), String> {
@@ -57,8 +57,11 @@ pub async fn headless(
     Ok((device, queue, info))
 }
 
+/// How much of the image the first view's framing fills (see [`Camera::frame`]).
+pub const FIRST_VIEW_FILL: f32 = 0.92;
+
 /// The known pose and camera of the image tests: the default walk after 2 s (2,000 steps),
-/// seen from the right rear at 120 mm, not following.
+/// seen from the right front as the page's first view, framed for a 4:3 image, not following.
 pub fn reference_view() -> (carausius_sim::Simulation, Scene, Camera) {
     let mut sim = carausius_sim::Simulation::new(&carausius_sim::Scenario::default())
         .expect("the default scenario is valid");
@@ -66,12 +69,12 @@ pub fn reference_view() -> (carausius_sim::Simulation, Scene, Camera) {
         sim.step();
     }
     let s = scene(&sim, &SceneOptions::default());
-    let camera = Camera {
+    let mut camera = Camera {
         view: View::Orbit,
         target: s.focus,
-        distance: 120.0,
         follow: false,
         ..Camera::default()
     };
+    camera.frame(s.bounds, 4.0 / 3.0, FIRST_VIEW_FILL);
     (sim, s, camera)
 }

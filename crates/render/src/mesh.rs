@@ -59,6 +59,47 @@ pub fn cylinder(sides: u32) -> MeshData {
     MeshData { vertices, indices }
 }
 
+/// Unit cone along +z: base of radius 1 at z = 0, apex at z = 1 (arrowheads).
+pub fn cone(sides: u32) -> MeshData {
+    let mut vertices = Vec::new();
+    let mut indices = Vec::new();
+    let tau = std::f32::consts::TAU;
+    let slant = std::f32::consts::FRAC_1_SQRT_2;
+    for i in 0..=sides {
+        let a = tau * i as f32 / sides as f32;
+        let (s, c) = (libm::sinf(a), libm::cosf(a));
+        let normal = [c * slant, s * slant, slant];
+        vertices.push(Vertex {
+            position: [c, s, 0.0],
+            normal,
+        });
+        vertices.push(Vertex {
+            position: [0.0, 0.0, 1.0],
+            normal,
+        });
+    }
+    for i in 0..sides {
+        let b = 2 * i;
+        indices.extend_from_slice(&[b, b + 2, b + 1]);
+    }
+    let centre = vertices.len() as u32;
+    vertices.push(Vertex {
+        position: [0.0, 0.0, 0.0],
+        normal: [0.0, 0.0, -1.0],
+    });
+    for i in 0..=sides {
+        let a = tau * i as f32 / sides as f32;
+        vertices.push(Vertex {
+            position: [libm::cosf(a), libm::sinf(a), 0.0],
+            normal: [0.0, 0.0, -1.0],
+        });
+    }
+    for i in 0..sides {
+        indices.extend_from_slice(&[centre, centre + 2 + i, centre + 1 + i]);
+    }
+    MeshData { vertices, indices }
+}
+
 /// Unit sphere, latitude–longitude.
 pub fn sphere(rings: u32, segments: u32) -> MeshData {
     let mut vertices = Vec::new();
@@ -133,7 +174,12 @@ mod tests {
 
     #[test]
     fn meshes_index_their_own_vertices() {
-        for m in [cylinder(16), sphere(10, 16), ground(&Terrain::Flat, 0.0)] {
+        for m in [
+            cylinder(16),
+            cone(12),
+            sphere(10, 16),
+            ground(&Terrain::Flat, 0.0),
+        ] {
             assert!(m.indices.iter().all(|&i| (i as usize) < m.vertices.len()));
             assert_eq!(m.indices.len() % 3, 0);
         }

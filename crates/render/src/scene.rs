@@ -1,7 +1,9 @@
 //! What is drawn, as plain data: the insect posed from the simulation's joint angles, tarsus
-//! contacts and trails, and the part of the ground around it. No GPU here, so it is tested
-//! natively like any other code.
+//! contacts and trails, the support polygon and the centre of mass, the coordination rules'
+//! arrows, and the part of the ground around it. No GPU here, so it is tested natively like any
+//! other code.
 
+use carausius_sim::coordination::Neighbours;
 use carausius_sim::{LegId, Simulation, Terrain};
 use glam::{DVec3, Mat4, Quat, Vec3};
 
@@ -10,6 +12,8 @@ use glam::{DVec3, Mat4, Quat, Vec3};
 pub enum Shape {
     /// Unit cylinder along +z, radius 1, from z = 0 to z = 1.
     Cylinder,
+    /// Unit cone along +z, base radius 1 at z = 0, apex at z = 1.
+    Cone,
     /// Unit sphere.
     Sphere,
 }
@@ -35,6 +39,22 @@ pub const LEG_COLOURS: [[f32; 3]; 6] = [
 pub const BODY_COLOUR: [f32; 3] = [0.42, 0.50, 0.20];
 pub const GROUND_COLOUR: [f32; 3] = [0.93, 0.91, 0.85];
 pub const BACKGROUND: [f64; 3] = [0.80, 0.86, 0.92];
+/// Colours of the seven rule paths, in the order of `coordination::PATHS`, as in the plots:
+/// one hue per rule (1 orange, 2 teal, 3 purple, 4 magenta), the contralateral path lighter.
+pub const RULE_COLOURS: [[f32; 3]; 7] = [
+    [0.851, 0.373, 0.008],
+    [0.992, 0.722, 0.388],
+    [0.106, 0.620, 0.467],
+    [0.498, 0.804, 0.733],
+    [0.459, 0.439, 0.702],
+    [0.737, 0.741, 0.863],
+    [0.906, 0.161, 0.541],
+];
+/// The support polygon's edges while the centre of mass is inside it, and when it is not.
+pub const SUPPORT_COLOUR: [f32; 3] = [0.10, 0.55, 0.25];
+pub const UNSTABLE_COLOUR: [f32; 3] = [0.84, 0.10, 0.11];
+/// A rule path acts on its receiver when it shifts a threshold by more than this, mm.
+pub const ACTING_SHIFT: f64 = 0.05;
 
 /// Options of what to draw.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -43,6 +63,12 @@ pub struct SceneOptions {
     pub contacts: bool,
     /// Highlight this leg (selected or held).
     pub highlight: Option<LegId>,
+    /// Draw the support polygon (the convex hull of the stance tarsi) and the centre of mass
+    /// on the ground: green edges while the centre of mass is inside, red when it is not.
+    pub support: bool,
+    /// Draw each leg's shadow straight below it, so that legs far from the camera stand out
+    /// from the ground.
+    pub shadows: bool,
 }
 
 impl Default for SceneOptions {
@@ -50,6 +76,8 @@ impl Default for SceneOptions {
         SceneOptions {
             contacts: true,
             highlight: None,
+            support: true,
+            shadows: true,
         }
     }
 }
@@ -59,8 +87,11 @@ impl Default for SceneOptions {
 pub struct Scene {
     pub parts: Vec<Part>,
     pub terrain: Terrain,
-    /// The body's origin, world mm.
+    /// The body's middle (halfway between head and abdomen tip), world mm: the point the
+    /// camera looks at and follows.
     pub focus: Vec3,
+    /// The box around the insect (body and legs), world mm: lowest and highest corner.
+    pub bounds: (Vec3, Vec3),
 }
 
 /// Body radii of each part, mm: head, prothorax, mesothorax, metathorax, abdomen.
@@ -69,6 +100,44 @@ const LEG_RADIUS: [f32; 3] = [0.55, 0.45, 0.35]; // coxa, femur, tibia
 
 fn v(p: DVec3) -> Vec3 {
     p.as_vec3()
+}
+
+/// A flat cylinder from `a` to `b` lying on the ground, `r` wide on each side (a shadow).
+pub fn stripe(a: Vec3, b: Vec3, r: f32, colour: [f32; 3]) -> Part {
+    let d = b - a;
+    let side = Vec3::Z.cross(d).normalize_or(Vec3::Y);
+    let up = d.cross(side).normalize_or(Vec3::Z);
+    Part {
+        shape: Shape::Cylinder,
+        model: Mat4::from_cols(
+            (up * 0.02).extend(0.0),
+            (side * r).extend(0.0),
+            d.extend(0.0),
+            a.extend(1.0),
+        ),
+        colour: [colour[0], colour[1], colour[2], 1.0],
+    }
+}
+
+/// An arrow from `a` to `b`: a shaft of radius `r` and a head three times as wide.
+pub fn arrow(a: Vec3, b: Vec3, r: f32, colour: [f32; 3]) -> [Part; 2] {
+    let d = b - a;
+    let len = d.length().max(1e-6);
+    let head = (4.0 * r + 0.8).min(0.5 * len);
+    let neck = a + d * ((len - head) / len);
+    let rot = Quat::from_rotation_arc(Vec3::Z, d / len);
+    [
+        segment(a, neck, r, colour),
+        Part {
+            shape: Shape::Cone,
+            model: Mat4::from_scale_rotation_translation(
+                Vec3::new(3.0 * r, 3.0 * r, head),
+                rot,
+                neck,
+            ),
+            colour: [colour[0], colour[1], colour[2], 1.0],
+        },
+    ]
 }
 
 /// A cylinder from `a` to `b` of radius `r`.
@@ -144,10 +213,146 @@ pub fn scene(sim: &Simulation, options: &SceneOptions) -> Scene {
             ));
         }
     }
+    let terrain = &sim.scenario().terrain;
+    let ground = |p: Vec3| terrain.height(p.x as f64, p.y as f64) as f32;
+    let joints = leg_joints(sim);
+    if options.shadows {
+        let shade = GROUND_COLOUR.map(|c| c * 0.62);
+        for j in &joints {
+            for k in 0..3 {
+                let flat = |p: Vec3| Vec3::new(p.x, p.y, ground(p) + 0.02);
+                parts.push(stripe(flat(j[k]), flat(j[k + 1]), LEG_RADIUS[k], shade));
+            }
+        }
+    }
+    if options.support {
+        add_support(&mut parts, sim, &ground);
+    }
+    let (mut lo, mut hi) = (Vec3::splat(f32::MAX), Vec3::splat(f32::MIN));
+    let ends = morph
+        .parts()
+        .into_iter()
+        .flat_map(|(f, b)| [f, b])
+        .map(|x| v(frame.to_world(DVec3::new(x, 0.0, 0.0))));
+    for p in joints.iter().flatten().copied().chain(ends) {
+        lo = lo.min(p);
+        hi = hi.max(p);
+    }
     Scene {
         parts,
-        terrain: sim.scenario().terrain.clone(),
-        focus: v(frame.to_world(DVec3::new(0.0, 0.0, 0.0))),
+        terrain: terrain.clone(),
+        focus: {
+            let (front, back) = morph.extent();
+            v(frame.to_world(DVec3::new(0.5 * (front + back), 0.0, 0.0)))
+        },
+        bounds: (lo, hi),
+    }
+}
+
+/// The support polygon's edges just above the ground at the stance tarsi, and the centre of
+/// mass: a plumb line down to a disc on the ground.
+fn add_support(parts: &mut Vec<Part>, sim: &Simulation, ground: &impl Fn(Vec3) -> f32) {
+    let stance: Vec<(f64, f64)> = sim
+        .legs
+        .iter()
+        .filter(|l| l.contact)
+        .map(|l| (l.world.x, l.world.y))
+        .collect();
+    let mut hull = [(0.0, 0.0); 6];
+    let n = carausius_sim::body::convex_hull(&stance, &mut hull);
+    let stable = sim.stability_margin() >= 0.0;
+    let colour = if stable {
+        SUPPORT_COLOUR
+    } else {
+        UNSTABLE_COLOUR
+    };
+    let lift = |(x, y): (f64, f64)| {
+        let p = Vec3::new(x as f32, y as f32, 0.0);
+        Vec3::new(p.x, p.y, ground(p) + 0.15)
+    };
+    if n >= 2 {
+        for k in 0..n {
+            let (a, b) = (lift(hull[k]), lift(hull[(k + 1) % n]));
+            parts.push(segment(a, b, 0.3, colour));
+        }
+    }
+    let c = v(sim.centre_of_mass());
+    let foot = Vec3::new(c.x, c.y, ground(c) + 0.1);
+    let mark = if stable {
+        [0.1, 0.1, 0.1]
+    } else {
+        UNSTABLE_COLOUR
+    };
+    parts.push(segment(foot, c, 0.12, [0.3, 0.3, 0.3]));
+    parts.push(ball(foot, Vec3::new(1.2, 1.2, 0.12), Quat::IDENTITY, mark));
+}
+
+/// One rule path acting on one receiver: the leg it hears (sender), the leg whose threshold it
+/// shifts (receiver), and the shift, mm.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RuleArrow {
+    /// Index into `coordination::PATHS`.
+    pub path: usize,
+    pub sender: LegId,
+    pub receiver: LegId,
+    pub shift: f64,
+}
+
+/// The rule paths acting now: for each receiver and path whose shift exceeds
+/// [`ACTING_SHIFT`], one arrow from each of its senders in the scenario's neighbour graph.
+/// `shifts[receiver][path]` are the shifts of each path, mm, in the order of `PATHS`.
+pub fn rule_arrows(sim: &Simulation, shifts: &[[f64; 7]; 6]) -> Vec<RuleArrow> {
+    let neighbours = Neighbours::new(&sim.scenario().coordination.graph);
+    let mut out = Vec::new();
+    for receiver in LegId::ALL {
+        let acting = shifts[receiver.index()]
+            .iter()
+            .enumerate()
+            .filter(|(_, s)| s.abs() > ACTING_SHIFT);
+        for (path, shift) in acting {
+            let mask = neighbours.senders(path, receiver.index());
+            for sender in LegId::ALL
+                .into_iter()
+                .filter(|s| mask & (1 << s.index()) != 0)
+            {
+                out.push(RuleArrow {
+                    path,
+                    sender,
+                    receiver,
+                    shift: *shift,
+                });
+            }
+        }
+    }
+    out
+}
+
+/// Draws `arrows` above the legs, from the sender's knee to the receiver's, coloured by rule
+/// path ([`RULE_COLOURS`]), thicker for larger shifts. Arrows between the same two legs are
+/// set side by side, so that opposite and simultaneous ones stay apart.
+pub fn add_rule_arrows(scene: &mut Scene, sim: &Simulation, arrows: &[RuleArrow]) {
+    let joints = leg_joints(sim);
+    let knee = |leg: LegId| joints[leg.index()][2] + Vec3::new(0.0, 0.0, 2.0);
+    let mut drawn: Vec<(LegId, LegId)> = Vec::new();
+    for a in arrows {
+        let pair = if a.sender.index() < a.receiver.index() {
+            (a.sender, a.receiver)
+        } else {
+            (a.receiver, a.sender)
+        };
+        let slot = drawn.iter().filter(|p| **p == pair).count() as f32;
+        drawn.push(pair);
+        let (from, to) = (knee(a.sender), knee(a.receiver));
+        let d = to - from;
+        let side = Vec3::new(d.y, -d.x, 0.0).normalize_or_zero() * (0.8 + 1.1 * slot);
+        let r = (0.15 + 0.04 * a.shift.abs() as f32).min(0.7);
+        let parts = arrow(
+            from + d * 0.12 + side,
+            to - d * 0.12 + side,
+            r,
+            RULE_COLOURS[a.path],
+        );
+        scene.parts.extend(parts);
     }
 }
 
@@ -207,9 +412,127 @@ mod tests {
             let tarsus = sim.legs[leg.index()].world.as_vec3();
             assert!((joints[leg.index()][3] - tarsus).length() < 1e-3, "{leg}");
         }
-        let s = scene(&sim, &SceneOptions::default());
+        let bare = SceneOptions {
+            support: false,
+            shadows: false,
+            ..SceneOptions::default()
+        };
+        let s = scene(&sim, &bare);
         // Five body parts, and for each leg three segments, a knee and a contact dot.
         assert_eq!(s.parts.len(), 5 + 6 * 5);
+        // Every joint inside the bounds, the focus on the body's axis within them.
+        for p in joints.iter().flatten() {
+            assert!(p.cmpge(s.bounds.0).all() && p.cmple(s.bounds.1).all());
+        }
+        assert!(s.focus.cmpge(s.bounds.0).all() && s.focus.cmple(s.bounds.1).all());
+        // Shadows: three stripes per leg, each on the ground below its segment.
+        let shaded = scene(
+            &sim,
+            &SceneOptions {
+                shadows: true,
+                ..bare
+            },
+        );
+        assert_eq!(shaded.parts.len(), s.parts.len() + 18);
+        for p in &shaded.parts[s.parts.len()..] {
+            assert!(
+                p.model.w_axis.z.abs() < 0.1,
+                "a shadow starts on the ground"
+            );
+        }
+    }
+
+    /// The parts in `colour`.
+    fn coloured(s: &Scene, colour: [f32; 3]) -> usize {
+        s.parts
+            .iter()
+            .filter(|p| p.colour[..3] == colour[..])
+            .count()
+    }
+
+    #[test]
+    fn the_support_polygon_joins_the_stance_tarsi_and_turns_red_when_support_is_lost() {
+        let mut sim = Simulation::new(&Scenario::default()).unwrap();
+        for _ in 0..1500 {
+            sim.step();
+        }
+        let s = scene(&sim, &SceneOptions::default());
+        let stance = sim.legs.iter().filter(|l| l.contact).count();
+        assert!(sim.stability_margin() > 0.0 && stance >= 3);
+        let edges = coloured(&s, SUPPORT_COLOUR);
+        assert!(
+            (3..=stance).contains(&edges),
+            "{edges} edges on {stance} legs"
+        );
+        // Every edge's ends are stance tarsi.
+        let tarsi: Vec<Vec3> = sim
+            .legs
+            .iter()
+            .filter(|l| l.contact)
+            .map(|l| l.world.as_vec3())
+            .collect();
+        for p in s
+            .parts
+            .iter()
+            .filter(|p| p.colour[..3] == SUPPORT_COLOUR[..])
+        {
+            let a = p.model.w_axis.truncate();
+            let b = a + p.model.z_axis.truncate();
+            for end in [a, b] {
+                assert!(
+                    tarsi
+                        .iter()
+                        .any(|t| (t.truncate() - end.truncate()).length() < 1e-3)
+                );
+            }
+        }
+        assert_eq!(coloured(&s, UNSTABLE_COLOUR), 0);
+        // Three legs in the air on one side: the centre of mass is outside, all red.
+        for leg in [LegId::L1, LegId::L2, LegId::L3] {
+            sim.legs[leg.index()].contact = false;
+        }
+        let s = scene(&sim, &SceneOptions::default());
+        assert!(sim.stability_margin() < 0.0);
+        assert_eq!(coloured(&s, SUPPORT_COLOUR), 0);
+        assert!(coloured(&s, UNSTABLE_COLOUR) >= 2);
+    }
+
+    #[test]
+    fn rule_arrows_run_from_each_sender_to_its_receiver_in_the_rule_colour() {
+        use LegId::*;
+        let sim = Simulation::new(&Scenario::default()).unwrap();
+        let mut shifts = [[0.0; 7]; 6];
+        shifts[L2.index()][0] = -16.0; // rule 1: L2 hears L3
+        shifts[L2.index()][1] = -16.0; // rule 1c: L2 hears R2
+        shifts[L2.index()][4] = 4.0; // rule 3: L2 hears L1
+        shifts[L3.index()][6] = 2.0; // rule 4: L3 hears L2
+        shifts[R1.index()][2] = 0.01; // below the acting shift
+        let arrows = rule_arrows(&sim, &shifts);
+        let pairs: Vec<(usize, LegId, LegId)> = arrows
+            .iter()
+            .map(|a| (a.path, a.sender, a.receiver))
+            .collect();
+        assert_eq!(
+            pairs,
+            vec![(0, L3, L2), (1, R2, L2), (4, L1, L2), (6, L2, L3)]
+        );
+        let mut s = scene(&sim, &SceneOptions::default());
+        let before = s.parts.len();
+        add_rule_arrows(&mut s, &sim, &arrows);
+        assert_eq!(s.parts.len(), before + 2 * arrows.len());
+        // The heads point at the receivers; the shafts are thicker for larger shifts.
+        let joints = leg_joints(&sim);
+        let new = &s.parts[before..];
+        for (a, pair) in arrows.iter().zip(new.chunks(2)) {
+            assert_eq!(pair[0].colour[..3], RULE_COLOURS[a.path][..]);
+            assert_eq!(pair[1].shape, Shape::Cone);
+            let tip = (pair[1].model * glam::Vec4::new(0.0, 0.0, 1.0, 1.0)).truncate();
+            let to = (tip - joints[a.receiver.index()][2]).length();
+            let from = (tip - joints[a.sender.index()][2]).length();
+            assert!(to < from, "{a:?}");
+        }
+        let width = |k: usize| new[2 * k].model.x_axis.length();
+        assert!(width(0) > width(2) && width(2) > width(3));
     }
 
     #[test]

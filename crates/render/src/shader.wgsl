@@ -1,5 +1,5 @@
 // The one shader of the renderer: instanced solids with a directional light, and the ground
-// with a 10 mm grid so that walking is visible. Instances with colour alpha 0 are ground.
+// with a 10 mm grid so that walking is visible, tinted by height. Instances with colour alpha 0 are ground.
 
 struct Camera {
     view_proj: mat4x4<f32>,
@@ -56,6 +56,17 @@ fn fs_main(in: VertexOut) -> @location(0) vec4<f32> {
         let line_fine = 1.0 - min(smoothstep(vec2<f32>(0.0), w + 0.05, fine).x, smoothstep(vec2<f32>(0.0), w + 0.05, fine).y);
         let line_coarse = 1.0 - min(smoothstep(vec2<f32>(0.0), w + 0.15, coarse).x, smoothstep(vec2<f32>(0.0), w + 0.15, coarse).y);
         base = base * (1.0 - 0.18 * line_fine - 0.25 * line_coarse);
+        // Height tint, so that raised and sunken ground are told apart from any side: warm
+        // above the plane (an obstacle's top, rough hills), dark blue-grey below it (a hole's
+        // floor); full at 3 mm.
+        let t = clamp(in.world.z / 3.0, -1.0, 1.0);
+        if (t > 0.0) {
+            base = mix(base, vec3<f32>(0.86, 0.60, 0.30), t);
+        } else {
+            base = mix(base, vec3<f32>(0.28, 0.31, 0.40), -t);
+        }
+        // Walls (box and trench sides) dark, so that their edges are sharp.
+        base = base * (1.0 - 0.6 * smoothstep(0.25, 0.7, 1.0 - abs(n.z)));
     }
     return vec4<f32>(base * (0.38 + 0.62 * diffuse), 1.0);
 }

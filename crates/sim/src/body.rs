@@ -223,7 +223,7 @@ pub fn stability_margin(centre: (f64, f64), points: &[(f64, f64)]) -> f64 {
 
 /// Monotone-chain convex hull of up to six points, counter-clockwise, into `out`; returns its
 /// size. No allocation.
-fn convex_hull(points: &[(f64, f64)], out: &mut [(f64, f64); 6]) -> usize {
+pub fn convex_hull(points: &[(f64, f64)], out: &mut [(f64, f64); 6]) -> usize {
     let mut p = [(0.0, 0.0); 6];
     let n = points.len().min(6);
     p[..n].copy_from_slice(&points[..n]);

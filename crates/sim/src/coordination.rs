@@ -102,6 +102,18 @@ impl Neighbours {
         n
     }
 
+    /// The senders of rule path `path` (an index into [`PATHS`]) to `receiver`, as a bit mask:
+    /// rules 1 and 2 hear the caudal neighbours, rules 3 and 4 the rostral ones, and the
+    /// contralateral paths the other leg of the segment.
+    pub fn senders(&self, path: usize, receiver: usize) -> u8 {
+        match PATHS.get(path).map(|p| p.0) {
+            Some("1" | "2") => self.caudal[receiver],
+            Some("3" | "4") => self.rostral[receiver],
+            Some(_) => self.contra[receiver],
+            None => 0,
+        }
+    }
+
     /// Every neighbour of `leg`, in any role.
     pub fn all(&self, leg: usize) -> u8 {
         self.caudal[leg] | self.rostral[leg] | self.contra[leg]

@@ -313,10 +313,14 @@ impl Simulation {
             pts[n] = (leg.world.x, leg.world.y);
             n += 1;
         }
-        let c = self
-            .frame()
-            .to_world(DVec3::new(self.scenario.body.centre_of_mass_x, 0.0, 0.0));
+        let c = self.centre_of_mass();
         body::stability_margin((c.x, c.y), &pts[..n])
+    }
+
+    /// The centre of mass now, world mm.
+    pub fn centre_of_mass(&self) -> DVec3 {
+        self.frame()
+            .to_world(DVec3::new(self.scenario.body.centre_of_mass_x, 0.0, 0.0))
     }
 
     fn is_held(&self, leg: usize, t: f64) -> bool {

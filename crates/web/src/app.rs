@@ -430,6 +430,7 @@ impl App {
         let options = SceneOptions {
             contacts: checked(&self.doc, "contacts"),
             highlight: Some(self.leg),
+            ..SceneOptions::default()
         };
         if let Some(view) = self.view.as_mut() {
             let mut scene = carausius_render::scene(&self.sim, &options);

@@ -15,6 +15,8 @@ pub struct View3d {
     pub renderer: Renderer,
     pub backend: String,
     pub camera: Camera,
+    /// The camera has framed the insect (done once, on the first frame).
+    framed: bool,
 }
 
 impl View3d {
@@ -76,6 +78,7 @@ impl View3d {
             renderer,
             backend,
             camera: Camera::default(),
+            framed: false,
         })
     }
 
@@ -99,6 +102,12 @@ impl View3d {
     pub fn draw(&mut self, scene: &Scene) {
         self.fit();
         self.camera.track(scene.focus);
+        if !self.framed {
+            let aspect = self.config.width as f32 / self.config.height.max(1) as f32;
+            self.camera
+                .frame(scene.bounds, aspect, carausius_render::FIRST_VIEW_FILL);
+            self.framed = true;
+        }
         let frame = match self.surface.get_current_texture() {
             wgpu::CurrentSurfaceTexture::Success(t)
             | wgpu::CurrentSurfaceTexture::Suboptimal(t) => t,
