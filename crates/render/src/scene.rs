@@ -69,6 +69,9 @@ pub struct SceneOptions {
     /// Draw each leg's shadow straight below it, so that legs far from the camera stand out
     /// from the ground.
     pub shadows: bool,
+    /// Draw an arrow from sender to receiver for each rule path acting now (see
+    /// [`rule_arrows`]).
+    pub rule_arrows: bool,
 }
 
 impl Default for SceneOptions {
@@ -78,6 +81,7 @@ impl Default for SceneOptions {
             highlight: None,
             support: true,
             shadows: true,
+            rule_arrows: true,
         }
     }
 }
@@ -238,7 +242,7 @@ pub fn scene(sim: &Simulation, options: &SceneOptions) -> Scene {
         lo = lo.min(p);
         hi = hi.max(p);
     }
-    Scene {
+    let mut scene = Scene {
         parts,
         terrain: terrain.clone(),
         focus: {
@@ -246,7 +250,12 @@ pub fn scene(sim: &Simulation, options: &SceneOptions) -> Scene {
             v(frame.to_world(DVec3::new(0.5 * (front + back), 0.0, 0.0)))
         },
         bounds: (lo, hi),
+    };
+    if options.rule_arrows {
+        let shifts = LegId::ALL.map(|leg| sim.rule_shifts(leg));
+        add_rule_arrows(&mut scene, sim, &rule_arrows(sim, &shifts));
     }
+    scene
 }
 
 /// The support polygon's edges just above the ground at the stance tarsi, and the centre of
@@ -415,6 +424,7 @@ mod tests {
         let bare = SceneOptions {
             support: false,
             shadows: false,
+            rule_arrows: false,
             ..SceneOptions::default()
         };
         let s = scene(&sim, &bare);
@@ -498,6 +508,39 @@ mod tests {
     }
 
     #[test]
+    fn a_walking_insect_shows_the_arrows_of_the_rules_acting_on_it() {
+        let mut sim = Simulation::new(&Scenario::default()).unwrap();
+        let mut seen = [false; 7];
+        for step in 0..4000 {
+            sim.step();
+            if step % 10 != 0 {
+                continue;
+            }
+            let shifts = LegId::ALL.map(|leg| sim.rule_shifts(leg));
+            let arrows = rule_arrows(&sim, &shifts);
+            for a in &arrows {
+                seen[a.path] = true;
+                let acting = shifts[a.receiver.index()][a.path].abs() > ACTING_SHIFT;
+                assert!(acting && a.sender != a.receiver);
+            }
+            let with = scene(&sim, &SceneOptions::default());
+            let without = scene(
+                &sim,
+                &SceneOptions {
+                    rule_arrows: false,
+                    ..SceneOptions::default()
+                },
+            );
+            assert_eq!(with.parts.len(), without.parts.len() + 2 * arrows.len());
+        }
+        // Every path switched on by default shows up within 4 s of walking.
+        let on = sim.scenario().coordination.paths().map(|p| p.enabled);
+        for (path, (on, seen)) in on.iter().zip(seen).enumerate() {
+            assert_eq!(*on, seen, "path {path}");
+        }
+    }
+
+    #[test]
     fn rule_arrows_run_from_each_sender_to_its_receiver_in_the_rule_colour() {
         use LegId::*;
         let sim = Simulation::new(&Scenario::default()).unwrap();
@@ -516,7 +559,13 @@ mod tests {
             pairs,
             vec![(0, L3, L2), (1, R2, L2), (4, L1, L2), (6, L2, L3)]
         );
-        let mut s = scene(&sim, &SceneOptions::default());
+        let mut s = scene(
+            &sim,
+            &SceneOptions {
+                rule_arrows: false,
+                ..SceneOptions::default()
+            },
+        );
         let before = s.parts.len();
         add_rule_arrows(&mut s, &sim, &arrows);
         assert_eq!(s.parts.len(), before + 2 * arrows.len());
