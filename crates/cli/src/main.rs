@@ -248,6 +248,13 @@ fn write_figures(dir: &Path, scenario: &Scenario, trace: &Trace) -> Result<(), F
             ),
         ),
         (
+            "stability_margin.svg",
+            carausius_plot::stability_margin(
+                s,
+                &Figure::new(900.0, 260.0, format!("Stability margin: {caption}")),
+            ),
+        ),
+        (
             "joint_angles_L3.svg",
             carausius_plot::joint_angles(
                 s,

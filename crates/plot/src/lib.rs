@@ -11,12 +11,14 @@
 //! They take a slice of samples, so the same functions draw a whole trace in the CLI and a
 //! scrolling window in the page.
 
+pub mod explain;
 pub mod svg;
 
 use carausius_sim::step_generator::StepParams;
 use carausius_sim::{EventKind, LegId, Sample, StepEvent, Terrain};
 
-use svg::{LEG_COLOURS, MARGINS, Scale, Svg};
+use carausius_sim::coordination::{ACTING_SHIFT, PATHS};
+use svg::{LEG_COLOURS, MARGINS, RULE_COLOURS, Scale, Svg};
 
 /// Size and title of a figure.
 #[derive(Clone, Debug)]
@@ -57,8 +59,10 @@ const ROWS: [LegId; 6] = LegId::ALL;
 /// Each band also shows the leg's two thresholds over time, as its neighbours shift them: thAEP
 /// dotted and thPEP dashed, in grey. The power stroke ends where the trace meets the thPEP line,
 /// the return stroke where it meets the thAEP line, so a threshold that jumps when a neighbour
-/// lifts off or touches down shows the coordination at work. A threshold shifted beyond the
-/// band is drawn on its edge.
+/// lifts off or touches down shows the coordination at work. Where a rule path moves a
+/// threshold by more than `coordination::ACTING_SHIFT`, the threshold is drawn in that path's
+/// colour ([`svg::RULE_COLOURS`]; the path that moves it most, if several do). A threshold
+/// shifted beyond the band is drawn on its edge.
 pub fn step_pattern(samples: &[Sample], step: &StepParams, fig: &Figure) -> String {
     let mut svg = Svg::new(fig.width, fig.height, &fig.title);
     heading(&mut svg, fig);
@@ -96,6 +100,33 @@ pub fn step_pattern(samples: &[Sample], step: &StepParams, fig: &Figure) -> Stri
                 ),
             );
         }
+        // Where a rule path moves a threshold, that threshold in the colour of the path that
+        // moves it most: paths 1 … 3c shift thPEP, rule 4 thAEP.
+        for (path, colour) in RULE_COLOURS.iter().enumerate() {
+            let (k, rivals) = if path == 6 { (0, 6..7) } else { (1, 0..6) };
+            let dominant = |s: &Sample| {
+                let shifts = &s.legs[i].rule_shifts;
+                let mine = (shifts[path] as f64).abs();
+                mine > ACTING_SHIFT
+                    && rivals
+                        .clone()
+                        .all(|r| r == path || (shifts[r] as f64).abs() <= mine)
+            };
+            svg.polyline(
+                samples.iter().map(|s| {
+                    let v = if dominant(s) {
+                        y.at(inside(s.legs[i].thresholds[k]))
+                    } else {
+                        f64::NAN
+                    };
+                    (time.at(s.t), v)
+                }),
+                &format!(
+                    r#"stroke="{colour}" stroke-width="1.6" class="rule-shift" data-leg="{leg}" data-path="{}""#,
+                    PATHS[path].0
+                ),
+            );
+        }
         let colour = LEG_COLOURS[i];
         svg.polyline(
             samples
@@ -104,8 +135,46 @@ pub fn step_pattern(samples: &[Sample], step: &StepParams, fig: &Figure) -> Stri
             &format!(r#"stroke="{colour}" stroke-width="1.5" class="leg-trace" data-leg="{leg}""#),
         );
     }
+    rule_legend(&mut svg, fig.width - MARGINS.right, 18.0);
     svg.x_axis(&time, fig.height - MARGINS.bottom, "time (s)");
     svg.finish()
+}
+
+/// A one-line key of the rule colours, ending at `right`.
+fn rule_legend(svg: &mut Svg, right: f64, y: f64) {
+    let mut x = right - 7.0 * 34.0 - 48.0;
+    svg.text(x, y, "start", 11.0, "shifted by rule");
+    x += 82.0;
+    for ((key, _), colour) in PATHS.iter().zip(RULE_COLOURS) {
+        svg.line(
+            x,
+            y - 4.0,
+            x + 12.0,
+            y - 4.0,
+            &format!(r#"stroke="{colour}" stroke-width="3""#),
+        );
+        svg.text(x + 14.0, y, "start", 11.0, key);
+        x += 30.0;
+    }
+}
+
+/// The leg and time under the point (`x`, `y`) of a step pattern drawn by [`step_pattern`]
+/// from the same samples and figure: its row and the time at that abscissa. None outside the
+/// plot area.
+pub fn step_pattern_at(
+    samples: &[Sample],
+    fig: &Figure,
+    (x, y): (f64, f64),
+) -> Option<(LegId, f64)> {
+    let band = (fig.height - MARGINS.top - MARGINS.bottom) / ROWS.len() as f64;
+    let row = ((y - MARGINS.top) / band).floor();
+    let inside_x = (MARGINS.left..=fig.width - MARGINS.right).contains(&x);
+    if !inside_x || !(0.0..ROWS.len() as f64).contains(&row) {
+        return None;
+    }
+    let time = time_scale(samples, fig);
+    let t = time.d0 + (x - time.p0) / (time.p1 - time.p0) * (time.d1 - time.d0);
+    Some((ROWS[row as usize], t))
 }
 
 /// The vertical scale of `leg`'s band in a step pattern whose band starts at `y0` and is `band`
@@ -691,8 +760,52 @@ mod tests {
         }
         samples[n - 1].stability_margin = f64::NEG_INFINITY;
         let out = stability_margin(&samples, &fig);
-        assert_eq!(out.matches("margin-negative").count(), 2);
+        let runs = samples
+            .windows(2)
+            .filter(|w| w[1].stability_margin < 0.0 && w[0].stability_margin >= 0.0)
+            .count()
+            + (samples[0].stability_margin < 0.0) as usize;
+        assert!(runs >= 2);
+        assert_eq!(out.matches("margin-negative").count(), runs);
         assert!(!out.contains("NaN") && !out.contains("inf"));
         assert!(!stability_margin(&[], &fig).contains("NaN"));
+    }
+
+    #[test]
+    fn step_pattern_marks_the_shifts_of_exactly_the_paths_switched_on() {
+        let (s, t) = trace();
+        let out = step_pattern(&t.samples, &s.step, &Figure::new(800.0, 400.0, "Fig. 3"));
+        let on = s.coordination.paths().map(|p| p.enabled);
+        for ((key, _), (on, colour)) in PATHS.iter().zip(on.iter().zip(RULE_COLOURS)) {
+            let tag = format!(r#"stroke="{colour}" stroke-width="1.6" class="rule-shift""#);
+            let drawn = out
+                .split("<path ")
+                .any(|p| p.contains(&tag) && p.contains(&format!(r#"data-path="{key}""#)));
+            assert_eq!(drawn, *on, "rule path {key}");
+        }
+        let mut off = s.clone();
+        off.coordination.enable_only(&[]);
+        let quiet = Trace::record(&off, 0.01).unwrap();
+        let out = step_pattern(&quiet.samples, &off.step, &Figure::new(800.0, 400.0, "x"));
+        assert!(!out.contains("class=\"rule-shift\""));
+    }
+
+    #[test]
+    fn a_point_on_the_step_pattern_names_its_leg_and_time() {
+        let (_, t) = trace();
+        let fig = Figure::new(800.0, 400.0, "Fig. 3");
+        let band = (fig.height - MARGINS.top - MARGINS.bottom) / 6.0;
+        let time = time_scale(&t.samples, &fig);
+        for (row, leg) in LegId::ALL.iter().enumerate() {
+            for when in [0.0, 1.3, 2.99] {
+                let y = MARGINS.top + band * (row as f64 + 0.5);
+                let (l, at) = step_pattern_at(&t.samples, &fig, (time.at(when), y)).unwrap();
+                assert_eq!(l, *leg);
+                assert!((at - when).abs() < 1e-9);
+            }
+        }
+        assert!(step_pattern_at(&t.samples, &fig, (10.0, 100.0)).is_none());
+        assert!(step_pattern_at(&t.samples, &fig, (400.0, fig.height - 5.0)).is_none());
+        assert!(step_pattern_at(&t.samples, &fig, (f64::NAN, 100.0)).is_none());
     }
 }

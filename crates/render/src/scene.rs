@@ -3,7 +3,7 @@
 //! arrows, and the part of the ground around it. No GPU here, so it is tested natively like any
 //! other code.
 
-use carausius_sim::coordination::Neighbours;
+use carausius_sim::coordination::{ACTING_SHIFT, Neighbours};
 use carausius_sim::{LegId, Simulation, Terrain};
 use glam::{DVec3, Mat4, Quat, Vec3};
 
@@ -39,8 +39,8 @@ pub const LEG_COLOURS: [[f32; 3]; 6] = [
 pub const BODY_COLOUR: [f32; 3] = [0.42, 0.50, 0.20];
 pub const GROUND_COLOUR: [f32; 3] = [0.93, 0.91, 0.85];
 pub const BACKGROUND: [f64; 3] = [0.80, 0.86, 0.92];
-/// Colours of the seven rule paths, in the order of `coordination::PATHS`, as in the plots:
-/// one hue per rule (1 orange, 2 teal, 3 purple, 4 magenta), the contralateral path lighter.
+/// Colours of the seven rule paths, in the order of `coordination::PATHS`, as in the plots
+/// (`carausius_plot::svg::RULE_COLOURS`): one hue per rule, the contralateral path lighter.
 pub const RULE_COLOURS: [[f32; 3]; 7] = [
     [0.851, 0.373, 0.008],
     [0.992, 0.722, 0.388],
@@ -53,8 +53,6 @@ pub const RULE_COLOURS: [[f32; 3]; 7] = [
 /// The support polygon's edges while the centre of mass is inside it, and when it is not.
 pub const SUPPORT_COLOUR: [f32; 3] = [0.10, 0.55, 0.25];
 pub const UNSTABLE_COLOUR: [f32; 3] = [0.84, 0.10, 0.11];
-/// A rule path acts on its receiver when it shifts a threshold by more than this, mm.
-pub const ACTING_SHIFT: f64 = 0.05;
 
 /// Options of what to draw.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -217,6 +217,10 @@ impl Default for Coordination {
     }
 }
 
+/// A rule path is said to act on its receiver while its shift exceeds this, mm (what the
+/// plots and the 3D view show as acting).
+pub const ACTING_SHIFT: f64 = 0.05;
+
 /// The seven rule paths: (short key, field). The short keys name them in links and in the
 /// CLI: a rule's number, `c` for its contralateral path.
 pub const PATHS: [(&str, &str); 7] = [

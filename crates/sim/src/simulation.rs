@@ -102,6 +102,9 @@ pub struct StepEvent {
     pub world: DVec3,
     /// The threshold that applied (see [`EventKind`]); NaN-free: the leg's plan value otherwise.
     pub threshold: f64,
+    /// The leg's rule-path shifts in this step, mm, as [`Simulation::rule_shifts`]: for a
+    /// lift-off or the end of a return stroke, the rules' parts of `threshold`.
+    pub shifts: [f64; 7],
     /// Tarsus x velocity relative to the body, mm/s.
     pub vx: f64,
     /// Walking speed, mm/s.
@@ -422,6 +425,7 @@ impl Simulation {
                 pos,
                 world: self.legs[leg].world,
                 threshold,
+                shifts: self.legs[leg].shifts,
                 vx,
                 speed,
             });
