@@ -6,12 +6,17 @@
 //! - [`podogram`]: stance as black bars, one row per leg;
 //! - [`tarsus_path`]: the tarsus path of one leg in side view (Fig. 2b; over terrain, Fig. 5);
 //! - [`joint_angles`]: α, β, γ of one leg against time (Fig. 6);
-//! - [`stability_margin`]: the static stability margin against time, red where negative.
+//! - [`stability_margin`]: the static stability margin against time, red where negative;
+//! - [`history::timeline`]: the whole run at a glance, with the window shown and marks at
+//!   holds, rule and speed changes, terrain contacts and lost support;
+//! - [`explain::why`]: not a figure but the question behind one: why a leg lifted off or
+//!   touched down when it did.
 //!
 //! They take a slice of samples, so the same functions draw a whole trace in the CLI and a
 //! scrolling window in the page.
 
 pub mod explain;
+pub mod history;
 pub mod svg;
 
 use carausius_sim::step_generator::StepParams;
@@ -50,7 +55,7 @@ fn heading(svg: &mut Svg, fig: &Figure) {
 
 /// Row order, top to bottom, as in the paper's step patterns: left legs front to back, then
 /// right legs.
-const ROWS: [LegId; 6] = LegId::ALL;
+pub(crate) const ROWS: [LegId; 6] = LegId::ALL;
 
 /// The step pattern (Figs. 3, 4): for each leg the tarsus x in the body frame against time,
 /// scaled within its own band from its plan's thPEP − L/3 to thAEP + L/3, so that the return
@@ -179,7 +184,7 @@ pub fn step_pattern_at(
 
 /// The vertical scale of `leg`'s band in a step pattern whose band starts at `y0` and is `band`
 /// pixels high: body x from the plan's thPEP − L/3 (bottom) to thAEP + L/3 (top).
-fn leg_band(step: &StepParams, leg: LegId, y0: f64, band: f64) -> Scale {
+pub(crate) fn leg_band(step: &StepParams, leg: LegId, y0: f64, band: f64) -> Scale {
     let plan = step.plan(leg.segment());
     let pad = plan.length() / 3.0;
     Scale::new(
