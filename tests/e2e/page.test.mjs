@@ -326,3 +326,100 @@ test('the speed sweep runs in the background and fills in its curve', async () =
     assert.deepEqual(errors, []);
   } finally { await browser.close(); }
 });
+
+// ----- Seeing why it walks: thresholds, rule shifts and arrows, support, explanations -----
+
+/// The y coordinates of an SVG path's points.
+const pathYs = (d) => d.split(/[ML]/).filter(Boolean).map((p) => Number(p.split(',')[1]));
+
+for (const backend of ['webgpu', 'webgl']) {
+  test(`${backend}: the rules at work: thresholds move, shifts in rule colours, arrows, support polygon`, async () => {
+    const { browser, page, errors, state, forward } = await open(backend);
+    try {
+      await page.keyboard.press(' ');
+      await forward(4);
+      await page.waitForTimeout(400);
+      const thpep = await page.$$eval('#step-pattern path.threshold[data-name="thPEP"]', (ps) => ps.map((p) => p.getAttribute('d')));
+      assert.equal(thpep.length, 6, 'a thPEP line per leg');
+      for (const d of thpep) {
+        const ys = new Set(pathYs(d).map((y) => y.toFixed(0)));
+        assert.ok(ys.size > 3, `the thPEP line moves: ${ys.size} levels`);
+      }
+      // Rule 1 (the leg behind swings), 2 (it has just landed), 3 and 4 mark their shifts.
+      const paths = await page.$$eval('#step-pattern path.rule-shift', (ps) => [...new Set(ps.map((p) => p.dataset.path))]);
+      for (const k of ['1', '2', '3', '4']) assert.ok(paths.includes(k), `rule ${k} marked: ${paths}`);
+      const s = await state();
+      assert.ok(s.rule_arrows > 0, `rule arrows drawn: ${s.rule_arrows}`);
+      assert.ok(s.support_edges >= 3, `support polygon drawn: ${s.support_edges} edges`);
+      assert.equal(await page.locator('#margin svg path.margin-positive').count() > 0, true, 'stability margin trace');
+      assert.equal(await page.locator('#timeline svg path.history-trace').count(), 6, 'timeline of six legs');
+      assert.equal(await page.locator('#timeline svg rect.history-window').count(), 1, 'the window on the timeline');
+      assert.deepEqual(errors, []);
+    } finally { await browser.close(); }
+  });
+}
+
+test('a click on a lift-off on the step pattern says why it happened then', async () => {
+  const { browser, page, errors, state, forward } = await open('webgpu');
+  try {
+    await page.keyboard.press(' ');
+    await forward(5);
+    await page.waitForTimeout(400);
+    const box = await page.locator('#step-pattern svg').boundingBox();
+    const scale = box.width / 720;
+    const band = (330 - 28 - 40) / 6;
+    const row = 4; // R2
+    const y = box.y + (28 + band * (row + 0.5)) * scale;
+    const texts = [];
+    for (let k = 0; k < 40; k++) {
+      const x = box.x + (56 + (720 - 72) * (k + 0.5) / 40) * scale;
+      await page.mouse.click(x, y);
+      texts.push(await page.textContent('#why'));
+    }
+    const lift = texts.find((t) => /^R2 lifted off at/.test(t));
+    assert.ok(lift, `an explained lift-off among: ${[...new Set(texts)].join(' | ')}`);
+    assert.match(lift, /thPEP -?−?\d+\.\d mm = unshifted/);
+    assert.ok(texts.some((t) => /^R2 touched down at .*thAEP/.test(t)), 'an explained touchdown');
+    assert.equal((await state()).explained, texts[texts.length - 1]);
+    assert.deepEqual(errors, []);
+  } finally { await browser.close(); }
+});
+
+test('Space and Enter press a focused button instead of toggling the walk', async () => {
+  const { browser, page, errors, state } = await open('webgpu');
+  try {
+    await page.keyboard.press(' '); // on the page: pause
+    await page.waitForTimeout(100);
+    assert.equal((await state()).playing, false);
+    const t0 = (await state()).t;
+    await page.focus('#step');
+    await page.keyboard.press(' ');
+    await page.keyboard.press('Enter');
+    await page.waitForTimeout(100);
+    const s = await state();
+    assert.equal(s.playing, false, 'still paused');
+    assert.ok(Math.abs(s.t - t0 - 0.02) < 1e-6, `two single steps: ${t0} → ${s.t}`);
+    await page.focus('#play');
+    await page.keyboard.press('Enter');
+    await page.waitForTimeout(100);
+    assert.equal((await state()).playing, true, 'Enter on Play plays');
+    await page.focus('.about summary');
+    await page.keyboard.press('Enter');
+    assert.equal(await page.locator('details.about').getAttribute('open'), '', 'Enter opens About');
+    assert.equal((await state()).playing, true, 'and leaves the walk alone');
+    assert.deepEqual(errors, []);
+  } finally { await browser.close(); }
+});
+
+test('fig4a: the hold is marked on the timeline', async () => {
+  const { browser, page, errors, forward } = await open('webgpu');
+  try {
+    await page.selectOption('#preset', 'fig4a');
+    await page.keyboard.press(' ');
+    await forward(8);
+    await page.waitForTimeout(500);
+    const holds = await page.$$eval('#timeline svg line.mark[data-kind="hold"]', (ls) => ls.map((l) => Number(l.dataset.t)));
+    assert.deepEqual(holds, [6.43]);
+    assert.deepEqual(errors, []);
+  } finally { await browser.close(); }
+});

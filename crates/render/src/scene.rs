@@ -94,6 +94,10 @@ pub struct Scene {
     pub focus: Vec3,
     /// The box around the insect (body and legs), world mm: lowest and highest corner.
     pub bounds: (Vec3, Vec3),
+    /// The rule arrows drawn.
+    pub arrows: Vec<RuleArrow>,
+    /// The support polygon's edges drawn.
+    pub support_edges: usize,
 }
 
 /// Body radii of each part, mm: head, prothorax, mesothorax, metathorax, abdomen.
@@ -227,9 +231,11 @@ pub fn scene(sim: &Simulation, options: &SceneOptions) -> Scene {
             }
         }
     }
-    if options.support {
-        add_support(&mut parts, sim, &ground);
-    }
+    let support_edges = if options.support {
+        add_support(&mut parts, sim, &ground)
+    } else {
+        0
+    };
     let (mut lo, mut hi) = (Vec3::splat(f32::MAX), Vec3::splat(f32::MIN));
     let ends = morph
         .parts()
@@ -248,6 +254,8 @@ pub fn scene(sim: &Simulation, options: &SceneOptions) -> Scene {
             v(frame.to_world(DVec3::new(0.5 * (front + back), 0.0, 0.0)))
         },
         bounds: (lo, hi),
+        arrows: Vec::new(),
+        support_edges,
     };
     if options.rule_arrows {
         let shifts = LegId::ALL.map(|leg| sim.rule_shifts(leg));
@@ -257,8 +265,8 @@ pub fn scene(sim: &Simulation, options: &SceneOptions) -> Scene {
 }
 
 /// The support polygon's edges just above the ground at the stance tarsi, and the centre of
-/// mass: a plumb line down to a disc on the ground.
-fn add_support(parts: &mut Vec<Part>, sim: &Simulation, ground: &impl Fn(Vec3) -> f32) {
+/// mass: a plumb line down to a disc on the ground. Returns the number of edges.
+fn add_support(parts: &mut Vec<Part>, sim: &Simulation, ground: &impl Fn(Vec3) -> f32) -> usize {
     let stance: Vec<(f64, f64)> = sim
         .legs
         .iter()
@@ -292,6 +300,7 @@ fn add_support(parts: &mut Vec<Part>, sim: &Simulation, ground: &impl Fn(Vec3) -
     };
     parts.push(segment(foot, c, 0.12, [0.3, 0.3, 0.3]));
     parts.push(ball(foot, Vec3::new(1.2, 1.2, 0.12), Quat::IDENTITY, mark));
+    if n >= 2 { n } else { 0 }
 }
 
 /// One rule path acting on one receiver: the leg it hears (sender), the leg whose threshold it
@@ -360,6 +369,7 @@ pub fn add_rule_arrows(scene: &mut Scene, sim: &Simulation, arrows: &[RuleArrow]
             RULE_COLOURS[a.path],
         );
         scene.parts.extend(parts);
+        scene.arrows.push(*a);
     }
 }
 
@@ -530,6 +540,7 @@ mod tests {
                 },
             );
             assert_eq!(with.parts.len(), without.parts.len() + 2 * arrows.len());
+            assert_eq!(with.arrows, arrows);
         }
         // Every path switched on by default shows up within 4 s of walking.
         let on = sim.scenario().coordination.paths().map(|p| p.enabled);

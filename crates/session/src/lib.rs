@@ -14,6 +14,7 @@
 //! No web, no clock of its own: the same session runs under `cargo test` and in the browser.
 
 mod clock;
+pub mod explain;
 mod jobs;
 
 use carausius_plot::{Figure, PathFrame, SweepPoint};
@@ -559,7 +560,7 @@ impl Session {
         carausius_plot::step_pattern(
             &self.plot_samples(),
             &self.settings().step,
-            &Figure::new(720.0, 330.0, "Step pattern: leg-tip x, return stroke up"),
+            &Self::step_pattern_figure(),
         )
     }
 

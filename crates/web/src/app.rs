@@ -17,6 +17,9 @@ use crate::view3d::View3d;
 /// Simulated time between two redraws of a plot, s (one plot per redraw, in turn, so no frame
 /// pays for all three).
 const PLOT_EVERY: f64 = 0.05;
+/// The plots redrawn in turn: step pattern, tarsus path, joint angles, stability margin,
+/// timeline.
+const PLOTS: usize = 5;
 /// Real time between two rewrites of the address bar's link, s.
 const LINK_EVERY: f64 = 0.3;
 
@@ -40,6 +43,10 @@ pub struct Page {
     next_plot: usize,
     /// Main-thread milliseconds of the last frames (for the page's own figures).
     pub frame_ms: VecDeque<f64>,
+    /// What the last 3D frame drew: rule arrows, support polygon edges.
+    pub drawn: (usize, usize),
+    /// The explanation last shown for a click on the step pattern.
+    pub explained: Option<String>,
     /// `performance.now()` when the first frame with the insect was drawn.
     pub first_insect_frame: Option<f64>,
     /// Main-thread milliseconds spent, summed over frames: simulating (with the background
@@ -73,6 +80,8 @@ impl Page {
             last_plot_t: f64::NEG_INFINITY,
             next_plot: 0,
             frame_ms: VecDeque::new(),
+            drawn: (0, 0),
+            explained: None,
             first_insect_frame: None,
             frame_parts: [0.0; 4],
         };
@@ -113,7 +122,7 @@ impl Page {
         if t - self.last_plot_t >= PLOT_EVERY || t < self.last_plot_t {
             self.last_plot_t = t;
             self.draw_plot(self.next_plot);
-            self.next_plot = (self.next_plot + 1) % 3;
+            self.next_plot = (self.next_plot + 1) % PLOTS;
         }
         let t3 = now_ms();
         for (part, ms) in self
@@ -242,6 +251,7 @@ impl Page {
         };
         if let Some(view) = self.view.as_mut() {
             let mut scene = carausius_render::scene(s.sim(), &options);
+            self.drawn = (scene.arrows.len(), scene.support_edges);
             if s.view().footprints {
                 carausius_render::scene::add_footprints(&mut scene, &s.footprints());
             }
@@ -254,18 +264,21 @@ impl Page {
 
     /// Redraws every plot.
     pub fn draw_plots(&mut self) {
-        for k in 0..3 {
+        for k in 0..PLOTS {
             self.draw_plot(k);
         }
     }
 
-    /// Redraws plot `k` (0 step pattern, 1 tarsus path, 2 joint angles) and the clock.
+    /// Redraws plot `k` (0 step pattern, 1 tarsus path, 2 joint angles, 3 stability margin,
+    /// 4 timeline) and the clock.
     fn draw_plot(&mut self, k: usize) {
         let s = &self.session;
         match k {
             0 => set_html(&self.doc, "step-pattern", &s.step_pattern_svg()),
             1 => set_html(&self.doc, "tarsus-path", &s.tarsus_svg()),
-            _ => set_html(&self.doc, "joint-angles", &s.angles_svg()),
+            2 => set_html(&self.doc, "joint-angles", &s.angles_svg()),
+            3 => set_html(&self.doc, "margin", &s.margin_svg()),
+            _ => set_html(&self.doc, "timeline", &s.timeline_svg()),
         }
         set_text(&self.doc, "clock", &s.clock_text());
     }

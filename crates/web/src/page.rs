@@ -122,14 +122,52 @@ fn wire_controls(app: &Shared) {
     });
 }
 
+/// A click on the step pattern: why the lift-off or touchdown under it happened then.
+fn wire_explain(app: &Shared, doc: &web_sys::Document) -> Result<(), JsValue> {
+    let Some(plot) = doc.get_element_by_id("step-pattern") else {
+        return Ok(());
+    };
+    let app = app.clone();
+    let target = plot.clone();
+    let click = Closure::<dyn Fn(web_sys::MouseEvent)>::new(move |e: web_sys::MouseEvent| {
+        let Some(svg) = target.query_selector("svg").ok().flatten() else {
+            return;
+        };
+        let r = svg.get_bounding_client_rect();
+        let (w, h) = carausius_session::explain::STEP_PATTERN;
+        let x = (e.client_x() as f64 - r.left()) * w / r.width().max(1.0);
+        let y = (e.client_y() as f64 - r.top()) * h / r.height().max(1.0);
+        let mut a = app.borrow_mut();
+        let text = match a.session.why_at(x, y) {
+            Some(why) => why.to_string(),
+            None => {
+                "No lift-off or touchdown there: click on a leg's trace where it turns.".to_string()
+            }
+        };
+        set_text(&a.doc, "why", &text);
+        a.explained = Some(text);
+    });
+    plot.add_event_listener_with_callback("click", click.as_ref().unchecked_ref())?;
+    click.forget();
+    Ok(())
+}
+
 fn wire_keys(app: &Shared, doc: &web_sys::Document) -> Result<(), JsValue> {
     let app = app.clone();
     let keys = Closure::<dyn Fn(web_sys::KeyboardEvent)>::new(move |e: web_sys::KeyboardEvent| {
-        let typing = e
+        let tag = e
             .target()
             .and_then(|t| t.dyn_into::<web_sys::HtmlElement>().ok())
-            .is_some_and(|el| matches!(el.tag_name().as_str(), "INPUT" | "SELECT" | "TEXTAREA"));
-        if typing && e.key() != "Escape" {
+            .map(|el| el.tag_name());
+        let typing = tag
+            .as_deref()
+            .is_some_and(|t| matches!(t, "INPUT" | "SELECT" | "TEXTAREA"));
+        // Space and Enter on a focused button or summary press it, as everywhere else.
+        let pressing = tag
+            .as_deref()
+            .is_some_and(|t| matches!(t, "BUTTON" | "SUMMARY"))
+            && matches!(e.key().as_str(), " " | "Enter");
+        if (typing && e.key() != "Escape") || pressing {
             return;
         }
         let mut a = app.borrow_mut();
@@ -308,6 +346,7 @@ pub fn start() -> Result<(), JsValue> {
     APP.with(|a| *a.borrow_mut() = Some(app.clone()));
     wire_controls(&app);
     wire_keys(&app, &doc)?;
+    wire_explain(&app, &doc)?;
     let query = window.location().search().unwrap_or_default();
     let hash = window.location().hash().unwrap_or_default();
     if !hash.trim_start_matches('#').is_empty() {
@@ -391,6 +430,11 @@ pub fn carausius_state() -> JsValue {
             link: String,
             /// Mean main-thread ms per frame: simulating, drawing in 3D, plotting.
             frame_mean_ms: [f64; 3],
+            /// In the last 3D frame: rule arrows drawn, and support polygon edges.
+            rule_arrows: usize,
+            support_edges: usize,
+            /// The last explanation shown for a click on the step pattern.
+            explained: Option<&'a str>,
         }
         let state = State {
             t: a.session.sim().t,
@@ -408,6 +452,9 @@ pub fn carausius_state() -> JsValue {
                 let n = n.max(1.0);
                 [sim / n, view / n, plots / n]
             },
+            rule_arrows: a.drawn.0,
+            support_edges: a.drawn.1,
+            explained: a.explained.as_deref(),
         };
         let json = serde_wasm_bindgen::Serializer::json_compatible();
         serde::Serialize::serialize(&state, &json).unwrap_or(JsValue::NULL)
