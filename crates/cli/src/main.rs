@@ -231,6 +231,7 @@ fn write_figures(dir: &Path, scenario: &Scenario, trace: &Trace) -> Result<(), F
             "tarsus_path_R1.svg",
             carausius_plot::tarsus_path(
                 s,
+                &trace.events,
                 LegId::R1,
                 PathFrame::Body,
                 &scenario.terrain,
@@ -241,10 +242,18 @@ fn write_figures(dir: &Path, scenario: &Scenario, trace: &Trace) -> Result<(), F
             "tarsus_world_R1.svg",
             carausius_plot::tarsus_path(
                 s,
+                &trace.events,
                 LegId::R1,
                 PathFrame::World,
                 &scenario.terrain,
                 &Figure::new(900.0, 320.0, "R1 tarsus over the ground"),
+            ),
+        ),
+        (
+            "stability_margin.svg",
+            carausius_plot::stability_margin(
+                s,
+                &Figure::new(900.0, 260.0, format!("Stability margin: {caption}")),
             ),
         ),
         (

@@ -16,6 +16,7 @@
 mod clock;
 pub mod compare;
 pub mod describe;
+pub mod explain;
 mod jobs;
 pub mod lesson;
 
@@ -581,7 +582,7 @@ impl Session {
         carausius_plot::step_pattern(
             &self.plot_samples(),
             &self.settings().step,
-            &Figure::new(720.0, 330.0, "Step pattern: leg-tip x, return stroke up"),
+            &Self::step_pattern_figure(),
         )
     }
 
@@ -589,6 +590,7 @@ impl Session {
         let leg = self.view.leg;
         carausius_plot::tarsus_path(
             &self.plot_samples(),
+            self.window_events(),
             leg,
             PathFrame::Body,
             &self.settings().terrain,

@@ -102,6 +102,9 @@ pub struct StepEvent {
     pub world: DVec3,
     /// The threshold that applied (see [`EventKind`]); NaN-free: the leg's plan value otherwise.
     pub threshold: f64,
+    /// The leg's rule-path shifts in this step, mm, as [`Simulation::rule_shifts`]: for a
+    /// lift-off or the end of a return stroke, the rules' parts of `threshold`.
+    pub shifts: [f64; 7],
     /// Tarsus x velocity relative to the body, mm/s.
     pub vx: f64,
     /// Walking speed, mm/s.
@@ -440,10 +443,14 @@ impl Simulation {
             pts[n] = (leg.world.x, leg.world.y);
             n += 1;
         }
-        let c = self
-            .frame()
-            .to_world(DVec3::new(self.scenario.body.centre_of_mass_x, 0.0, 0.0));
+        let c = self.centre_of_mass();
         body::stability_margin((c.x, c.y), &pts[..n])
+    }
+
+    /// The centre of mass now, world mm.
+    pub fn centre_of_mass(&self) -> DVec3 {
+        self.frame()
+            .to_world(DVec3::new(self.scenario.body.centre_of_mass_x, 0.0, 0.0))
     }
 
     fn is_held(&self, leg: usize, t: f64) -> bool {
@@ -484,6 +491,7 @@ impl Simulation {
                 pos,
                 world: self.legs[leg].world,
                 threshold,
+                shifts: self.legs[leg].shifts,
                 vx,
                 speed,
             });
