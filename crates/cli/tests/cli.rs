@@ -249,3 +249,24 @@ fn sweep_rejects_bad_axes_with_one_line() {
         assert_eq!(stderr(&o).trim_end().lines().count(), 1, "{args:?}");
     }
 }
+
+#[test]
+fn either_side_of_a_comparison_link_runs() {
+    let (a, b) = ("v2&s=60", "v2&s=60&off=1,1c");
+    let both = format!("http://127.0.0.1:8080/#{a}&vs&{b}");
+    let run = |args: &[&str]| {
+        let o = carausius(&[&["run", "--duration", "12", "--summary"], args].concat());
+        assert!(o.status.success(), "{}", stderr(&o));
+        String::from_utf8_lossy(&o.stdout).into_owned()
+    };
+    let (side_a, side_b) = (
+        run(&["--url", &both, "--side", "a"]),
+        run(&["--url", &both, "--side", "b"]),
+    );
+    assert_eq!(side_a, run(&["--url", a]), "side a is A's link");
+    assert_eq!(side_b, run(&["--url", b]), "side b is B's link");
+    assert_ne!(side_a, side_b);
+    assert_eq!(run(&["--url", &both]), side_a, "a by default");
+    let o = carausius(&["run", "--url", &both, "--side", "c"]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+}

@@ -5,11 +5,13 @@
 use std::collections::VecDeque;
 
 use carausius_render::{SceneOptions, View};
+use carausius_session::compare::{self, Side};
 use carausius_session::{Command, Session, ViewState};
 use carausius_sim::LegId;
 use carausius_sim::presets::ViewHint;
 use web_sys::Document;
 
+use crate::classroom::{self, Classroom};
 use crate::controls;
 use crate::dom::*;
 use crate::view3d::View3d;
@@ -47,6 +49,8 @@ pub struct Page {
     pub drawn: (usize, usize),
     /// The explanation last shown for a click on the step pattern.
     pub explained: Option<String>,
+    /// Compare mode, the lesson, the embedded view.
+    pub class: Classroom,
     /// `performance.now()` when the first frame with the insect was drawn.
     pub first_insect_frame: Option<f64>,
     /// Main-thread milliseconds spent, summed over frames: simulating (with the background
@@ -82,6 +86,7 @@ impl Page {
             frame_ms: VecDeque::new(),
             drawn: (0, 0),
             explained: None,
+            class: Classroom::default(),
             first_insect_frame: None,
             frame_parts: [0.0; 4],
         };
@@ -93,7 +98,10 @@ impl Page {
     pub fn command(&mut self, c: Command) {
         let redraw = matches!(c, Command::Step | Command::SelectLeg { .. });
         let restarts = self.session.restarts();
-        self.session.apply(c);
+        match self.class.b.as_mut() {
+            Some(b) => compare::apply(&mut self.session, b, self.class.side, c),
+            None => self.session.apply(c),
+        }
         if redraw || restarts != self.session.restarts() {
             self.draw_plots();
         }
@@ -103,14 +111,25 @@ impl Page {
     /// Opens a link: the session replays its experiment, the controls follow it.
     pub fn open_link(&mut self, link: &str) {
         set_select(&self.doc, "preset", "");
-        self.command(Command::OpenLink { link: link.into() });
+        let (a, b) = compare::split(link);
+        self.class.b = None;
+        self.command(Command::OpenLink { link: a.into() });
+        if let Some(b) = b {
+            self.class.b = Some(Session::from_link(b));
+            self.class.follow_clock(&self.session);
+            self.draw_plots();
+        }
     }
 
     /// One animation frame at `now` (ms).
     pub fn frame(&mut self, now: f64) {
         let t0 = now_ms();
         if let Some(last) = self.last_frame {
-            self.session.advance((now - last) / 1000.0);
+            let real = (now - last) / 1000.0;
+            match self.class.b.as_mut() {
+                Some(b) => compare::advance(&mut self.session, b, real),
+                None => self.session.advance(real),
+            }
         }
         self.last_frame = Some(now);
         self.since_link += 1.0 / 60.0;
@@ -139,9 +158,10 @@ impl Page {
     pub fn show(&mut self) {
         let s = &self.session;
         let d = &self.doc;
-        if self.shown_revision != Some(s.revision()) {
-            self.shown_revision = Some(s.revision());
-            controls::show(d, s);
+        let revision = self.class.revision(s);
+        if self.shown_revision != Some(revision) {
+            self.shown_revision = Some(revision);
+            controls::show(d, self.class.controlled(s));
             set_text(d, "warning", &s.warnings().join(" · "));
             show(d, "warning", !s.warnings().is_empty());
             set_text(d, "caption", s.preset().map_or("", |p| p.caption));
@@ -187,7 +207,7 @@ impl Page {
             self.shown_sweep = sweep;
             match (sweep, s.sweep_svg()) {
                 (Some((done, total)), Some(svg)) => {
-                    set_html(d, "sweep", &svg);
+                    set_plot(d, "sweep", &svg);
                     set_text(d, "sweep-progress", &format!("{done} of {total} runs"));
                     let label = if done < total {
                         "Stop"
@@ -219,26 +239,27 @@ impl Page {
                 self.shown_view = Some(v);
             }
         }
-        if self.link_written != Some(s.revision()) && self.since_link >= LINK_EVERY {
+        classroom::show_page(self);
+        if self.link_written != Some(self.class.revision(&self.session))
+            && self.since_link >= LINK_EVERY
+        {
             self.write_link();
         }
     }
 
     /// Rewrites the page's link (`history.replaceState`) to the session's.
     pub fn write_link(&mut self) {
-        self.link_written = Some(self.session.revision());
+        self.link_written = Some(self.class.revision(&self.session));
         self.since_link = 0.0;
-        let fragment = self.session.link();
         if let Some(w) = web_sys::window() {
-            let href = w.location().href().unwrap_or_default();
-            let base = href.split('#').next().unwrap_or_default().to_string();
-            let url = format!("{base}#{fragment}");
+            let url = self.class.url(&self.session);
             if let Ok(h) = w.history() {
                 let _ = h.replace_state_with_url(&wasm_bindgen::JsValue::NULL, "", Some(&url));
             }
             if let Some(i) = input(&self.doc, "link") {
                 i.set_value(&url);
             }
+            classroom::show_share(&self.doc, &url);
         }
     }
 
@@ -254,6 +275,9 @@ impl Page {
             self.drawn = (scene.arrows.len(), scene.support_edges);
             if s.view().footprints {
                 carausius_render::scene::add_footprints(&mut scene, &s.footprints());
+            }
+            if let Some(b) = self.class.b.as_ref() {
+                classroom::add_b(&mut scene, b, &options);
             }
             view.draw(&scene);
             if self.first_insect_frame.is_none() {
@@ -274,26 +298,50 @@ impl Page {
     fn draw_plot(&mut self, k: usize) {
         let s = &self.session;
         match k {
-            0 => set_html(&self.doc, "step-pattern", &s.step_pattern_svg()),
-            1 => set_html(&self.doc, "tarsus-path", &s.tarsus_svg()),
-            2 => set_html(&self.doc, "joint-angles", &s.angles_svg()),
-            3 => set_html(&self.doc, "margin", &s.margin_svg()),
-            _ => set_html(&self.doc, "timeline", &s.timeline_svg()),
+            0 => {
+                set_plot(&self.doc, "step-pattern", &s.step_pattern_svg());
+                if let Some(b) = self.class.b.as_ref() {
+                    set_plot(&self.doc, "step-pattern-b", &b.step_pattern_svg());
+                }
+            }
+            1 => set_plot(&self.doc, "tarsus-path", &s.tarsus_svg()),
+            2 => set_plot(&self.doc, "joint-angles", &s.angles_svg()),
+            3 => set_plot(&self.doc, "margin", &s.margin_svg()),
+            _ => set_plot(&self.doc, "timeline", &s.timeline_svg()),
         }
         set_text(&self.doc, "clock", &s.clock_text());
     }
 
-    /// The leg drawn under the canvas pixel (x, y) in CSS pixels, if any.
-    pub fn leg_at(&self, x: f32, y: f32) -> Option<LegId> {
+    /// The leg drawn under the canvas pixel (x, y) in CSS pixels, if any, and whose it is (A's,
+    /// or in compare mode B's).
+    pub fn leg_at(&self, x: f32, y: f32) -> Option<(Side, LegId)> {
         let view = self.view.as_ref()?;
         let size = view.css_size();
-        let joints = carausius_render::scene::leg_joints(self.session.sim());
-        carausius_render::pick_leg(
-            &joints,
-            |p| view.camera.project(p, size),
-            glam::Vec2::new(x, y),
-            14.0,
-        )
+        let pick = |sim: &carausius_sim::Simulation, shift: glam::Vec3| {
+            let joints = carausius_render::scene::leg_joints(sim).map(|l| l.map(|p| p + shift));
+            carausius_render::pick_leg(
+                &joints,
+                |p| view.camera.project(p, size),
+                glam::Vec2::new(x, y),
+                14.0,
+            )
+        };
+        let a = pick(self.session.sim(), glam::Vec3::ZERO).map(|l| (Side::A, l));
+        let b = self
+            .class
+            .b
+            .as_ref()
+            .and_then(|b| pick(b.sim(), classroom::B_SHIFT));
+        a.or(b.map(|l| (Side::B, l)))
+    }
+
+    /// Holds the leg under the canvas pixel (x, y), if any, for the duration in the controls.
+    pub fn hold_at(&mut self, x: f32, y: f32, duration: f64) {
+        if let Some((side, leg)) = self.leg_at(x, y) {
+            let chosen = std::mem::replace(&mut self.class.side, side);
+            self.command(Command::Hold { leg, duration });
+            self.class.side = chosen;
+        }
     }
 
     /// Where the middle of `leg`'s tibia is drawn, CSS pixels on the canvas.

@@ -187,13 +187,15 @@ fn wire_keys(app: &Shared, doc: &web_sys::Document) -> Result<(), JsValue> {
 }
 
 /// Mouse and touch on the canvas: drag to orbit, shift- or two-finger drag to pan, wheel or
-/// pinch to zoom, a click on a leg to hold it.
+/// pinch to zoom, a click (with a finger: a long press) on a leg to hold it.
 fn wire_pointer(app: &Shared, canvas: &HtmlCanvasElement) -> Result<(), JsValue> {
     #[derive(Default)]
     struct Drag {
         pointers: Vec<(i32, f32, f32)>,
         moved: f32,
         spread: Option<f32>,
+        /// When the last pointer went down, ms (a touch holds a leg only on a long press).
+        down_at: f64,
     }
     let drag = Rc::new(RefCell::new(Drag::default()));
     let listen = |name: &str, f: Box<dyn Fn(PointerEvent)>| -> Result<(), JsValue> {
@@ -214,6 +216,7 @@ fn wire_pointer(app: &Shared, canvas: &HtmlCanvasElement) -> Result<(), JsValue>
                     .push((e.pointer_id(), e.offset_x() as f32, e.offset_y() as f32));
                 d.moved = 0.0;
                 d.spread = None;
+                d.down_at = e.time_stamp();
             }),
         )?;
     }
@@ -259,14 +262,21 @@ fn wire_pointer(app: &Shared, canvas: &HtmlCanvasElement) -> Result<(), JsValue>
             name,
             Box::new(move |e: PointerEvent| {
                 let mut d = drag.borrow_mut();
-                let was_click = d.pointers.len() == 1 && d.moved < 4.0;
+                // A touch must stay still: a finger wobbles more than a mouse.
+                let still = d.moved
+                    < if e.pointer_type() == "touch" {
+                        10.0
+                    } else {
+                        4.0
+                    };
+                let was_click = d.pointers.len() == 1
+                    && still
+                    && crate::classroom::holds(&e.pointer_type(), e.time_stamp() - d.down_at);
                 d.pointers.retain(|p| p.0 != e.pointer_id());
                 if is_up && was_click {
                     let mut a = app.borrow_mut();
-                    if let Some(leg) = a.leg_at(e.offset_x() as f32, e.offset_y() as f32) {
-                        let duration = number(&a.doc, "hold-duration").unwrap_or(f64::NAN);
-                        a.command(Command::Hold { leg, duration });
-                    }
+                    let duration = number(&a.doc, "hold-duration").unwrap_or(f64::NAN);
+                    a.hold_at(e.offset_x() as f32, e.offset_y() as f32, duration);
                 }
             }),
         )?;
@@ -349,9 +359,11 @@ pub fn start() -> Result<(), JsValue> {
     wire_explain(&app, &doc)?;
     let query = window.location().search().unwrap_or_default();
     let hash = window.location().hash().unwrap_or_default();
-    if !hash.trim_start_matches('#').is_empty() {
+    let has_experiment = !hash.trim_start_matches('#').is_empty();
+    if has_experiment {
         app.borrow_mut().open_link(&hash);
     }
+    crate::classroom::start(&app, &doc, &query, has_experiment)?;
     {
         let app = app.clone();
         let changed = Closure::<dyn Fn()>::new(move || {
@@ -403,7 +415,7 @@ pub fn start() -> Result<(), JsValue> {
     Ok(())
 }
 
-fn with_app<T>(f: impl FnOnce(&mut Page) -> T) -> Option<T> {
+pub(crate) fn with_app<T>(f: impl FnOnce(&mut Page) -> T) -> Option<T> {
     APP.with(|a| a.borrow().as_ref().map(|app| f(&mut app.borrow_mut())))
 }
 

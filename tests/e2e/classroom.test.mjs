@@ -1,0 +1,320 @@
+// End-to-end tests of the classroom: compare mode, lessons, the embedded view in a page of
+// another origin, a phone, offline after the first load, and axe-core on every view.
+//
+//   (cd tests/e2e && node --test classroom.test.mjs)      after scripts/build-page.sh
+//
+// SCREENSHOTS=dir writes the README's screenshots there.
+
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import http from 'node:http';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { chromium } from 'playwright-core';
+
+const here = path.dirname(fileURLToPath(import.meta.url));
+const dist = path.resolve(here, '../../dist');
+const lessonsDir = path.resolve(here, '../../lessons');
+const axeSource = fs.readFileSync(path.join(here, 'node_modules/axe-core/axe.min.js'), 'utf8');
+const shots = process.env.SCREENSHOTS;
+
+const types = {
+  '.html': 'text/html', '.js': 'text/javascript', '.wasm': 'application/wasm',
+  '.css': 'text/css', '.svg': 'image/svg+xml', '.png': 'image/png',
+};
+
+/// A static file server for dist/ (or one fixed page), as any file server would serve it.
+function serve(page) {
+  const server = http.createServer((req, res) => {
+    if (page) { res.writeHead(200, { 'content-type': 'text/html' }); res.end(page()); return; }
+    let p = decodeURIComponent(new URL(req.url, 'http://x').pathname);
+    if (p.endsWith('/')) p += 'index.html';
+    const file = path.join(dist, path.normalize(p));
+    if (!file.startsWith(dist) || !fs.existsSync(file)) { res.writeHead(404); res.end(); return; }
+    res.writeHead(200, { 'content-type': types[path.extname(file)] ?? 'application/octet-stream' });
+    fs.createReadStream(file).pipe(res);
+  });
+  return new Promise((resolve) => server.listen(0, '127.0.0.1', () => resolve(server)));
+}
+
+let server, base, browser;
+before(async () => {
+  assert.ok(fs.existsSync(path.join(dist, 'index.html')), 'dist/ is built (scripts/build-page.sh)');
+  server = await serve();
+  base = `http://127.0.0.1:${server.address().port}/`;
+  browser = await chromium.launch({
+    executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
+    headless: true,
+    args: ['--no-sandbox', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'],
+  });
+  if (shots) fs.mkdirSync(shots, { recursive: true });
+});
+after(async () => { await browser?.close(); server?.close(); });
+
+const ready = (page) => page.waitForFunction(() => {
+  const r = document.getElementById('renderer')?.textContent ?? '';
+  return !r.includes('starting') && !document.getElementById('loading') && window.wasmBindings;
+}, null, { timeout: 30000 });
+
+/// A fresh page (own context) at `url`, WebGL2 unless the options say otherwise.
+async function open(url, options = {}) {
+  const context = await browser.newContext({ viewport: { width: 1280, height: 1000 }, ...options });
+  const page = await context.newPage();
+  const errors = [];
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  page.on('pageerror', (e) => errors.push(e.message));
+  await page.goto(url);
+  await ready(page);
+  return { context, page, errors };
+}
+
+const classroom = (page) => page.evaluate(() => window.wasmBindings.carausius_classroom());
+const runTo = (page, t) => page.evaluate((x) => window.wasmBindings.carausius_classroom_run_to(x), t);
+const pause = async (page) => {
+  const s = await page.evaluate(() => window.wasmBindings.carausius_state());
+  if (s.playing) await page.evaluate(() => document.getElementById('play').click());
+};
+
+/// axe-core on the page: no violations, and nothing left to review on the plots.
+async function axe(page, what) {
+  await page.evaluate(axeSource);
+  const r = await page.evaluate(() => window.axe.run(document, { resultTypes: ['violations', 'incomplete'] }));
+  const brief = (list) => list.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).slice(0, 4).join(', ')}`);
+  assert.deepEqual(brief(r.violations), [], `${what}: axe violations`);
+  const onPlots = r.incomplete
+    .map((v) => ({ ...v, nodes: v.nodes.filter((n) => n.target.join(' ').match(/step-pattern|tarsus|joint-angles|margin|timeline|sweep|\.plot/)) }))
+    .filter((v) => v.nodes.length);
+  assert.deepEqual(brief(onPlots), [], `${what}: axe "needs review" on the plots`);
+}
+
+test('compare: rule 1 off on B changes B, not A; the link reopens both', async () => {
+  const { context, page, errors } = await open(base);
+  try {
+    await page.click('#compare');
+    await page.selectOption('#side', 'b');
+    await page.uncheck('#rule1');
+    await pause(page);
+    await runTo(page, 14);
+    const s = await classroom(page);
+    assert.ok(s.b, 'compare mode has insect B');
+    assert.equal(s.a.t, s.b.t, 'one clock');
+    assert.match(s.b.link, /off=1/);
+    assert.doesNotMatch(s.a.link, /off=|at=/, 'A is unchanged');
+    assert.notEqual(s.a.digest, s.b.digest, 'B walks differently');
+    const [svgA, svgB] = await Promise.all(['#step-pattern', '#step-pattern-b'].map((id) => page.innerHTML(id)));
+    assert.notEqual(svgA, svgB, 'the step patterns differ');
+    assert.match(await page.textContent('#step-pattern-b-text'), /^B: \w+ gait; .* lift in turn/);
+    if (shots) await page.screenshot({ path: path.join(shots, 'compare.png') });
+    await axe(page, 'compare mode');
+    // A alone walks exactly as A in the comparison.
+    const alone = await open(base + '#' + s.a.link);
+    await pause(alone.page);
+    await runTo(alone.page, s.a.t);
+    assert.equal((await classroom(alone.page)).a.digest, s.a.digest, 'the same step pattern on A');
+    await alone.context.close();
+    // The link reopens both.
+    await page.waitForTimeout(400);
+    const url = page.url();
+    assert.ok(url.includes('&vs&'), `the link carries both: ${url}`);
+    const again = await open(url);
+    await pause(again.page);
+    await runTo(again.page, s.a.t);
+    const r = await classroom(again.page);
+    assert.equal(r.a.digest, s.a.digest, 'A reopens');
+    assert.equal(r.b?.digest, s.b.digest, 'B reopens');
+    assert.equal(await again.page.isVisible('#step-pattern-b'), true);
+    await again.context.close();
+    assert.deepEqual(errors, []);
+  } finally { await context.close(); }
+});
+
+test('a lesson: every step sets up its experiment, and the link to step 3 opens step 3', async () => {
+  const lesson = JSON.parse(fs.readFileSync(path.join(lessonsDir, 'paper.json'), 'utf8'));
+  const { context, page, errors } = await open(base + '?lesson=paper');
+  try {
+    for (const [k, step] of lesson.steps.entries()) {
+      const s = await classroom(page);
+      assert.equal(s.step, k + 1);
+      assert.match(await page.textContent('#lesson-step'), new RegExp(`step ${k + 1} of ${lesson.steps.length}: `));
+      assert.equal(await page.textContent('#lesson-question'), step.question);
+      if (step.preset) assert.equal(await page.inputValue('#preset'), step.preset, `step ${k + 1}`);
+      else assert.equal(s.a.link, step.link, `step ${k + 1}`);
+      assert.equal(s.b?.link ?? null, step.b ?? null, `step ${k + 1}: B`);
+      assert.ok(s.a.t < 1.5, `step ${k + 1} starts from t = 0`);
+      await pause(page);
+      await runTo(page, step.watch_at + 0.05);
+      await page.waitForTimeout(50);
+      assert.match(await page.getAttribute('#lesson-watch', 'class'), /now/, `step ${k + 1}: the moment to watch`);
+      if (k === 2) {
+        await page.click('#lesson-answer summary');
+        assert.equal(await page.isVisible('#lesson-seen'), true);
+        if (shots) await page.screenshot({ path: path.join(shots, 'lesson.png') });
+        await axe(page, 'a lesson');
+      }
+      if (k + 1 < lesson.steps.length) await page.click('#lesson-next');
+    }
+    assert.equal(await page.isDisabled('#lesson-next'), true);
+    await page.click('#lesson-back');
+    assert.equal((await classroom(page)).step, lesson.steps.length - 1);
+    assert.deepEqual(errors, []);
+  } finally { await context.close(); }
+  const three = await open(base + '?lesson=paper&step=3');
+  try {
+    assert.equal((await classroom(three.page)).step, 3);
+    assert.equal(await three.page.inputValue('#preset'), lesson.steps[2].preset);
+    await three.page.waitForTimeout(400);
+    assert.match(three.page.url(), /lesson=paper&step=3#v2/, 'the link keeps lesson and step');
+  } finally { await three.context.close(); }
+});
+
+test('embed: the view plays inside an <iframe> of another origin and asks for nothing else', async () => {
+  let src = '';
+  const host = await serve(() => `<!doctype html><html lang="en"><title>A course</title><h1>A course page</h1>${src}</html>`);
+  const other = `http://127.0.0.1:${host.address().port}/`;
+  const { context, page, errors } = await open(base + '?lesson=paper&step=3');
+  try {
+    await page.click('.share summary');
+    await page.waitForFunction(() => document.getElementById('embed-code').value.includes('#v2'));
+    src = await page.inputValue('#embed-code');
+    assert.match(src, /^<iframe src="http:\/\/127\.0\.0\.1:\d+\/\?embed#v2[^"]*"/);
+    assert.doesNotMatch(src, /lesson=/, 'the embed shows the experiment, not the lesson');
+    assert.ok((await page.inputValue('#share-link')).includes('lesson=paper&step=3'));
+  } finally { await context.close(); }
+  const course = await browser.newContext({ viewport: { width: 900, height: 800 } });
+  const requests = [];
+  course.on('request', (r) => requests.push(r.url()));
+  const page2 = await course.newPage();
+  try {
+    await page2.goto(other);
+    const frame = await (await page2.waitForSelector('iframe')).contentFrame();
+    await ready(frame);
+    const t0 = (await frame.evaluate(() => window.wasmBindings.carausius_state())).t;
+    await page2.waitForTimeout(800);
+    const t1 = (await frame.evaluate(() => window.wasmBindings.carausius_state())).t;
+    assert.ok(t1 > t0, `it plays: ${t0} → ${t1}`);
+    assert.equal(await frame.isVisible('#view'), true);
+    assert.equal(await frame.isVisible('#step-pattern'), true);
+    assert.equal(await frame.isVisible('#controls'), false, 'no controls');
+    const box = await frame.$eval('#view', (c) => c.getBoundingClientRect().width);
+    const inner = await frame.evaluate(() => window.innerWidth);
+    assert.ok(box <= inner, 'sized to its frame');
+    await frame.click('#embed-play');
+    assert.equal((await frame.evaluate(() => window.wasmBindings.carausius_state())).playing, false);
+    assert.equal(await frame.textContent('#embed-play'), 'Play');
+    const full = await frame.getAttribute('#full-page', 'href');
+    assert.ok(full.startsWith(base) && !full.includes('embed'), `open the full page: ${full}`);
+    const origins = new Set(requests.map((u) => new URL(u).origin));
+    assert.deepEqual([...origins].sort(), [new URL(base).origin, new URL(other).origin].sort(), 'no request beyond the page\'s own files');
+    if (shots) await page2.screenshot({ path: path.join(shots, 'embed.png') });
+    await axe(frame, 'the embed view');
+    assert.deepEqual(errors, []);
+  } finally { await course.close(); host.close(); }
+});
+
+test('a phone: the 3D view in the first screen, controls in a drawer, a leg held only on a long press', async () => {
+  const { context, page, errors } = await open(base, {
+    viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true, deviceScaleFactor: 2,
+  });
+  try {
+    const view = await page.$eval('#view', (c) => c.getBoundingClientRect().toJSON());
+    assert.ok(view.top >= 0 && view.bottom <= 844 && view.height >= 200, `3D view within the first screen: ${JSON.stringify(view)}`);
+    assert.equal(await page.isVisible('#controls'), false, 'controls wait in the drawer');
+    await page.tap('#drawer');
+    assert.equal(await page.isVisible('#controls'), true);
+    // Text at least 12 px, targets at least 24 px, for everything shown.
+    const small = await page.evaluate(() => {
+      const out = [];
+      const shown = (e) => e.getClientRects().length > 0 && getComputedStyle(e).visibility !== 'hidden';
+      for (const e of document.querySelectorAll('body *')) {
+        if (!shown(e) || e.closest('svg')) continue;
+        const own = [...e.childNodes].some((n) => n.nodeType === 3 && n.textContent.trim());
+        if (own && parseFloat(getComputedStyle(e).fontSize) < 12) out.push(`text ${e.id || e.tagName} ${getComputedStyle(e).fontSize}`);
+        if (e.matches('button, select, input, textarea, summary, a[href]')) {
+          const r = e.getBoundingClientRect();
+          if (r.width < 24 || r.height < 24) out.push(`target ${e.id || e.tagName} ${r.width}×${r.height}`);
+        }
+      }
+      for (const t of document.querySelectorAll('.plot svg text')) {
+        if (!shown(t)) continue;
+        const px = parseFloat(t.getAttribute('font-size') ?? '12') * Math.hypot(t.getScreenCTM().a, t.getScreenCTM().b);
+        if (px < 11.95) { out.push(`plot text "${t.textContent}" ${px.toFixed(1)} px`); break; }
+      }
+      return out;
+    });
+    assert.deepEqual(small, [], 'text ≥ 12 px and targets ≥ 24 px');
+    await page.tap('#drawer');
+    await page.evaluate(() => document.getElementById('play').click());
+    await page.waitForTimeout(200);
+    const [x, y] = await page.evaluate(() => window.wasmBindings.carausius_screen_position('L2'));
+    const c = await page.$eval('#view', (e) => e.getBoundingClientRect().toJSON());
+    const at = { x: c.left + x, y: c.top + y };
+    await page.touchscreen.tap(at.x, at.y);
+    await page.waitForTimeout(200);
+    assert.deepEqual((await page.evaluate(() => window.wasmBindings.carausius_state())).held, [], 'a tap holds no leg');
+    const cdp = await context.newCDPSession(page);
+    const touch = (type) => cdp.send('Input.dispatchTouchEvent', { type, touchPoints: type === 'touchEnd' ? [] : [{ x: at.x, y: at.y }] });
+    await touch('touchStart');
+    await page.waitForTimeout(700);
+    await touch('touchEnd');
+    await page.waitForTimeout(200);
+    assert.deepEqual((await page.evaluate(() => window.wasmBindings.carausius_state())).held, ['L2'], 'a long press holds the leg');
+    if (shots) await page.screenshot({ path: path.join(shots, 'phone.png') });
+    assert.deepEqual(errors, []);
+  } finally { await context.close(); }
+});
+
+test('reduced motion starts paused; a dark scheme is dark and passes axe; the canvas takes focus and keys', async () => {
+  const { context, page, errors } = await open(base, { reducedMotion: 'reduce', colorScheme: 'dark' });
+  try {
+    const s = await page.evaluate(() => window.wasmBindings.carausius_state());
+    assert.equal(s.playing, false, 'paused for prefers-reduced-motion');
+    const bg = await page.evaluate(() => getComputedStyle(document.documentElement).backgroundColor);
+    assert.equal(bg, 'rgb(23, 25, 28)');
+    await page.focus('#view');
+    const before = await page.evaluate(() => window.wasmBindings.carausius_screen_position('body'));
+    await page.keyboard.press('ArrowLeft');
+    await page.keyboard.press('+');
+    await page.waitForTimeout(100);
+    const afterKeys = await page.evaluate(() => window.wasmBindings.carausius_screen_position('body'));
+    assert.notDeepEqual(afterKeys, before, 'arrow and + keys turn and zoom the view');
+    assert.equal((await page.evaluate(() => window.wasmBindings.carausius_state())).t, s.t, 'arrows on the view do not step the walk');
+    await axe(page, 'the full page, dark');
+    assert.deepEqual(errors, []);
+  } finally { await context.close(); }
+});
+
+test('the full page passes axe', async () => {
+  const { context, page, errors } = await open(base);
+  try {
+    await page.waitForTimeout(1200);
+    const text = await page.textContent('#step-pattern-text');
+    assert.match(text, /^(wave|tetrapod|tripod|irregular) gait; .* lift in turn; \d legs in swing at most/);
+    assert.equal(await page.getAttribute('#step-pattern', 'role'), 'img');
+    await axe(page, 'the full page');
+    assert.deepEqual(errors, []);
+  } finally { await context.close(); }
+});
+
+test('offline: with the network cut after the first load, a reload still works', async () => {
+  const { context, page, errors } = await open(base + '#v2&s=60');
+  try {
+    await page.evaluate(() => navigator.serviceWorker.ready);
+    await page.waitForFunction(async () => {
+      const names = await caches.keys();
+      if (!names.length) return false;
+      const keys = await (await caches.open(names[0])).keys();
+      return keys.some((r) => r.url.endsWith('.wasm'));
+    }, null, { timeout: 20000 });
+    await page.waitForTimeout(500);
+    await context.setOffline(true);
+    await page.reload();
+    await ready(page);
+    const t0 = (await page.evaluate(() => window.wasmBindings.carausius_state())).t;
+    await page.waitForTimeout(600);
+    const s = await page.evaluate(() => window.wasmBindings.carausius_state());
+    assert.ok(s.t > t0, 'it walks offline');
+    assert.match(s.link, /s=60/);
+    assert.deepEqual(errors.filter((e) => !/net::ERR_INTERNET_DISCONNECTED/.test(e)), []);
+  } finally { await context.close(); }
+});
