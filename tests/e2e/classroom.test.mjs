@@ -241,6 +241,9 @@ test('a phone: the 3D view in the first screen, controls in a drawer, a leg held
     const view = await page.$eval('#view', (c) => c.getBoundingClientRect().toJSON());
     assert.ok(view.top >= 0 && view.bottom <= 844 && view.height >= 200, `3D view within the first screen: ${JSON.stringify(view)}`);
     assert.equal(await page.isVisible('#controls'), false, 'controls wait in the drawer');
+    const order = await page.evaluate(() => ['#step-pattern', '.plot-bar'].map((q) => document.querySelector(q).getBoundingClientRect().top));
+    assert.ok(order[0] > view.bottom && order[0] < order[1], `the step pattern right under the view: ${order}`);
+    assert.ok(await page.evaluate(() => document.documentElement.scrollWidth <= 390), 'nothing wider than the screen');
     await page.tap('#drawer');
     assert.equal(await page.isVisible('#controls'), true);
     // Text at least 12 px, targets at least 24 px, for everything shown.
