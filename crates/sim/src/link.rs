@@ -26,6 +26,7 @@
 //! gives a warning naming the field and what was done (default used, value clamped), and a
 //! valid scenario.
 
+use serde::Deserialize;
 use serde_json::Value;
 
 use crate::coordination::PATHS;
@@ -343,18 +344,23 @@ pub fn decode(link: &str) -> Decoded {
         let mut json = serde_json::to_value(&s).expect("scenarios serialise");
         for (path, value) in generic {
             let parsed = leaf_value(&value);
-            let mut trial = json.clone();
-            match set_path(&mut trial, &path, parsed) {
-                Err(why) => warnings.push(format!("{path:.60}: {why}; ignored")),
-                Ok(()) => match serde_json::from_value::<Scenario>(trial.clone()) {
-                    Ok(_) => json = trial,
-                    Err(e) => warnings.push(format!(
-                        "{path:.60}={value:.40}: wrong type ({e}); the default is used"
-                    )),
-                },
+            let old = match slot(&mut json, &path) {
+                Err(why) => {
+                    warnings.push(format!("{path:.60}: {why}; ignored"));
+                    continue;
+                }
+                Ok(at) => std::mem::replace(at, parsed),
+            };
+            if let Err(e) = Scenario::deserialize(&json) {
+                warnings.push(format!(
+                    "{path:.60}={value:.40}: wrong type ({e}); the default is used"
+                ));
+                if let Ok(at) = slot(&mut json, &path) {
+                    *at = old;
+                }
             }
         }
-        s = serde_json::from_value(json).unwrap_or_default();
+        s = Scenario::deserialize(&json).unwrap_or_default();
     }
     s.timeline.sort_by(|a, b| a.t.total_cmp(&b.t));
     warnings.extend(s.clamp());
@@ -419,8 +425,8 @@ fn parse_holds(v: &str) -> Option<Vec<Hold>> {
         .collect()
 }
 
-/// Sets the leaf at a dotted path that exists in `json`.
-fn set_path(json: &mut Value, path: &str, value: Value) -> Result<(), String> {
+/// The leaf at a dotted path that exists in `json`.
+fn slot<'a>(json: &'a mut Value, path: &str) -> Result<&'a mut Value, String> {
     let mut at = json;
     for part in path.split('.') {
         at = match at {
@@ -438,8 +444,7 @@ fn set_path(json: &mut Value, path: &str, value: Value) -> Result<(), String> {
             _ => return Err(format!("no field {part:.30}")),
         };
     }
-    *at = value;
-    Ok(())
+    Ok(at)
 }
 
 #[cfg(test)]
