@@ -297,7 +297,7 @@ test('live changes are in the link: a fresh page replays the run, same fingerpri
     await p.waitForTimeout(500);
     await p.uncheck('#rule2');
     await p.waitForTimeout(300);
-    await p.keyboard.press(' ');
+    await p.click('#play'); // pause (space would toggle the focused checkbox)
     await p.click('#view-side');
     await p.waitForTimeout(200);
     const [x, y] = await first.at('R2');

@@ -32,7 +32,8 @@ pub use jobs::{FingerprintJob, SweepJob};
 
 /// Seconds of walking the live plots and the metrics show.
 pub const WINDOW: f64 = 6.0;
-/// Seconds of the run kept (for the CSV download and a history to go back through).
+/// Seconds of the run kept (for the CSV download and a history to go back through; up to a
+/// tenth more before older samples are dropped).
 pub const HISTORY: f64 = 60.0;
 /// Time between recorded samples, s.
 pub const SAMPLE: f64 = 0.01;

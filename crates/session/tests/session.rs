@@ -157,7 +157,7 @@ fn the_windows_stay_bounded_over_a_long_walk() {
     }
     assert!((s.sim().t - 600.0).abs() < 1e-6);
     let kept = s.history().samples.len() as f64;
-    assert!(kept <= 2.0 * HISTORY / SAMPLE + 2.0, "{kept} samples kept");
+    assert!(kept <= 1.1 * HISTORY / SAMPLE + 2.0, "{kept} samples kept");
     assert!(s.history().samples[0].t <= s.sim().t - HISTORY);
     let window = s.window_samples();
     assert!(

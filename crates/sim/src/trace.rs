@@ -274,7 +274,7 @@ impl Recorder {
     }
 
     /// Starts `scenario` open-ended (on past its duration: whoever owns time decides), keeping
-    /// the samples and events of at least the last `window` seconds (and at most twice that:
+    /// the samples and events of at least the last `window` seconds (and at most a tenth more:
     /// older ones are dropped in batches).
     pub fn windowed(
         scenario: &Scenario,
@@ -282,7 +282,7 @@ impl Recorder {
         window: f64,
     ) -> Result<Recorder, StartError> {
         let mut r = Recorder::new(scenario, sample_interval)?;
-        let n = 2.0 * window / r.trace.sample_interval;
+        let n = 1.1 * window / r.trace.sample_interval;
         r.trace.samples = Vec::with_capacity((n as usize).clamp(2, 1 << 16));
         r.trace.samples.push(Sample::of(&r.sim));
         r.window = Some(window.max(0.0));
@@ -305,11 +305,12 @@ impl Recorder {
         if let Some(w) = self.window {
             let t = self.sim.t;
             let trace = &mut self.trace;
-            if trace.samples.first().is_some_and(|s| s.t < t - 2.0 * w) {
+            let stale = t - 1.1 * w;
+            if trace.samples.first().is_some_and(|s| s.t < stale) {
                 let k = trace.samples.partition_point(|s| s.t < t - w);
                 trace.samples.drain(..k);
             }
-            if trace.events.first().is_some_and(|e| e.t < t - 2.0 * w) {
+            if trace.events.first().is_some_and(|e| e.t < stale) {
                 let k = trace.events.partition_point(|e| e.t < t - w);
                 trace.events.drain(..k);
             }

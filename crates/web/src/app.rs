@@ -34,6 +34,7 @@ pub struct Page {
     shown_metrics: Option<f64>,
     shown_sweep: Option<(usize, usize)>,
     shown_status: String,
+    shown_playing: Option<bool>,
     link_written: Option<u64>,
     since_link: f64,
     last_plot_t: f64,
@@ -68,6 +69,7 @@ impl Page {
             shown_metrics: None,
             shown_sweep: None,
             shown_status: String::new(),
+            shown_playing: None,
             link_written: None,
             since_link: 0.0,
             last_plot_t: f64::NEG_INFINITY,
@@ -83,6 +85,13 @@ impl Page {
     /// Does what the user asked, and shows the result.
     pub fn command(&mut self, c: Command) {
         let redraw = matches!(c, Command::Step | Command::SelectLeg { .. });
+        // The camera may have been turned by hand since: these set it again.
+        if matches!(
+            c,
+            Command::SetView { .. } | Command::SetFollow { .. } | Command::ApplyPreset { .. }
+        ) {
+            self.shown_view = None;
+        }
         let restarts = self.session.restarts();
         self.session.apply(c);
         if redraw || restarts != self.session.restarts() {
@@ -140,7 +149,10 @@ impl Page {
                 set_select(d, "preset", p.id);
             }
         }
-        set_text(d, "play", if s.clock().playing { "Pause" } else { "Play" });
+        if self.shown_playing != Some(s.clock().playing) {
+            self.shown_playing = Some(s.clock().playing);
+            set_text(d, "play", if s.clock().playing { "Pause" } else { "Play" });
+        }
         if self.shown_status != s.status() {
             self.shown_status = s.status().to_string();
             set_text(d, "status", s.status());
