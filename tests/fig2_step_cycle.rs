@@ -21,9 +21,24 @@ fn pep_equals_thpep_and_turning_points_lie_beyond_the_thresholds() {
     let lift_offs = events(&trace, EventKind::LiftOff);
     assert!(lift_offs.len() > 60);
     let step = s.speed * s.dt;
-    // The state switches where the tarsus reaches thPEP (or where a neighbour's signal moves
-    // thPEP past it), never before.
-    assert!(lift_offs.iter().all(|e| e.threshold >= e.pos.x));
+    // The state switches in the very time step the tarsus reaches thPEP (or a neighbour's
+    // signal moves thPEP past it), never later: no sample finds a leg in its power stroke
+    // more than one step's travel behind the thPEP in force. (A late switch, or one that
+    // ignored the shifted threshold, fails here.)
+    for sample in &trace.samples {
+        for (leg, l) in LegId::ALL.iter().zip(&sample.legs) {
+            if l.state == -1 && l.contact {
+                assert!(
+                    l.pos[0] >= l.thresholds[1] - step - 1e-9,
+                    "{leg} at t = {}: x {} behind thPEP {}",
+                    sample.t,
+                    l.pos[0],
+                    l.thresholds[1]
+                );
+            }
+        }
+    }
+
     // With the coordination off, thPEP stays put and every lift-off is the tarsus running
     // into it: the gap is at most one step's travel.
     let mut single = s.clone();

@@ -1,15 +1,25 @@
-//! Vertical stability (paper, section 3): on flat ground the body keeps a safe height and
-//! support at all times.
+//! Vertical and static stability (paper, section 3; MODEL.md section 6): on flat ground the
+//! body keeps a safe height, and once walking the centre of mass projects inside the polygon
+//! of the tarsi on the ground at every time step, at every speed of the range. Where support
+//! is lost anyway, the trace and the metrics say so.
 
-use carausius_sim::LegId;
+use carausius_sim::scenario::SPEED_RANGE;
+use carausius_sim::{EventKind, GaitMetrics, LegId, StartPosture};
 use carausius_tests::*;
+
+/// Every 10 mm/s of the range.
+fn speeds() -> impl Iterator<Item = f64> {
+    (1..)
+        .map(|k| 10.0 * k as f64)
+        .take_while(|v| *v <= SPEED_RANGE.1)
+}
 
 /// Once walking (every leg has made its first step from the start posture), at least three
 /// legs are always on the ground, and the body's height stays within a quarter of its nominal
 /// height, at every speed.
 #[test]
 fn always_three_legs_down_and_body_height_within_a_quarter_of_nominal() {
-    for v in [10.0, 20.0, 40.0, 60.0, 80.0, 100.0] {
+    for v in speeds() {
         let s = walk(v, 20.0);
         let trace = record(&s);
         let nominal = s.body.nominal_height();
@@ -32,16 +42,81 @@ fn always_three_legs_down_and_body_height_within_a_quarter_of_nominal() {
     }
 }
 
+/// From the default start with 20 seeds of the legs' variability (seeds 0–19; the tuning saw
+/// 1000–1002 only), the centre of mass never leaves the support polygon once every leg has
+/// stepped, at every 10 mm/s of the range. Prints the worst margin per speed.
 #[test]
-fn in_the_slow_gait_the_static_stability_margin_stays_positive() {
-    for v in [10.0, 20.0] {
-        let m = metrics(&walk(v, 30.0), 5.0);
-        assert!(
-            m.min_stability_margin > 0.0,
-            "{v} mm/s: margin {}",
-            m.min_stability_margin
+fn once_walking_the_centre_of_mass_stays_inside_the_support_polygon_at_every_speed() {
+    let mut failures = Vec::new();
+    for v in speeds() {
+        let mut worst = f64::INFINITY;
+        for seed in 0..20 {
+            let mut s = walk(v, 20.0);
+            s.seed = seed;
+            let trace = record(&s);
+            let walking = after_steps(&trace, 1).unwrap();
+            let m = GaitMetrics::compute(&trace, walking);
+            worst = worst.min(m.min_stability_margin);
+            if m.time_unsupported > 0.0 || m.min_stability_margin <= 0.0 {
+                failures.push(format!(
+                    "{v} mm/s, seed {seed}: margin {:.2} mm, {:.3} s unsupported",
+                    m.min_stability_margin, m.time_unsupported
+                ));
+            }
+        }
+        eprintln!("{v:5} mm/s: worst margin {worst:.2} mm over 20 seeds");
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// The flag, the events and the metrics agree with the margin, and the body's documented
+/// response to lost support (it sinks towards the ground) happens, when support is lost: with
+/// all rules off the legs step as independent clocks and the insect loses its support.
+#[test]
+fn lost_support_is_flagged_counted_and_the_body_sinks() {
+    let mut s = walk(60.0, 20.0);
+    s.coordination.enable_only(&[]);
+    let trace = record(&s);
+    let m = GaitMetrics::compute(&trace, 2.0);
+    assert!(m.time_unsupported > 0.05, "{} s", m.time_unsupported);
+    assert!(m.support_losses > 0 && m.min_stability_margin < 0.0);
+    for sample in &trace.samples {
+        assert_eq!(
+            sample.supported,
+            sample.stability_margin >= 0.0,
+            "t = {}",
+            sample.t
         );
     }
+    let lost = trace
+        .events
+        .iter()
+        .filter(|e| e.kind == EventKind::SupportLost)
+        .count();
+    let regained = trace
+        .events
+        .iter()
+        .filter(|e| e.kind == EventKind::SupportRegained)
+        .count();
+    assert!(lost > 0 && (lost == regained || lost == regained + 1));
+    // The body sinks while unsupported: over every unsupported stretch of more than 20 ms
+    // its height falls.
+    let mut sank = 0;
+    let mut start: Option<f64> = None;
+    for w in trace.samples.windows(2) {
+        match (w[0].supported, w[1].supported) {
+            (true, false) => start = Some(w[0].body_z),
+            (false, true) => {
+                if let Some(h) = start.take() {
+                    assert!(w[0].body_z <= h + 1e-9, "t = {}", w[0].t);
+                    sank += (w[0].body_z < h - 0.1) as usize;
+                }
+            }
+            _ => {}
+        }
+        assert!(w[1].body_z.is_finite() && w[1].body_z > 0.0);
+    }
+    assert!(sank > 0);
 }
 
 #[test]
@@ -53,4 +128,32 @@ fn the_body_stays_level_on_flat_ground() {
             assert!(s.legs[leg.index()].world[2] >= -1e-9);
         }
     }
+}
+
+/// Random starts too: once recovered (five steps of every leg), support holds, at every
+/// 10 mm/s, for 20 seeds each (seeds 100–119).
+#[test]
+fn after_random_starts_support_holds_once_recovered() {
+    let mut failures = Vec::new();
+    for v in speeds() {
+        for seed in 100..120 {
+            let mut s = walk(v, 40.0 * 16.0 / v + 4.0);
+            s.start = StartPosture::Random;
+            s.seed = seed;
+            let trace = record(&s);
+            let Some(settled) = after_steps(&trace, 5) else {
+                failures.push(format!("{v} mm/s, seed {seed}: fewer than five steps"));
+                continue;
+            };
+            let m = GaitMetrics::compute(&trace, settled);
+            if m.time_unsupported > 0.0 {
+                failures.push(format!(
+                    "{v} mm/s, seed {seed}: {:.3} s unsupported, margin {:.2}",
+                    m.time_unsupported, m.min_stability_margin
+                ));
+            }
+        }
+    }
+    eprintln!("{} failures", failures.len());
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
 }

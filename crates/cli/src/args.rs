@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use carausius_sim::scenario::{DURATION_RANGE, SPEED_RANGE};
+use carausius_sim::scenario::{DURATION_RANGE, SPEED_LIMIT_REASON, SPEED_RANGE};
 use carausius_sim::{Hold, Scenario, StartError, StartPosture, Terrain};
 
 /// A one-line error about the command line or its input.
@@ -41,7 +41,7 @@ pub struct ScenarioArgs {
     /// no-targeting, rough.
     #[arg(long, value_name = "ID", value_parser = preset)]
     pub preset: Option<Scenario>,
-    /// Walking speed, mm/s (0 to 150).
+    /// Walking speed, mm/s (0 to 100: faster, the model's gait breaks down).
     #[arg(long, value_name = "MM_PER_S", value_parser = speed, allow_negative_numbers = true)]
     pub speed: Option<f64>,
     /// Simulated time, s (0 to 3600).
@@ -157,7 +157,7 @@ fn within(v: f64, what: &str, (lo, hi): (f64, f64), unit: &str) -> Result<f64, S
 }
 
 pub fn speed(s: &str) -> Result<f64, String> {
-    in_range(s, "speed", SPEED_RANGE, " mm/s")
+    in_range(s, "speed", SPEED_RANGE, " mm/s").map_err(|e| format!("{e} ({SPEED_LIMIT_REASON})"))
 }
 
 pub fn duration(s: &str) -> Result<f64, String> {
@@ -233,7 +233,7 @@ mod tests {
     #[test]
     fn parsers_accept_good_and_name_bad_values() {
         assert_eq!(speed("40").unwrap(), 40.0);
-        assert!(speed("400").unwrap_err().contains("between 0 and 150"));
+        assert!(speed("400").unwrap_err().contains("between 0 and 100"));
         assert!(speed("NaN").is_err());
         assert_eq!(hold("R2:4.0:0.6").unwrap().leg, LegId::R2);
         assert!(hold("R7:1:1").is_err());

@@ -180,7 +180,7 @@ fn csv_header() -> String {
     for leg in carausius_sim::LegId::ALL {
         h.push_str(&format!(",phase_{leg}"));
     }
-    h.push_str(",error\n");
+    h.push_str(",steps_to_recovery,time_unsupported,support_losses,error\n");
     h
 }
 
@@ -209,10 +209,14 @@ fn csv_row(i: usize, r: &Row) -> String {
             for l in &m.legs {
                 line.push_str(&format!(",{}", l.phase));
             }
-            line.push_str(",\n");
+            let recovery = m.steps_to_recovery.map_or(String::new(), |n| n.to_string());
+            line.push_str(&format!(
+                ",{recovery},{},{},\n",
+                m.time_unsupported, m.support_losses
+            ));
         }
         Err(e) => {
-            line.push_str(&",".repeat(14));
+            line.push_str(&",".repeat(17));
             line.push_str(&format!(",{}\n", quote(e)));
         }
     }

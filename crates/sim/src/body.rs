@@ -17,8 +17,10 @@ use serde::{Deserialize, Serialize};
 /// length 10 mm, and a weight that compresses six springs by 2/3 mm each, so the insect stands
 /// 9.3 mm high on six legs and about 8.7 mm on three: a height the legs of the geometry table
 /// reach comfortably in the middle of their steps, stiff enough that a tripod sags by less
-/// than a tenth. The centre of mass lies between the middle and hind coxae (x = −5 mm), where
-/// the long abdomen puts it. The body settles into the balance with a time constant of
+/// than a tenth. The centre of mass lies between the middle and hind coxae (x = −5 mm, the
+/// middle coxae at 0 and the hind coxae at −11 mm), where the long abdomen puts it: Cruse
+/// (1976a) found the middle and hind legs carrying most of the weight of the standing
+/// animal, and the centre of mass between their coxae. The body settles into the balance with a time constant of
 /// 20 ms, a tenth of the fastest power stroke.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]

@@ -133,22 +133,27 @@ pub struct Signal {
 /// Parameters of the coordination rules.
 ///
 /// Starting point: the forms and magnitudes of public Walknet code (MODEL.md section 3). Its
-/// times suit slower walking than the 10–100 mm/s range here, whose fastest power strokes last
-/// about 0.15 s, so ours are shorter; the gains were then tuned by sweeps over speed, random
-/// starts and perturbations until the results of MODEL.md section 6 held (see the tests in
-/// `tests/`). Each value, and how it compares with Walknet's:
-/// - rule 1: −1.0 L while the sender swings (Walknet −0.7 L: a full step length makes the
-///   inhibition absolute, which random starts need to sort themselves out within five steps),
-///   decaying over 0.03 s after its touchdown; the contralateral path (not the paper's, off by
-///   default) the same;
-/// - rule 2: +0.35 L ipsilateral (Walknet +0.5 L: larger gains trigger extra short steps in
-///   the slow wave gait), +0.14 L contralateral (Walknet), from 0.005 s to 0.085 s after the
-///   sender's touchdown;
-/// - rule 3: +0.25 L ipsilateral (Walknet +0.4 L), +0.3 L contralateral (Walknet). Ipsilateral
-///   onset at 0.85 of the sender's stance at rest, falling linearly to 0 at 100 mm/s: about
-///   the point the sender reaches one return stroke (≈ 0.12 s) before the end of its stance,
-///   so that the wave runs back to front at every speed. Contralateral onset at 0.4;
-/// - rule 4: the receiver's thAEP moves by 0.4 of the sender's displacement from its thPEP,
+/// times suit slower walking than the range here, whose fastest power strokes last under
+/// 0.2 s, so ours are shorter. The values were then chosen by a random search followed by a
+/// local refinement (with the step plans of [`crate::step_generator::StepParams`] and the
+/// animal's variability) that scored ipsilateral neighbours swinging together, time without
+/// static support, the worst stability margin and, at the top speed, a TCS below 0.75, over
+/// 10–100 mm/s from the default start with the seeds 1000–1002, and failures to recover
+/// from random starts at 60–100 mm/s with the seeds 2000–2007, only. The tests use other
+/// seeds (0–149 and the scenario default 1), which the search never saw.
+/// Each value, and how it compares with Walknet's:
+/// - rule 1: −1.35 L while the sender swings (Walknet −0.7 L: more than a full step length
+///   makes the inhibition absolute), decaying over 9 ms after its touchdown; the
+///   contralateral path (not the paper's, off by default) −1.0 L;
+/// - rule 2: +0.29 L ipsilateral (Walknet +0.5 L), +0.17 L contralateral (Walknet +0.14 L),
+///   from 22 ms to 116 ms after the sender's touchdown (Walknet's pulse comes later, suiting
+///   its slower walking);
+/// - rule 3, graded: up to +1.24 L ipsilateral at the sender's thPEP (Walknet +0.4 L as a
+///   step; the ramp gives about half of its gain on average), up to +0.37 L contralateral
+///   (Walknet +0.3 L). Ipsilateral onset at 0.4 of the sender's stance at rest, falling
+///   linearly to 0.29 at 100 mm/s, so that the caudal leg lifts about one return stroke
+///   before its rostral neighbour at every speed. Contralateral onset at 0.14;
+/// - rule 4: the receiver's thAEP moves by 0.27 of the sender's displacement from its thPEP,
 ///   limited to ±L/4.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -182,23 +187,23 @@ pub struct Coordination {
 impl Default for Coordination {
     fn default() -> Self {
         Coordination {
-            rule1: RulePath::on(1.0),
+            rule1: RulePath::on(1.35),
             rule1_contra: RulePath {
                 enabled: false,
                 gain: 1.0,
             },
-            rule1_tail: 0.03,
-            rule2_ipsi: RulePath::on(0.35),
-            rule2_contra: RulePath::on(0.14),
-            rule2_delay: 0.005,
-            rule2_duration: 0.08,
-            rule3_ipsi: RulePath::on(0.25),
-            rule3_contra: RulePath::on(0.3),
-            rule3_onset_slow: 0.85,
-            rule3_onset_fast: 0.0,
-            rule3_contra_onset: 0.4,
+            rule1_tail: 0.009,
+            rule2_ipsi: RulePath::on(0.29),
+            rule2_contra: RulePath::on(0.17),
+            rule2_delay: 0.022,
+            rule2_duration: 0.094,
+            rule3_ipsi: RulePath::on(1.24),
+            rule3_contra: RulePath::on(0.37),
+            rule3_onset_slow: 0.4,
+            rule3_onset_fast: 0.29,
+            rule3_contra_onset: 0.14,
             fast_speed: 100.0,
-            rule4: RulePath::on(0.4),
+            rule4: RulePath::on(0.27),
             min_stance: 1.0 / 6.0,
             graph: NeighbourGraph::default(),
         }

@@ -13,7 +13,8 @@
 //! | `t` | terrain | `t=obstacle:60:20:4`, `t=hole:80:40:3`, `t=rough:2:12:5` |
 //! | `st` | start posture | `st=random`, `st=contra`, `st=x:30,2,-12,25,6,-20` |
 //! | `h` | holds, `LEG:START:DURATION` | `h=R2:6.43:0.5,L1:9:1` |
-//! | `off` | rule paths switched off | `off=1,1c,4` |
+//! | `off` | rule paths switched off (of those on by default) | `off=1,4` |
+//! | `on` | rule paths switched on (of those off by default) | `on=1c` |
 //! | `g1` … `g4`, `g1c` … `g3c` | rule path gains (step lengths) | `g2=0.5` |
 //! | any other field, by its path | e.g. `step.swing_speed=150`, `step.plans.0.aep=30` |
 //!
@@ -185,11 +186,14 @@ pub fn encode(s: &Scenario) -> String {
         let hs: Vec<String> = s.holds.iter().map(Hold::to_string).collect();
         parts.push(format!("h={}", hs.join(",")));
     }
-    let mut off = Vec::new();
+    let (mut off, mut on) = (Vec::new(), Vec::new());
     let defaults = d.coordination.paths();
     for (((key, _), p), q) in PATHS.iter().zip(s.coordination.paths()).zip(defaults) {
-        if !p.enabled {
+        if !p.enabled && q.enabled {
             off.push(*key);
+        }
+        if p.enabled && !q.enabled {
+            on.push(*key);
         }
         if p.gain != q.gain {
             parts.push(format!("g{key}={}", num(p.gain)));
@@ -197,6 +201,9 @@ pub fn encode(s: &Scenario) -> String {
     }
     if !off.is_empty() {
         parts.push(format!("off={}", off.join(",")));
+    }
+    if !on.is_empty() {
+        parts.push(format!("on={}", on.join(",")));
     }
     let (sv, dv) = (
         serde_json::to_value(s).expect("scenarios serialise"),
@@ -299,13 +306,12 @@ pub fn decode(link: &str) -> Decoded {
                 Some(v) => s.holds = v,
                 None => warnings.push(bad("not a list of LEG:START:DURATION holds")),
             },
-            "off" => {
+            "off" | "on" => {
                 for k in value.split(',').filter(|k| !k.is_empty()) {
                     match s.coordination.path_mut(k) {
-                        Some(p) => p.enabled = false,
-                        None => {
-                            warnings.push(format!("off={value:.40}: no rule path {k:.8}; ignored"))
-                        }
+                        Some(p) => p.enabled = key == "on",
+                        None => warnings
+                            .push(format!("{key}={value:.40}: no rule path {k:.8}; ignored")),
                     }
                 }
             }
@@ -525,8 +531,11 @@ mod tests {
             speed: 90.0,
         }];
         s.start = StartPosture::Explicit {
-            x: [30.0, 2.0, -12.0, 25.0, 6.0, -20.0],
+            x: [30.0, 2.0, -22.0, 25.0, 6.0, -30.0],
         };
+        s.coordination.rule1_contra.enabled = true;
+        s.coordination.rule4.enabled = false;
+        s.variability = 0.5;
         let link = encode(&s);
         let d = decode(&link);
         assert!(d.warnings.is_empty(), "{link}: {:?}", d.warnings);
@@ -545,7 +554,7 @@ mod tests {
             "v1&s=900&t=obstacle:60:20:40&h=R9:1:1&g2=abc&step.swing_speed=fast&nonsense.field=3&seed=-1",
         );
         assert!(d.scenario.validate().is_ok());
-        assert_eq!(d.scenario.speed, 150.0);
+        assert_eq!(d.scenario.speed, crate::scenario::SPEED_RANGE.1);
         let all = d.warnings.join("\n");
         for field in [
             "speed",

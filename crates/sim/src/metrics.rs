@@ -166,6 +166,18 @@ pub struct GaitMetrics {
     pub body_height_mean: f64,
     /// Pairs of ipsilateral neighbours swinging at the same time, counted once per overlap.
     pub ipsilateral_overlaps: usize,
+    /// How far the two legs of a segment are from alternating: the mean over their steps of
+    /// the distance of the right leg's lift-off phase, in the left leg's step cycle, from 1/2
+    /// (0 to 0.5). Degrades without the contralateral rules 2c and 3c.
+    pub contralateral_phase_error: f64,
+    /// How much the phases drift from cycle to cycle: the mean over legs of the circular
+    /// standard deviation of their per-cycle phases. Degrades when the ipsilateral rules 2 and
+    /// 3 no longer hold the legs in their wave.
+    pub phase_scatter: f64,
+    /// How precisely each caudal leg steps where its rostral neighbour stands: the standard
+    /// deviation over touchdowns of the caudal tarsus' world x minus the rostral tarsus' (or,
+    /// while that one swings, its last foothold's), mm. Degrades without targeting, rule 4.
+    pub targeting_scatter: f64,
     /// A name for the coordination: "tripod", "tetrapod", "wave" or "irregular".
     pub gait: String,
 }
@@ -236,6 +248,9 @@ impl GaitMetrics {
             .filter(|e| e.kind == EventKind::SupportLost && e.t >= from)
             .count();
         let mut m = GaitMetrics {
+            contralateral_phase_error: contralateral_phase_error(&lifts, from),
+            phase_scatter: phase_scatter(&cycles),
+            targeting_scatter: targeting_scatter(trace, from),
             time_unsupported,
             support_losses,
             steps_to_recovery: steps_to_recovery(trace, &all_swings, &lifts),
@@ -263,21 +278,85 @@ impl GaitMetrics {
         m
     }
 
-    /// Names the coordination from the measures: a tripod when TCS ≥ 0.6; otherwise tetrapod
-    /// when two legs swinging together is commoner than one alone, else wave gait; irregular
-    /// when ipsilateral neighbours swing together or three legs or more swing at once for long.
+    /// Names the coordination from the measures: irregular when ipsilateral neighbours swing
+    /// together in more than one step in twenty, or four legs or more swing at once for more
+    /// than 2 % of the time; otherwise a tripod when TCS ≥ 0.6; a tetrapod when two legs or
+    /// more swinging together is commoner than one alone (this includes the transition to the
+    /// tripod, where three swing together at times); else a wave gait.
     pub fn name(&self) -> &'static str {
-        let swinging: f64 = self.legs_in_swing[1..].iter().sum();
-        if self.tcs >= 0.6 {
-            "tripod"
-        } else if swinging > 0.0 && self.legs_in_swing[3..].iter().sum::<f64>() > 0.2 * swinging {
+        let steps: usize = self.legs.iter().map(|l| l.steps).sum();
+        if self.ipsilateral_overlaps * 20 > steps.max(1)
+            || self.legs_in_swing[4..].iter().sum::<f64>() > 0.02
+        {
             "irregular"
-        } else if self.legs_in_swing[2] > self.legs_in_swing[1] {
+        } else if self.tcs >= 0.6 {
+            "tripod"
+        } else if self.legs_in_swing[2..].iter().sum::<f64>() > self.legs_in_swing[1] {
             "tetrapod"
         } else {
             "wave"
         }
     }
+}
+
+/// See [`GaitMetrics::contralateral_phase_error`].
+fn contralateral_phase_error(lifts: &[Vec<f64>; 6], from: f64) -> f64 {
+    let mut errors = Vec::new();
+    for left in [LegId::L1, LegId::L2, LegId::L3] {
+        let right = &lifts[left.contralateral().index()];
+        for w in lifts[left.index()].windows(2).filter(|w| w[0] >= from) {
+            if let Some(&t) = right.iter().find(|&&t| t >= w[0] && t < w[1]) {
+                errors.push(phase_distance((t - w[0]) / (w[1] - w[0]), 0.5));
+            }
+        }
+    }
+    mean(errors.into_iter())
+}
+
+/// See [`GaitMetrics::phase_scatter`].
+fn phase_scatter(cycles: &[(f64, [Option<f64>; 6])]) -> f64 {
+    let sd = |i: usize| {
+        let (mut s, mut c, mut n) = (0.0, 0.0, 0.0);
+        for p in cycles.iter().filter_map(|(_, r)| r[i]) {
+            let a = 2.0 * std::f64::consts::PI * p;
+            s += libm::sin(a);
+            c += libm::cos(a);
+            n += 1.0;
+        }
+        if n < 2.0 {
+            return 0.0;
+        }
+        let r = (libm::sqrt(s * s + c * c) / n).clamp(1e-12, 1.0);
+        libm::sqrt(-2.0 * libm::log(r)) / (2.0 * std::f64::consts::PI)
+    };
+    mean((0..6).filter(|&i| i != REFERENCE_LEG.index()).map(sd))
+}
+
+/// See [`GaitMetrics::targeting_scatter`].
+fn targeting_scatter(trace: &Trace, from: f64) -> f64 {
+    let mut d = Vec::new();
+    let mut foothold = [f64::NAN; 6];
+    let mut k = 0;
+    for e in &trace.events {
+        // The samples up to the event give each leg's tarsus while it stands.
+        while k < trace.samples.len() && trace.samples[k].t <= e.t {
+            for (i, l) in trace.samples[k].legs.iter().enumerate() {
+                if l.contact {
+                    foothold[i] = l.world[0];
+                }
+            }
+            k += 1;
+        }
+        if e.kind == EventKind::TouchDown
+            && e.t >= from
+            && let Some(r) = e.leg.rostral()
+            && foothold[r.index()].is_finite()
+        {
+            d.push(e.world.x - foothold[r.index()]);
+        }
+    }
+    let m = mean(d.iter().copied());
+    libm::sqrt(mean(d.iter().map(|x| (x - m) * (x - m))))
 }
 
 /// See [`GaitMetrics::steps_to_recovery`].

@@ -199,7 +199,10 @@ pub fn random(seed: u64) -> Scenario {
         })
         .collect();
     Scenario {
-        speed: r.range(0.0, 150.0),
+        speed: r.range(
+            crate::scenario::SPEED_RANGE.0,
+            crate::scenario::SPEED_RANGE.1,
+        ),
         duration: 30.0,
         terrain,
         start,

@@ -123,7 +123,15 @@ impl Default for Scenario {
 
 /// Limits of the values a scenario may hold. Outside them the model is not meant to work (or
 /// a run would take unreasonably long); `validate` names the field and the range.
-pub const SPEED_RANGE: (f64, f64) = (0.0, 150.0);
+///
+/// Walking speed, mm/s. The top is where the model's gait stays normal and statically stable
+/// with the animal's step-to-step variability (see [`SPEED_LIMIT_REASON`] and the tests in
+/// `tests/speed_and_gait.rs`, `tests/stability.rs`); it is already a tripod there.
+pub const SPEED_RANGE: (f64, f64) = (0.0, 100.0);
+/// Why walking speed stops at `SPEED_RANGE.1`, for messages.
+pub const SPEED_LIMIT_REASON: &str = "faster, the power stroke becomes hardly longer than the \
+    return stroke, so that fewer than three legs would carry the body at times and the gait \
+    breaks down";
 pub const DURATION_RANGE: (f64, f64) = (0.0, 3600.0);
 pub const DT_RANGE: (f64, f64) = (1e-4, 5e-3);
 pub const GAIN_RANGE: (f64, f64) = (0.0, 2.0);
@@ -148,6 +156,14 @@ impl std::fmt::Display for ScenarioError {
 }
 
 impl std::error::Error for ScenarioError {}
+
+impl ScenarioError {
+    /// The same error with the reason for the range added to what is allowed.
+    fn because(mut self, reason: &str) -> Self {
+        self.allowed = format!("{} ({reason})", self.allowed);
+        self
+    }
+}
 
 fn check(field: &str, v: f64, (lo, hi): (f64, f64), unit: &str) -> Result<(), ScenarioError> {
     if v.is_finite() && v >= lo && v <= hi {
@@ -229,7 +245,8 @@ impl Scenario {
 
     /// Checks every field a user can set against its range. Errors name the field.
     pub fn validate(&self) -> Result<(), ScenarioError> {
-        check("speed", self.speed, SPEED_RANGE, " mm/s")?;
+        check("speed", self.speed, SPEED_RANGE, " mm/s")
+            .map_err(|e| e.because(SPEED_LIMIT_REASON))?;
         check("duration", self.duration, DURATION_RANGE, " s")?;
         check("dt", self.dt, DT_RANGE, " s")?;
         check("variability", self.variability, VARIABILITY_RANGE, "")?;
@@ -240,7 +257,8 @@ impl Scenario {
                 p.speed,
                 SPEED_RANGE,
                 " mm/s",
-            )?;
+            )
+            .map_err(|e| e.because(SPEED_LIMIT_REASON))?;
             check(
                 &format!("speed_schedule[{i}].t"),
                 p.t,
@@ -406,7 +424,7 @@ mod tests {
         };
         let e = s.validate().unwrap_err();
         assert_eq!(e.field, "speed");
-        assert!(e.to_string().contains("between 0 and 150"));
+        assert!(e.to_string().contains("between 0 and 100 mm/s ("));
         let mut s = Scenario::default();
         s.coordination.rule2_contra.gain = f64::NAN;
         assert_eq!(

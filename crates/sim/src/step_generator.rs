@@ -64,9 +64,14 @@ impl StepPlan {
 ///
 /// The paper gives the form of the controller, not its constants; ours are chosen so that the
 /// results of MODEL.md section 6 come out of the dynamics:
-/// - Step plans: tarsus planes 13–15 mm from the midline and 16 mm steps placed around each
-///   leg's insertion, as in the walking animal (Cruse 1976b: middle-leg steps about 15–20 mm).
-///   Front legs step ahead of their insertion and hind legs behind it, leaving the rule-4 gaps.
+/// - Step plans: tarsus planes 13–15 mm from the midline and 16 mm steps (Cruse 1976b:
+///   middle-leg steps about 15–20 mm). Front legs step ahead of their insertion, middle legs
+///   mostly behind theirs and hind legs well behind theirs, as in the walking animal, whose
+///   hind legs reach far back under the abdomen: this places the support polygon around the
+///   centre of mass, which lies between the middle and hind coxae ([`crate::body`]). Placed
+///   further forward (as the plans were before: around each insertion) the centre of mass
+///   leaves the polygon whenever a hind leg swings with its contralateral partner near its
+///   AEP; the smallest margin fell below zero from 50 mm/s on.
 /// - Swing speed 300 mm/s: with the filters this gives return strokes of about 0.07–0.1 s,
 ///   nearly independent of walking speed, as Graham (1972) found (swing duration about
 ///   constant, stance duration falling with speed).
@@ -76,10 +81,13 @@ impl StepPlan {
 /// - Variability (MODEL.md section 3, "Legs are not identical clocks"): in the walking animal
 ///   PEP and AEP scatter from step to step by a few millimetres, the AEP less than the PEP,
 ///   since targeting places each touchdown near the rostral leg's tarsus (Cruse 1976b, 1979;
-///   Dean & Wendler 1983; Dürr 2005). We take a standard deviation of 2 mm for thPEP and 1 mm
-///   for thAEP, drawn afresh for every step, and a fixed offset of each leg's thPEP with a
-///   standard deviation of 1 mm (left and right legs, and individuals, differ: Cruse 1976b),
-///   which gives each leg its own step length and so its own free period. All are scaled by
+///   Dean & Wendler 1983; Dürr 2005). Part of that measured scatter is the coordination's own
+///   doing (the rule shifts differ from step to step); the rest is intrinsic. We take an
+///   intrinsic standard deviation of 1 mm for thPEP and 0.5 mm for thAEP, drawn afresh for
+///   every step, and a fixed offset of each leg's thPEP with a standard deviation of 0.5 mm
+///   (left and right legs, and individuals, differ: Cruse 1976b), which gives each leg its own
+///   step length and so its own free period. With the rules the PEP then scatters by about
+///   2 mm and the AEP by about 1 mm (see the README's gait table). All are scaled by
 ///   [`crate::Scenario::variability`].
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -109,27 +117,27 @@ impl Default for StepParams {
             plans: [
                 StepPlan {
                     lateral: 13.0,
-                    aep: 31.0,
-                    pep: 15.0,
+                    aep: 28.0,
+                    pep: 12.0,
                 },
                 StepPlan {
                     lateral: 15.0,
-                    aep: 8.0,
-                    pep: -8.0,
+                    aep: 3.0,
+                    pep: -13.0,
                 },
                 StepPlan {
                     lateral: 14.0,
-                    aep: -10.0,
-                    pep: -26.0,
+                    aep: -20.0,
+                    pep: -36.0,
                 },
             ],
             swing_speed: 160.0,
             tau_x: 0.012,
             tau_z: 0.014,
             swing_height: 5.0,
-            pep_scatter: 2.0,
-            aep_scatter: 1.0,
-            leg_scatter: 1.0,
+            pep_scatter: 1.0,
+            aep_scatter: 0.5,
+            leg_scatter: 0.5,
         }
     }
 }
