@@ -6,7 +6,11 @@ use carausius_tests::*;
 
 #[test]
 fn hind_leg_angles_are_periodic_smooth_and_within_limits() {
-    let s = walk(40.0, 12.0);
+    // The paper's model has no step-to-step variability: its steps repeat exactly.
+    let s = carausius_sim::Scenario {
+        variability: 0.0,
+        ..walk(40.0, 12.0)
+    };
     let trace = record(&s);
     let sim = Simulation::new(&s).unwrap();
     let leg = LegId::L3;

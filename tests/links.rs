@@ -4,6 +4,7 @@
 
 use carausius_sim::link::{decode, encode};
 use carausius_sim::presets::{self, PRESETS};
+use carausius_sim::scenario::SPEED_RANGE;
 use carausius_sim::{Hold, LegId, Scenario, StartPosture, Terrain};
 use proptest::prelude::*;
 
@@ -17,7 +18,7 @@ const GOLDEN: &[(&str, &str)] = &[
     ("fig4b", "v1&seed=3&st=contra"),
     ("fig5", "v1&s=20&t=obstacle:60:20:4"),
     ("fig6", "v1"),
-    ("rule1-off", "v1&off=1,1c"),
+    ("rule1-off", "v1&off=1"),
     ("no-targeting", "v1&off=4"),
     ("rough", "v1&s=30&t=rough:2:12:5"),
 ];
@@ -42,7 +43,7 @@ fn finite(lo: f64, hi: f64) -> impl Strategy<Value = f64> {
 fn scenario() -> impl Strategy<Value = Scenario> {
     (
         any::<u64>(),
-        finite(0.0, 150.0),
+        finite(SPEED_RANGE.0, SPEED_RANGE.1),
         finite(1.0, 100.0),
         prop::collection::vec((0usize..6, finite(0.0, 50.0), finite(0.0, 5.0)), 0..4),
         prop::collection::vec(any::<bool>(), 7),
@@ -83,7 +84,7 @@ fn scenario() -> impl Strategy<Value = Scenario> {
             (s.body.rest_length, s.body.weight, s.body.centre_of_mass_x) = body;
             if seed % 5 == 0 {
                 s.start = StartPosture::Explicit {
-                    x: [30.0, 2.0, -12.0, 25.0, 6.0, -20.0],
+                    x: [25.0, -2.0, -24.0, 20.0, 0.0, -30.0],
                 };
             }
             if seed % 7 == 0 {

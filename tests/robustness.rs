@@ -1,6 +1,7 @@
 //! Robustness: over random valid scenarios (speed, terrain, start, holds), 30 s each: no NaN,
 //! no tarsus or body below the surface, no panic.
 
+use carausius_sim::scenario::SPEED_RANGE;
 use carausius_sim::{Hold, LegId, Scenario, Simulation, StartPosture, Terrain};
 use glam::DVec3;
 use proptest::prelude::*;
@@ -44,8 +45,14 @@ fn holds() -> impl Strategy<Value = Vec<Hold>> {
 }
 
 fn scenario() -> impl Strategy<Value = Scenario> {
-    (0.0f64..150.0, terrain(), start(), holds(), any::<u64>()).prop_map(
-        |(speed, terrain, start, holds, seed)| Scenario {
+    (
+        SPEED_RANGE.0..SPEED_RANGE.1,
+        terrain(),
+        start(),
+        holds(),
+        any::<u64>(),
+    )
+        .prop_map(|(speed, terrain, start, holds, seed)| Scenario {
             speed,
             duration: 30.0,
             terrain,
@@ -53,8 +60,7 @@ fn scenario() -> impl Strategy<Value = Scenario> {
             holds,
             seed,
             ..Scenario::default()
-        },
-    )
+        })
 }
 
 proptest! {

@@ -110,6 +110,9 @@ pub struct StepEvent {
 
 const MAX_EVENTS: usize = 36;
 
+/// Speed of the downward search of a tarsus whose descent ended above the ground, mm/s.
+const SEARCH_SPEED: f64 = 50.0;
+
 /// Largest pitch or roll the small-angle balance is trusted for, radians (about 20°).
 const MAX_TILT: f64 = 0.35;
 
@@ -173,10 +176,11 @@ impl From<ScenarioError> for StartError {
     }
 }
 
-/// Stance progress of each leg in the default start (0 at thAEP, 1 at thPEP): the moment L1 is
-/// about to lift in the model's own slow wave gait, each side a back-to-front wave, the sides
-/// half a cycle apart.
-const DEFAULT_START: [f64; 6] = [0.98, 0.08, 0.15, 0.6, 0.68, 0.76];
+/// Stance progress of each leg in the default start (0 at thAEP, 1 at thPEP; negative: ahead
+/// of thAEP, where rule 4 put the touchdown): the moment L1 is about to lift in the model's
+/// own noise-free walk at 20 mm/s, L2 and R3 having just touched down (read off a run of
+/// `Scenario { speed: 20.0, variability: 0.0, .. }` after 10 s).
+const DEFAULT_START: [f64; 6] = [0.72, -0.11, 0.0, 0.57, 0.64, -0.14];
 
 impl Simulation {
     /// Sets up the scenario at t = 0: every leg in its power stroke on the ground at its start
@@ -541,6 +545,12 @@ impl Simulation {
         next.x += vx * dt;
         if !leg.contact {
             next.z = leg.lift_level + self.scenario.step.swing_height * leg.filters.rz;
+            if leg.stroke == Stroke::Power && leg.filters.rz < -0.95 {
+                // The descent has run its course without finding the ground (the body was
+                // lower at lift-off, or the ground fell away): the tarsus keeps searching
+                // downward until it touches.
+                next.z = next.z.min(leg.pos.z - SEARCH_SPEED * dt);
+            }
         }
         if !kin.within_reach(next) {
             if leg.contact {
