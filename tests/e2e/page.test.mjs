@@ -308,7 +308,7 @@ test('live changes are in the link: a fresh page replays the run, same fingerpri
     await first.forward(5);
     await p.click('#copy-link');
     link = await p.inputValue('#link');
-    assert.match(link, /#v2&.*at=[0-9.]+:s=70&at=[0-9.]+:off=1c,2&at=[0-9.]+:h=R2:0\.5/);
+    assert.match(link, /#v2&.*at=[0-9.]+:s=70&at=[0-9.]+:off=2&at=[0-9.]+:h=R2:0\.5/);
     await hex(p);
     fingerprint = await p.textContent('#fingerprint');
     t = (await first.state()).t;

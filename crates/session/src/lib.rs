@@ -212,9 +212,13 @@ impl Session {
             }
             Command::SetRule { path, on } => {
                 if path < PATHS.len() {
-                    let mut off = self.settings().coordination.paths().map(|p| !p.enabled);
-                    off[path] = !on;
-                    self.intervene(Change::RulesOff { off });
+                    let mut paths = [false; 7];
+                    paths[path] = true;
+                    self.intervene(if on {
+                        Change::On { paths }
+                    } else {
+                        Change::Off { paths }
+                    });
                 }
             }
             Command::SetGain { path, gain } => {

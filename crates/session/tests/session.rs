@@ -110,14 +110,14 @@ fn a_late_change_changes_the_fingerprint_and_reset_starts_afresh() {
         "restarted from the settings in force"
     );
     assert!(!s.scenario().coordination.rule4.enabled);
-    assert_eq!(s.link(), "v2&s=41&off=1c,4");
+    assert_eq!(s.link(), "v2&s=41&off=4");
 }
 
 #[test]
 fn bad_values_are_clamped_and_said() {
     let mut s = Session::new();
     s.apply(Command::SetSpeed { speed: 900.0 });
-    assert_eq!(s.settings().speed, 150.0);
+    assert_eq!(s.settings().speed, 100.0);
     assert!(s.status().contains("speed"), "{}", s.status());
     s.apply(Command::SetGain {
         path: 1,

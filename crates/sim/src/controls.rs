@@ -23,6 +23,8 @@ pub struct Control {
     pub default: f64,
     /// The step of the page's input.
     pub step: f64,
+    /// Why the range ends where it does, when that is not plain ("" otherwise).
+    pub reason: &'static str,
 }
 
 impl Control {
@@ -40,9 +42,18 @@ impl Control {
         }
     }
 
-    /// "between LO and HI UNIT": what is allowed, for messages.
+    /// "between LO and HI UNIT (REASON)": what is allowed, for messages.
     pub fn allowed(&self) -> String {
-        allowed(self.range, self.unit)
+        allowed(self.range, &self.unit_and_reason())
+    }
+
+    /// The unit, with the reason for the range after it.
+    pub fn unit_and_reason(&self) -> String {
+        if self.reason.is_empty() {
+            self.unit.to_string()
+        } else {
+            format!("{} ({})", self.unit, self.reason)
+        }
     }
 
     /// Checks `v`, with a message naming the control and what is allowed.
@@ -73,15 +84,24 @@ pub fn allowed((lo, hi): (f64, f64), unit: &str) -> String {
     }
 }
 
-/// Walking speed of the body. The default is a slow walk, in the wave gait of Fig. 3.
+/// Why walking speed stops at 100 mm/s, for messages.
+pub const SPEED_LIMIT_REASON: &str = "faster, the power stroke becomes hardly longer than the \
+    return stroke, so that fewer than three legs would carry the body at times and the gait \
+    breaks down";
+
+/// Walking speed of the body. The default is a slow walk, in the wave gait of Fig. 3. The top
+/// is where the model's gait stays normal and statically stable with the animal's step-to-step
+/// variability (see [`SPEED_LIMIT_REASON`] and the tests in `tests/speed_and_gait.rs`,
+/// `tests/stability.rs`); it is already a tripod there.
 pub const SPEED: Control = Control {
     field: "speed",
     key: "s",
     label: "speed",
     unit: "mm/s",
-    range: (0.0, 150.0),
+    range: (0.0, 100.0),
     default: 40.0,
     step: 1.0,
+    reason: SPEED_LIMIT_REASON,
 };
 
 /// Simulated time of a recorded run (the page walks on past it).
@@ -93,6 +113,7 @@ pub const DURATION: Control = Control {
     range: (0.0, 3600.0),
     default: 20.0,
     step: 1.0,
+    reason: "",
 };
 
 /// The fixed time step.
@@ -104,6 +125,7 @@ pub const DT: Control = Control {
     range: (1e-4, 5e-3),
     default: 0.001,
     step: 1e-4,
+    reason: "",
 };
 
 /// Step-to-step variability of the legs, in units of the stick insect's scatter (1 = the
@@ -116,6 +138,7 @@ pub const VARIABILITY: Control = Control {
     range: (0.0, 3.0),
     default: 1.0,
     step: 0.1,
+    reason: "",
 };
 
 /// Seed of every random choice. The page offers seeds up to a billion.
@@ -127,6 +150,7 @@ pub const SEED: Control = Control {
     range: (0.0, 1e9),
     default: 1.0,
     step: 1.0,
+    reason: "",
 };
 
 /// Gain of a rule path, in step lengths (each path's default is in `Coordination::default`).
@@ -138,6 +162,7 @@ pub const GAIN: Control = Control {
     range: (0.0, 2.0),
     default: 1.0,
     step: 0.05,
+    reason: "",
 };
 
 /// When a hold starts.
@@ -149,6 +174,7 @@ pub const HOLD_START: Control = Control {
     range: DURATION.range,
     default: 0.0,
     step: 0.1,
+    reason: "",
 };
 
 /// How long a hold lasts (Fig. 4a holds R2 for 0.5 s).
@@ -160,6 +186,7 @@ pub const HOLD_DURATION: Control = Control {
     range: (0.0, 60.0),
     default: 0.5,
     step: 0.1,
+    reason: "",
 };
 
 /// Time of an intervention of the timeline.
@@ -171,6 +198,7 @@ pub const AT: Control = Control {
     range: DURATION.range,
     default: 0.0,
     step: 0.1,
+    reason: "",
 };
 
 /// Start of an obstacle or a hole, world x (the body starts at 0).
@@ -182,6 +210,7 @@ pub const TERRAIN_X0: Control = Control {
     range: (-1e4, 1e4),
     default: 60.0,
     step: 5.0,
+    reason: "",
 };
 
 /// Length of an obstacle or a hole.
@@ -193,6 +222,7 @@ pub const TERRAIN_LENGTH: Control = Control {
     range: (0.5, 1e4),
     default: 20.0,
     step: 5.0,
+    reason: "",
 };
 
 /// Height of an obstacle (the step generator reaches over up to this).
@@ -204,6 +234,7 @@ pub const OBSTACLE_HEIGHT: Control = Control {
     range: (0.0, terrain::MAX_STEP_HEIGHT),
     default: 4.0,
     step: 0.5,
+    reason: "",
 };
 
 /// Depth of a hole.
@@ -215,6 +246,7 @@ pub const HOLE_DEPTH: Control = Control {
     range: (0.0, terrain::MAX_HOLE_DEPTH),
     default: 3.0,
     step: 0.5,
+    reason: "",
 };
 
 /// Amplitude of rough ground.
@@ -226,6 +258,7 @@ pub const ROUGH_AMPLITUDE: Control = Control {
     range: (0.0, terrain::MAX_ROUGH_AMPLITUDE),
     default: 1.5,
     step: 0.5,
+    reason: "",
 };
 
 /// Wavelength of rough ground.
@@ -237,6 +270,7 @@ pub const ROUGH_WAVELENGTH: Control = Control {
     range: (4.0, 200.0),
     default: 12.0,
     step: 1.0,
+    reason: "",
 };
 
 /// Playback rate of the page: simulated seconds per real second. Not part of the scenario.
@@ -248,6 +282,7 @@ pub const RATE: Control = Control {
     range: (0.1, 4.0),
     default: 1.0,
     step: 0.1,
+    reason: "",
 };
 
 /// Every control, for lists and tests.
@@ -285,7 +320,7 @@ mod tests {
         assert_eq!(SPEED.parse("80"), Ok(80.0));
         assert_eq!(
             SPEED.parse("400").unwrap_err(),
-            "speed must be between 0 and 150 mm/s"
+            format!("speed must be between 0 and 100 mm/s ({SPEED_LIMIT_REASON})")
         );
         assert!(SPEED.parse("NaN").is_err());
         assert_eq!(SPEED.clamp(f64::NAN), 0.0);

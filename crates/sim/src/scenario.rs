@@ -125,16 +125,18 @@ impl std::str::FromStr for StartPosture {
 }
 
 /// A live change of the experiment (an intervention). Its text form is the link's
-/// `KEY=VALUE`: `s=80` (speed, mm/s), `off=1,1c` (the rule paths switched off from now on, all
-/// others on; `off=` switches all on), `g2=0.5` (a rule path's gain), `h=R2:0.5` (hold a leg
-/// for 0.5 s from now).
+/// `KEY=VALUE`: `s=80` (speed, mm/s), `off=1,1c` / `on=1c` (rule paths switched off / on from
+/// now on, the others as they are), `g2=0.5` (a rule path's gain), `h=R2:0.5` (hold a leg for
+/// 0.5 s from now).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
 pub enum Change {
     /// Walking speed from now on, mm/s (a speed schedule ends here).
     Speed { speed: f64 },
-    /// For each rule path, in the order of [`PATHS`], whether it is switched off from now on.
-    RulesOff { off: [bool; 7] },
+    /// The rule paths marked, in the order of [`PATHS`], are switched off from now on.
+    Off { paths: [bool; 7] },
+    /// The rule paths marked are switched on from now on.
+    On { paths: [bool; 7] },
     /// The gain of rule path `path` (an index into [`PATHS`]) from now on.
     Gain { path: usize, gain: f64 },
     /// Hold a leg for `duration` s from now (as [`Hold`]).
@@ -145,15 +147,19 @@ impl std::fmt::Display for Change {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match *self {
             Change::Speed { speed } => write!(f, "{}={speed}", controls::SPEED.key),
-            Change::RulesOff { off } => {
-                f.write_str("off=")?;
+            Change::Off { paths } | Change::On { paths } => {
+                let key = if matches!(self, Change::On { .. }) {
+                    "on"
+                } else {
+                    "off"
+                };
                 let keys: Vec<&str> = PATHS
                     .iter()
-                    .zip(off)
-                    .filter(|(_, off)| *off)
+                    .zip(paths)
+                    .filter(|(_, marked)| *marked)
                     .map(|((k, _), _)| *k)
                     .collect();
-                f.write_str(&keys.join(","))
+                write!(f, "{key}={}", keys.join(","))
             }
             Change::Gain { path, gain } => {
                 let key = PATHS.get(path).map_or("?", |p| p.0);
@@ -170,7 +176,7 @@ impl std::str::FromStr for Change {
     type Err = String;
 
     fn from_str(text: &str) -> Result<Change, String> {
-        let form = "a change is s=SPEED, off=PATH,…, gPATH=GAIN or h=LEG:DURATION (PATH one of 1 1c 2 2c 3 3c 4)";
+        let form = "a change is s=SPEED, off=PATH,…, on=PATH,…, gPATH=GAIN or h=LEG:DURATION (PATH one of 1 1c 2 2c 3 3c 4)";
         let (key, value) = text.trim().split_once('=').ok_or(form)?;
         let number = |v: &str| {
             v.trim()
@@ -184,12 +190,17 @@ impl std::str::FromStr for Change {
             "s" => Ok(Change::Speed {
                 speed: number(value)?,
             }),
-            "off" => {
-                let mut off = [false; 7];
+            "off" | "on" => {
+                let mut paths = [false; 7];
                 for k in value.split(',').filter(|k| !k.is_empty()) {
-                    off[path(k.trim()).ok_or_else(|| format!("off: no rule path {k:.8}"))?] = true;
+                    paths[path(k.trim()).ok_or_else(|| format!("{key}: no rule path {k:.8}"))?] =
+                        true;
                 }
-                Ok(Change::RulesOff { off })
+                Ok(if key == "on" {
+                    Change::On { paths }
+                } else {
+                    Change::Off { paths }
+                })
             }
             "h" => {
                 let (leg, duration) = value.split_once(':').ok_or(form)?;
@@ -310,6 +321,7 @@ impl Default for Scenario {
 /// meant to work (or a run would take unreasonably long); `validate` names the field and the
 /// range.
 pub const SPEED_RANGE: (f64, f64) = controls::SPEED.range;
+pub const SPEED_LIMIT_REASON: &str = controls::SPEED_LIMIT_REASON;
 pub const DURATION_RANGE: (f64, f64) = controls::DURATION.range;
 pub const DT_RANGE: (f64, f64) = controls::DT.range;
 pub const GAIN_RANGE: (f64, f64) = controls::GAIN.range;
@@ -441,7 +453,8 @@ impl Scenario {
     fn walk(&mut self, v: &mut Visit<'_>) -> ControlFlow<()> {
         use controls::*;
         let c = |c: &'static Control| move || c.field.to_string();
-        v(&c(&SPEED), &mut self.speed, SPEED.range, SPEED.unit)?;
+        let speed = SPEED.unit_and_reason();
+        v(&c(&SPEED), &mut self.speed, SPEED.range, &speed)?;
         v(
             &c(&DURATION),
             &mut self.duration,
@@ -461,7 +474,7 @@ impl Scenario {
                 &|| format!("speed_schedule[{i}].speed"),
                 &mut p.speed,
                 SPEED.range,
-                SPEED.unit,
+                &speed,
             )?;
             v(
                 &|| format!("speed_schedule[{i}].t"),
@@ -592,12 +605,9 @@ impl Scenario {
             )?;
             last = e.t;
             match &mut e.change {
-                Change::Speed { speed } => v(
-                    &|| format!("timeline[{i}].speed"),
-                    speed,
-                    SPEED.range,
-                    SPEED.unit,
-                )?,
+                Change::Speed { speed: x } => {
+                    v(&|| format!("timeline[{i}].speed"), x, SPEED.range, &speed)?
+                }
                 Change::Gain { gain, .. } => v(
                     &|| format!("timeline[{i}].gain"),
                     gain,
@@ -610,7 +620,7 @@ impl Scenario {
                     HOLD_DURATION.range,
                     HOLD_DURATION.unit,
                 )?,
-                Change::RulesOff { .. } => {}
+                Change::Off { .. } | Change::On { .. } => {}
             }
         }
         ControlFlow::Continue(())
@@ -704,7 +714,7 @@ mod tests {
         };
         let e = s.validate().unwrap_err();
         assert_eq!(e.field, "speed");
-        assert!(e.to_string().contains("between 0 and 150"));
+        assert!(e.to_string().contains("between 0 and 100 mm/s ("));
         let mut s = Scenario::default();
         s.coordination.rule2_contra.gain = f64::NAN;
         assert_eq!(
