@@ -113,6 +113,9 @@ async function open(backend, query = '', hash = '') {
   return { browser, page, errors, state, at, forward };
 }
 
+/// Waits until the page shows its run fingerprint (computed a few steps per frame).
+const hex = (p) => p.waitForFunction(() => /^[0-9a-f]{16}$/.test(document.getElementById('fingerprint').textContent), null, { timeout: 20000 });
+
 const traceLengths = (page) => page.$$eval('#step-pattern path.leg-trace', (ps) => ps.map((p) => p.getAttribute('d').length));
 
 for (const backend of ['webgpu', 'webgl']) {
@@ -263,6 +266,7 @@ test('a link carries the experiment: same controls and same fingerprint in a fre
     await first.page.waitForTimeout(800);
     await first.page.click('#copy-link');
     link = await first.page.inputValue('#link');
+    await hex(first.page);
     fingerprint = await first.page.textContent('#fingerprint');
     assert.match(link, /#v2&/);
     assert.match(link, /s=70/);
@@ -275,6 +279,7 @@ test('a link carries the experiment: same controls and same fingerprint in a fre
   try {
     const p = second.page;
     await p.waitForTimeout(800);
+    await hex(p);
     assert.equal(await p.inputValue('#speed'), '70');
     assert.equal(await p.isChecked('#rule2'), false);
     assert.equal(await p.isChecked('#rule3'), true);
@@ -289,7 +294,6 @@ test('a link carries the experiment: same controls and same fingerprint in a fre
 test('live changes are in the link: a fresh page replays the run, same fingerprint and step pattern', async () => {
   const first = await open('webgl');
   let link, fingerprint, t, steps;
-  const hex = (p) => p.waitForFunction(() => /^[0-9a-f]{16}$/.test(document.getElementById('fingerprint').textContent), null, { timeout: 20000 });
   try {
     const p = first.page;
     await p.waitForTimeout(700);

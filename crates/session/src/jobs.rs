@@ -6,9 +6,9 @@ use carausius_sim::Scenario;
 use carausius_sim::sweep::SweepRun;
 use carausius_sim::trace::Fingerprinter;
 
-/// Time steps per frame for the fingerprint (about 1 ms of a frame in the page): a 10 s
-/// fingerprint takes seven frames.
-pub const FINGERPRINT_STEPS: u64 = 1500;
+/// Time steps per frame for the fingerprint (about 2 ms of a frame in the page): a 10 s
+/// fingerprint takes four frames.
+pub const FINGERPRINT_STEPS: u64 = 2500;
 /// Time steps per frame for the sweep (about 3 ms of a frame in the page).
 pub const SWEEP_STEPS: u64 = 4000;
 

@@ -282,8 +282,10 @@ impl Recorder {
         window: f64,
     ) -> Result<Recorder, StartError> {
         let mut r = Recorder::new(scenario, sample_interval)?;
+        // Room for the window, its tenth more, and what one call of `advance` may add before
+        // the oldest are dropped (so that the buffer never has to grow).
         let n = 1.1 * window / r.trace.sample_interval;
-        r.trace.samples = Vec::with_capacity((n as usize).clamp(2, 1 << 16));
+        r.trace.samples = Vec::with_capacity((n as usize).clamp(2, 1 << 16) + 2048);
         r.trace.samples.push(Sample::of(&r.sim));
         r.window = Some(window.max(0.0));
         Ok(r)

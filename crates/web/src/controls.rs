@@ -91,7 +91,10 @@ pub fn command(doc: &Document, session: &Session, id: &str) -> Option<Command> {
             start: select_value(doc, id).parse().unwrap_or_default(),
         },
         "seed" => Command::SetSeed {
-            seed: value(doc, id).max(0.0) as u64,
+            seed: match value(doc, id) {
+                v if v.is_finite() => v.max(0.0) as u64,
+                _ => controls::SEED.default as u64,
+            },
         },
         "terrain" | "terrain-x0" | "terrain-length" | "terrain-size" => Command::SetTerrain {
             terrain: terrain(doc, session),
