@@ -110,14 +110,14 @@ fn a_late_change_changes_the_fingerprint_and_reset_starts_afresh() {
         "restarted from the settings in force"
     );
     assert!(!s.scenario().coordination.rule4.enabled);
-    assert_eq!(s.link(), "v2&s=41&off=1c,4");
+    assert_eq!(s.link(), "v2&s=41&off=4");
 }
 
 #[test]
 fn bad_values_are_clamped_and_said() {
     let mut s = Session::new();
     s.apply(Command::SetSpeed { speed: 900.0 });
-    assert_eq!(s.settings().speed, 150.0);
+    assert_eq!(s.settings().speed, 100.0);
     assert!(s.status().contains("speed"), "{}", s.status());
     s.apply(Command::SetGain {
         path: 1,
@@ -157,7 +157,7 @@ fn the_windows_stay_bounded_over_a_long_walk() {
     }
     assert!((s.sim().t - 600.0).abs() < 1e-6);
     let kept = s.history().samples.len() as f64;
-    assert!(kept <= 2.0 * HISTORY / SAMPLE + 2.0, "{kept} samples kept");
+    assert!(kept <= 1.1 * HISTORY / SAMPLE + 2.0, "{kept} samples kept");
     assert!(s.history().samples[0].t <= s.sim().t - HISTORY);
     let window = s.window_samples();
     assert!(
