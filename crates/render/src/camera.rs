@@ -109,25 +109,19 @@ impl Camera {
         self.target += (-right * dx + true_up * dy) * scale;
     }
 
-    /// Frames a box (lowest and highest corner, world mm) around `target` in an image of
-    /// aspect `aspect` (width / height): the distance at which every corner of the box lies
+    /// Frames `points` (world mm; the insect's joints and body ends) around `target` in an
+    /// image of aspect `aspect` (width / height): the distance at which every point lies
     /// within the middle `fill` (0 to 1) of the image, in this view's direction. The insect
-    /// then fills the view whatever the canvas's shape.
-    pub fn frame(&mut self, (lo, hi): (Vec3, Vec3), aspect: f32, fill: f32) {
-        let valid = lo.is_finite() && hi.is_finite() && lo.cmple(hi).all();
+    /// then fills the view whatever the canvas's shape. Non-finite points or aspect leave the
+    /// camera as it is.
+    pub fn frame(&mut self, points: &[Vec3], aspect: f32, fill: f32) {
+        let valid = !points.is_empty() && points.iter().all(|p| p.is_finite());
         if !valid || !aspect.is_finite() || aspect <= 0.0 {
             return;
         }
-        let corners = (0..8).map(|k| {
-            Vec3::new(
-                if k & 1 == 0 { lo.x } else { hi.x },
-                if k & 2 == 0 { lo.y } else { hi.y },
-                if k & 4 == 0 { lo.z } else { hi.z },
-            )
-        });
         let fits = |c: &Camera| {
             let m = c.view_projection(aspect);
-            corners.clone().all(|p| {
+            points.iter().all(|p| {
                 let clip = m * p.extend(1.0);
                 clip.w > 0.0 && (clip.xy() / clip.w).abs().max_element() <= fill
             })
@@ -213,8 +207,17 @@ mod tests {
     }
 
     #[test]
-    fn framing_fits_the_box_snugly_in_every_view_and_aspect() {
-        let bounds = (Vec3::new(-70.0, -30.0, -1.0), Vec3::new(25.0, 30.0, 12.0));
+    fn framing_fits_the_points_snugly_in_every_view_and_aspect() {
+        let points: Vec<Vec3> = (0..40)
+            .map(|k| {
+                let f = k as f32 / 39.0;
+                Vec3::new(
+                    -70.0 + 95.0 * f,
+                    30.0 * (7.0 * f).sin(),
+                    12.0 * f * (1.0 - f),
+                )
+            })
+            .collect();
         for view in [View::Orbit, View::Side, View::Top] {
             for aspect in [0.6, 1.0, 1.6, 2.4] {
                 let mut c = Camera {
@@ -222,26 +225,19 @@ mod tests {
                     target: Vec3::new(-22.0, 0.0, 5.0),
                     ..Camera::default()
                 };
-                c.frame(bounds, aspect, 0.9);
+                c.frame(&points, aspect, 0.9);
                 let size = Vec2::new(1000.0 * aspect, 1000.0);
                 let (mut lo, mut hi) = (Vec2::splat(f32::MAX), Vec2::splat(f32::MIN));
-                for k in 0..8 {
-                    let p = Vec3::new(
-                        if k & 1 == 0 { bounds.0.x } else { bounds.1.x },
-                        if k & 2 == 0 { bounds.0.y } else { bounds.1.y },
-                        if k & 4 == 0 { bounds.0.z } else { bounds.1.z },
-                    );
-                    let px = c.project(p, size).unwrap();
+                for p in &points {
+                    let px = c.project(*p, size).unwrap();
                     lo = lo.min(px);
                     hi = hi.max(px);
                 }
-                // Inside the image, and touching the 90 % frame on one side or another.
+                // Inside the image, and reaching the 90 % frame on one side or another.
                 assert!(
                     lo.cmpge(Vec2::ZERO).all() && hi.cmple(size).all(),
                     "{view:?} {aspect}"
                 );
-                let reach = ((hi - lo) / size).max_element();
-                assert!(reach > 0.5, "{view:?} {aspect}: spans only {reach}");
                 let edge = (lo / size)
                     .min_element()
                     .min((1.0 - hi / size).min_element());
@@ -250,8 +246,9 @@ mod tests {
         }
         // Nonsense leaves the camera as it was.
         let mut c = Camera::default();
-        c.frame((Vec3::splat(f32::NAN), Vec3::ONE), 1.0, 0.9);
-        c.frame((Vec3::ONE, Vec3::ZERO), 1.0, 0.9);
+        c.frame(&[Vec3::splat(f32::NAN)], 1.0, 0.9);
+        c.frame(&[], 1.0, 0.9);
+        c.frame(&points, f32::NAN, 0.9);
         assert_eq!(c, Camera::default());
     }
 

@@ -58,7 +58,7 @@ pub async fn headless(
 }
 
 /// How much of the image the first view's framing fills (see [`Camera::frame`]).
-pub const FIRST_VIEW_FILL: f32 = 0.92;
+pub const FIRST_VIEW_FILL: f32 = 0.96;
 
 /// The known pose and camera of the image tests: the default walk after 2 s (2,000 steps),
 /// seen from the right front as the page's first view, framed for a 4:3 image, not following.
@@ -75,6 +75,6 @@ pub fn reference_view() -> (carausius_sim::Simulation, Scene, Camera) {
         follow: false,
         ..Camera::default()
     };
-    camera.frame(s.bounds, 4.0 / 3.0, FIRST_VIEW_FILL);
+    camera.frame(&s.outline, 4.0 / 3.0, FIRST_VIEW_FILL);
     (sim, s, camera)
 }

@@ -92,8 +92,9 @@ pub struct Scene {
     /// The body's middle (halfway between head and abdomen tip), world mm: the point the
     /// camera looks at and follows.
     pub focus: Vec3,
-    /// The box around the insect (body and legs), world mm: lowest and highest corner.
-    pub bounds: (Vec3, Vec3),
+    /// The insect's outline for framing: every joint of every leg and the ends of the body
+    /// parts, world mm.
+    pub outline: Vec<Vec3>,
     /// The rule arrows drawn.
     pub arrows: Vec<RuleArrow>,
     /// The support polygon's edges drawn.
@@ -101,8 +102,10 @@ pub struct Scene {
 }
 
 /// Body radii of each part, mm: head, prothorax, mesothorax, metathorax, abdomen.
-const RADII: [f32; 5] = [1.1, 0.9, 1.0, 1.1, 0.9];
-const LEG_RADIUS: [f32; 3] = [0.55, 0.45, 0.35]; // coxa, femur, tibia
+const RADII: [f32; 5] = [1.5, 1.3, 1.4, 1.5, 1.3];
+/// Leg radii, mm: coxa, femur, tibia; about twice life, so that every leg reads at the size
+/// of a page's view.
+const LEG_RADIUS: [f32; 3] = [1.1, 1.0, 0.9];
 
 fn v(p: DVec3) -> Vec3 {
     p.as_vec3()
@@ -236,16 +239,12 @@ pub fn scene(sim: &Simulation, options: &SceneOptions) -> Scene {
     } else {
         0
     };
-    let (mut lo, mut hi) = (Vec3::splat(f32::MAX), Vec3::splat(f32::MIN));
     let ends = morph
         .parts()
         .into_iter()
         .flat_map(|(f, b)| [f, b])
         .map(|x| v(frame.to_world(DVec3::new(x, 0.0, 0.0))));
-    for p in joints.iter().flatten().copied().chain(ends) {
-        lo = lo.min(p);
-        hi = hi.max(p);
-    }
+    let outline: Vec<Vec3> = joints.iter().flatten().copied().chain(ends).collect();
     let mut scene = Scene {
         parts,
         terrain: terrain.clone(),
@@ -253,7 +252,7 @@ pub fn scene(sim: &Simulation, options: &SceneOptions) -> Scene {
             let (front, back) = morph.extent();
             v(frame.to_world(DVec3::new(0.5 * (front + back), 0.0, 0.0)))
         },
-        bounds: (lo, hi),
+        outline,
         arrows: Vec::new(),
         support_edges,
     };
@@ -438,11 +437,13 @@ mod tests {
         let s = scene(&sim, &bare);
         // Five body parts, and for each leg three segments, a knee and a contact dot.
         assert_eq!(s.parts.len(), 5 + 6 * 5);
-        // Every joint inside the bounds, the focus on the body's axis within them.
+        // The outline holds every joint; the focus lies between the body's ends.
         for p in joints.iter().flatten() {
-            assert!(p.cmpge(s.bounds.0).all() && p.cmple(s.bounds.1).all());
+            assert!(s.outline.contains(p));
         }
-        assert!(s.focus.cmpge(s.bounds.0).all() && s.focus.cmple(s.bounds.1).all());
+        let xs = s.outline.iter().map(|p| p.x);
+        let (lo, hi) = xs.fold((f32::MAX, f32::MIN), |(a, b), x| (a.min(x), b.max(x)));
+        assert!((lo..=hi).contains(&s.focus.x));
         // Shadows: three stripes per leg, each on the ground below its segment.
         let shaded = scene(
             &sim,

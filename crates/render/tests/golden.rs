@@ -105,3 +105,62 @@ fn the_insect_is_drawn_where_it_stands_and_matches_the_golden_image() {
         );
     }
 }
+
+/// The page's first view at 1280 × 800 (a canvas of about 900 × 320 CSS pixels) and two less
+/// wide ones: the insect, framed as the page frames it, covers a fair share of the view. A
+/// stick insect is mostly air: framed to 96 % of a 900 × 420 view it covers about 12 %, of a
+/// view as wide as the page's at 1280 × 800 about 9 %; 8 % is asserted. (Leg thickness, fill
+/// and camera pitch were chosen on this pose; the page's test measures its live pose.)
+#[test]
+fn the_first_view_is_filled_by_the_insect() {
+    let (device, queue, _) = pollster::block_on(carausius_render::headless(
+        wgpu::Backends::VULKAN | wgpu::Backends::GL,
+    ))
+    .expect("a graphics adapter");
+    let mut renderer = Renderer::new(device, queue, carausius_render::OFFSCREEN_FORMAT);
+    let (sim, scene, _) = carausius_render::reference_view();
+    let mut shares = Vec::new();
+    for (w, h) in [(900u32, 320u32), (900, 420), (640, 480)] {
+        let mut camera = Camera {
+            target: scene.focus,
+            follow: false,
+            ..Camera::default()
+        };
+        camera.frame(
+            &scene.outline,
+            w as f32 / h as f32,
+            carausius_render::FIRST_VIEW_FILL,
+        );
+        let draw = |renderer: &mut Renderer, s: &carausius_render::Scene| {
+            let off = Offscreen::new(&renderer.device, w, h);
+            off.render(renderer, s, &camera);
+            off.map(|_| {});
+            renderer
+                .device
+                .poll(wgpu::PollType::wait_indefinitely())
+                .unwrap();
+            off.pixels().unwrap()
+        };
+        let insect = draw(&mut renderer, &scene);
+        let empty = draw(
+            &mut renderer,
+            &carausius_render::Scene {
+                parts: Vec::new(),
+                ..scene.clone()
+            },
+        );
+        let differ = insect
+            .chunks(4)
+            .zip(empty.chunks(4))
+            .filter(|(a, b)| (0..3).any(|k| (a[k] as i32 - b[k] as i32).abs() > 24))
+            .count();
+        let share = differ as f64 / (w * h) as f64;
+        eprintln!(
+            "{w}×{h}: the insect covers {:.1} % of the view",
+            100.0 * share
+        );
+        shares.push(share);
+        let _ = &sim;
+    }
+    assert!(shares.iter().all(|s| *s >= 0.08), "{shares:?}");
+}

@@ -16,6 +16,7 @@
 mod clock;
 pub mod explain;
 mod jobs;
+pub mod notes;
 
 use carausius_plot::{Figure, PathFrame, SweepPoint};
 use carausius_sim::controls::{self, Control};

@@ -20,6 +20,8 @@ const PLOT_EVERY: f64 = 0.05;
 /// The plots redrawn in turn: step pattern, tarsus path, joint angles, stability margin,
 /// timeline.
 const PLOTS: usize = 5;
+/// What the page says until a preset is chosen.
+const FIRST_HINT: &str = "Try: choose Fig. 4a to see a leg held and the others wait, switch rule 1 off and watch the wave break, or click a lift-off on the step pattern to see which rules timed it.";
 /// Real time between two rewrites of the address bar's link, s.
 const LINK_EVERY: f64 = 0.3;
 
@@ -47,6 +49,10 @@ pub struct Page {
     pub drawn: (usize, usize),
     /// The explanation last shown for a click on the step pattern.
     pub explained: Option<String>,
+    /// The user dismissed the warnings of the link last opened.
+    warnings_dismissed: bool,
+    /// Draw the insect (off: the empty scene, for the image tests).
+    pub insect_shown: bool,
     /// `performance.now()` when the first frame with the insect was drawn.
     pub first_insect_frame: Option<f64>,
     /// Main-thread milliseconds spent, summed over frames: simulating (with the background
@@ -82,6 +88,8 @@ impl Page {
             frame_ms: VecDeque::new(),
             drawn: (0, 0),
             explained: None,
+            warnings_dismissed: false,
+            insect_shown: true,
             first_insect_frame: None,
             frame_parts: [0.0; 4],
         };
@@ -89,8 +97,24 @@ impl Page {
         page
     }
 
-    /// Does what the user asked, and shows the result.
+    /// Hides the warnings until the next link is opened.
+    pub fn dismiss_warnings(&mut self) {
+        self.warnings_dismissed = true;
+        show(&self.doc, "warning-box", false);
+    }
+
+    /// Does what the user asked, and shows the result. The warnings of a link go with the
+    /// first change made after opening it.
     pub fn command(&mut self, c: Command) {
+        if matches!(c, Command::OpenLink { .. }) {
+            self.warnings_dismissed = false;
+        } else if !matches!(
+            c,
+            Command::Play | Command::Pause | Command::TogglePlay | Command::Step
+        ) && !self.session.warnings().is_empty()
+        {
+            self.dismiss_warnings();
+        }
         let redraw = matches!(c, Command::Step | Command::SelectLeg { .. });
         let restarts = self.session.restarts();
         self.session.apply(c);
@@ -142,9 +166,14 @@ impl Page {
         if self.shown_revision != Some(s.revision()) {
             self.shown_revision = Some(s.revision());
             controls::show(d, s);
-            set_text(d, "warning", &s.warnings().join(" · "));
-            show(d, "warning", !s.warnings().is_empty());
-            set_text(d, "caption", s.preset().map_or("", |p| p.caption));
+            let warnings = carausius_session::notes::bounded_warnings(s.warnings());
+            set_text(d, "warning", &warnings.join(" · "));
+            show(
+                d,
+                "warning-box",
+                !warnings.is_empty() && !self.warnings_dismissed,
+            );
+            set_text(d, "caption", s.preset().map_or(FIRST_HINT, |p| p.caption));
             if let Some(p) = s.preset() {
                 set_select(d, "preset", p.id);
             }
@@ -169,10 +198,11 @@ impl Page {
             && self.shown_metrics != Some(s.metrics_time())
         {
             self.shown_metrics = Some(s.metrics_time());
-            set_text(d, "gait", &m.gait);
-            set_text(d, "tcs", &format!("{:.2}", m.tcs));
-            set_text(d, "swing", &format!("{:.3} s", m.swing_duration));
-            set_text(d, "stance", &format!("{:.3} s", m.stance_duration));
+            let text = carausius_session::notes::MetricsText::of(m);
+            set_text(d, "gait", &text.gait);
+            set_text(d, "tcs", &text.tcs);
+            set_text(d, "swing", &text.swing);
+            set_text(d, "stance", &text.stance);
             set_text(d, "in-swing", &m.max_legs_in_swing.to_string());
             let phases: Vec<String> = m
                 .legs
@@ -215,6 +245,7 @@ impl Page {
                         ViewHint::Top => View::Top,
                     };
                     view.camera.follow = v.follow;
+                    view.reframe();
                 }
                 self.shown_view = Some(v);
             }
@@ -251,6 +282,9 @@ impl Page {
         };
         if let Some(view) = self.view.as_mut() {
             let mut scene = carausius_render::scene(s.sim(), &options);
+            if !self.insect_shown {
+                scene.parts.clear();
+            }
             self.drawn = (scene.arrows.len(), scene.support_edges);
             if s.view().footprints {
                 carausius_render::scene::add_footprints(&mut scene, &s.footprints());

@@ -50,6 +50,7 @@ fn wire_controls(app: &Shared) {
     on(app, "play", "click", |p| p.command(Command::TogglePlay));
     on(app, "step", "click", |p| p.command(Command::Step));
     on(app, "reset", "click", |p| p.command(Command::Reset));
+    on(app, "warning-close", "click", |p| p.dismiss_warnings());
     on(app, "sweep-run", "click", |p| {
         p.command(Command::ToggleSweep)
     });
@@ -329,6 +330,16 @@ fn report_panics() {
     }));
 }
 
+/// How long the page waits for a graphics adapter, ms.
+const ADAPTER_TIMEOUT_MS: i32 = 8000;
+
+/// No 3D view: a plain message in its place, the canvas and its buttons hidden.
+fn no_view(doc: &web_sys::Document, message: &str) {
+    set_text(doc, "renderer", message);
+    show(doc, "view", false);
+    show(doc, "view-tools", false);
+}
+
 #[wasm_bindgen(start)]
 pub fn start() -> Result<(), JsValue> {
     report_panics();
@@ -374,27 +385,48 @@ pub fn start() -> Result<(), JsValue> {
     }
     if let Some(canvas) = element::<HtmlCanvasElement>(&doc, "view") {
         wire_pointer(&app, &canvas)?;
-        let app = app.clone();
+        let view_app = app.clone();
         wasm_bindgen_futures::spawn_local(async move {
             match view3d::View3d::new(canvas, force_webgl).await {
                 Ok(view) => {
-                    let mut a = app.borrow_mut();
+                    let mut a = view_app.borrow_mut();
                     set_text(&a.doc, "renderer", &format!("3D view: {}", view.backend));
+                    show(&a.doc, "view", true);
+                    show(&a.doc, "view-tools", true);
                     a.view = Some(view);
                     a.show();
                     a.draw_3d();
                 }
                 Err(e) => {
-                    let a = app.borrow();
-                    set_text(
-                        &a.doc,
-                        "renderer",
-                        &format!("No 3D view: {e}. The plots and controls still work."),
+                    web_sys::console::warn_1(&format!("carausius 3D view: {e}").into());
+                    no_view(
+                        &view_app.borrow().doc,
+                        "This browser gives the page no 3D graphics (neither WebGPU nor WebGL2), so there is no 3D view. The plots and controls still work.",
                     );
-                    show(&a.doc, "view", false);
                 }
             }
         });
+        // The adapter may never come (another tab may hold it): say so rather than wait.
+        let waiting = app.clone();
+        let timeout = Closure::once(move || {
+            let a = waiting.borrow();
+            if a.view.is_none()
+                && a.doc
+                    .get_element_by_id("renderer")
+                    .and_then(|r| r.text_content())
+                    .is_some_and(|t| t.contains("starting"))
+            {
+                no_view(
+                    &a.doc,
+                    "The 3D view did not start: the browser gave no graphics adapter within 8 s (another tab may be using it). The plots and controls still work; reload the page to try again.",
+                );
+            }
+        });
+        window.set_timeout_with_callback_and_timeout_and_arguments_0(
+            timeout.as_ref().unchecked_ref(),
+            ADAPTER_TIMEOUT_MS,
+        )?;
+        timeout.forget();
     }
     start_loop(app)?;
     if let Some(loading) = doc.get_element_by_id("loading") {
@@ -486,6 +518,15 @@ pub fn carausius_screen_position(what: &str) -> JsValue {
     })
     .flatten()
     .unwrap_or(JsValue::NULL)
+}
+
+/// Draws the scene with or without the insect (image tests compare the two).
+#[wasm_bindgen]
+pub fn carausius_show_insect(on: bool) {
+    with_app(|a| {
+        a.insect_shown = on;
+        a.draw_3d();
+    });
 }
 
 /// Size of the WebAssembly memory, bytes (the page's heap figure).

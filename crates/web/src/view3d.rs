@@ -82,6 +82,11 @@ impl View3d {
         })
     }
 
+    /// Frames the insect again on the next frame (after a change of view).
+    pub fn reframe(&mut self) {
+        self.framed = false;
+    }
+
     /// Matches the drawing buffer to the canvas's displayed size.
     fn fit(&mut self) {
         let ratio = web_sys::window()
@@ -105,7 +110,7 @@ impl View3d {
         if !self.framed {
             let aspect = self.config.width as f32 / self.config.height.max(1) as f32;
             self.camera
-                .frame(scene.bounds, aspect, carausius_render::FIRST_VIEW_FILL);
+                .frame(&scene.outline, aspect, carausius_render::FIRST_VIEW_FILL);
             self.framed = true;
         }
         let frame = match self.surface.get_current_texture() {
