@@ -172,7 +172,7 @@ fn bad_input_gives_one_line_naming_the_flag_and_exit_2() {
         assert!(!err.contains("panicked"));
     }
     // A range names the range.
-    assert!(stderr(&carausius(&["run", "--speed", "400"])).contains("between 0 and 150"));
+    assert!(stderr(&carausius(&["run", "--speed", "400"])).contains("between 0 and 100"));
 }
 
 #[test]
@@ -222,7 +222,7 @@ fn sweep_writes_a_row_per_run_in_order_and_a_figure() {
     assert_eq!(rows.len(), 6);
     for (i, r) in rows.iter().enumerate() {
         assert!(
-            r.starts_with(&format!("{i},\"v1&")),
+            r.starts_with(&format!("{i},\"v2&")),
             "row {i} in order: {r}"
         );
     }

@@ -42,8 +42,8 @@ fn changes() -> Vec<(f64, Change)> {
         (2.5, Change::Speed { speed: 80.0 }),
         (
             4.0,
-            Change::RulesOff {
-                off: [true, true, false, false, false, false, false],
+            Change::Off {
+                paths: [true, false, false, false, false, false, false],
             },
         ),
         (5.3, Change::Gain { path: 6, gain: 0.8 }),
@@ -97,7 +97,11 @@ fn interventions_change_the_walk_from_their_time_on() {
         .iter()
         .map(|p| p.enabled)
         .collect();
-    assert_eq!(on, [false, false, true, true, true, true, true]);
+    assert_eq!(
+        on,
+        [false, false, true, true, true, true, true],
+        "1c off by default"
+    );
     assert_eq!(sim.settings().coordination.rule4.gain, 0.8);
     let samples = &r.trace().samples;
     let speed_at = |t: f64| samples.iter().find(|s| s.t >= t).unwrap().speed;
@@ -144,7 +148,7 @@ fn a_change_between_planned_ones_keeps_the_timeline_in_order() {
     }
     let e = sim.intervene(Change::Speed { speed: 500.0 });
     assert_eq!(e.t, 1.0);
-    assert_eq!(e.change, Change::Speed { speed: 150.0 }, "clamped");
+    assert_eq!(e.change, Change::Speed { speed: 100.0 }, "clamped");
     let times: Vec<f64> = sim.scenario().timeline.iter().map(|e| e.t).collect();
     assert_eq!(times, [1.0, 3.0]);
     assert!(sim.scenario().validate().is_ok());
@@ -162,7 +166,9 @@ fn interventions_read_and_write_their_text_form() {
         let e: Intervention = text.parse().unwrap();
         assert_eq!(e.to_string(), text);
     }
-    for bad in ["10", "x:s=1", "1:s=fast", "1:off=9", "1:h=R7:1", "1:q=1"] {
+    for bad in [
+        "10", "x:s=1", "1:s=fast", "1:off=9", "1:on=x", "1:h=R7:1", "1:q=1",
+    ] {
         assert!(bad.parse::<Intervention>().is_err(), "{bad}");
     }
 }

@@ -39,10 +39,11 @@ pub struct Page {
     shown_metrics: Option<f64>,
     shown_sweep: Option<(usize, usize)>,
     shown_status: String,
+    shown_playing: Option<bool>,
     link_written: Option<u64>,
     since_link: f64,
     last_plot_t: f64,
-    next_plot: usize,
+    pub next_plot: usize,
     /// Main-thread milliseconds of the last frames (for the page's own figures).
     pub frame_ms: VecDeque<f64>,
     /// What the last 3D frame drew: rule arrows, support polygon edges.
@@ -53,6 +54,9 @@ pub struct Page {
     warnings_dismissed: bool,
     /// Draw the insect (off: the empty scene, for the image tests).
     pub insect_shown: bool,
+    /// Draw what explains the walk: support polygon, shadows, rule arrows, the margin and
+    /// timeline plots (off: the page's drawing before them, to measure their cost).
+    pub explain_drawing: bool,
     /// `performance.now()` when the first frame with the insect was drawn.
     pub first_insect_frame: Option<f64>,
     /// Main-thread milliseconds spent, summed over frames: simulating (with the background
@@ -81,6 +85,7 @@ impl Page {
             shown_metrics: None,
             shown_sweep: None,
             shown_status: String::new(),
+            shown_playing: None,
             link_written: None,
             since_link: 0.0,
             last_plot_t: f64::NEG_INFINITY,
@@ -90,6 +95,7 @@ impl Page {
             explained: None,
             warnings_dismissed: false,
             insect_shown: true,
+            explain_drawing: true,
             first_insect_frame: None,
             frame_parts: [0.0; 4],
         };
@@ -116,6 +122,13 @@ impl Page {
             self.dismiss_warnings();
         }
         let redraw = matches!(c, Command::Step | Command::SelectLeg { .. });
+        // The camera may have been turned by hand since: these set it again.
+        if matches!(
+            c,
+            Command::SetView { .. } | Command::SetFollow { .. } | Command::ApplyPreset { .. }
+        ) {
+            self.shown_view = None;
+        }
         let restarts = self.session.restarts();
         self.session.apply(c);
         if redraw || restarts != self.session.restarts() {
@@ -146,7 +159,8 @@ impl Page {
         if t - self.last_plot_t >= PLOT_EVERY || t < self.last_plot_t {
             self.last_plot_t = t;
             self.draw_plot(self.next_plot);
-            self.next_plot = (self.next_plot + 1) % PLOTS;
+            let plots = if self.explain_drawing { PLOTS } else { 3 };
+            self.next_plot = (self.next_plot + 1) % plots;
         }
         let t3 = now_ms();
         for (part, ms) in self
@@ -178,7 +192,10 @@ impl Page {
                 set_select(d, "preset", p.id);
             }
         }
-        set_text(d, "play", if s.clock().playing { "Pause" } else { "Play" });
+        if self.shown_playing != Some(s.clock().playing) {
+            self.shown_playing = Some(s.clock().playing);
+            set_text(d, "play", if s.clock().playing { "Pause" } else { "Play" });
+        }
         if self.shown_status != s.status() {
             self.shown_status = s.status().to_string();
             set_text(d, "status", s.status());
@@ -278,7 +295,9 @@ impl Page {
         let options = SceneOptions {
             contacts: s.view().contacts,
             highlight: Some(s.view().leg),
-            ..SceneOptions::default()
+            support: self.explain_drawing,
+            shadows: self.explain_drawing,
+            rule_arrows: self.explain_drawing,
         };
         if let Some(view) = self.view.as_mut() {
             let mut scene = carausius_render::scene(s.sim(), &options);

@@ -504,6 +504,16 @@ pub fn carausius_fast_forward(seconds: f64) {
     });
 }
 
+/// Simulates up to simulated time `t` (to the nearest step), to compare pages at one moment.
+#[wasm_bindgen]
+pub fn carausius_run_to(t: f64) {
+    with_app(|a| {
+        a.session.run_to(t);
+        a.show();
+        a.draw_plots();
+    });
+}
+
 /// Where something is drawn on the canvas, CSS pixels `[x, y]`, or null: `"body"` for the
 /// middle of the body, a leg name (`"R2"`) for the middle of that leg's tibia.
 #[wasm_bindgen]
@@ -526,6 +536,18 @@ pub fn carausius_show_insect(on: bool) {
     with_app(|a| {
         a.insect_shown = on;
         a.draw_3d();
+    });
+}
+
+/// Draws with or without what explains the walk (support polygon, shadows, rule arrows, the
+/// margin and timeline plots), and starts the frame figures afresh: to measure what it costs.
+#[wasm_bindgen]
+pub fn carausius_explain_drawing(on: bool) {
+    with_app(|a| {
+        a.explain_drawing = on;
+        a.next_plot = 0;
+        a.frame_parts = [0.0; 4];
+        a.frame_ms.clear();
     });
 }
 
