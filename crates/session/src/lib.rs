@@ -19,6 +19,7 @@ pub mod describe;
 pub mod explain;
 mod jobs;
 pub mod lesson;
+pub mod notes;
 
 use carausius_plot::{Figure, PathFrame, SweepPoint};
 use carausius_sim::controls::{self, Control};

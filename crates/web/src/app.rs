@@ -22,6 +22,8 @@ const PLOT_EVERY: f64 = 0.05;
 /// The plots redrawn in turn: step pattern, tarsus path, joint angles, stability margin,
 /// timeline.
 const PLOTS: usize = 5;
+/// What the page says until a preset is chosen.
+const FIRST_HINT: &str = "Try: choose Fig. 4a to see a leg held and the others wait, switch rule 1 off and watch the wave break, or click a lift-off on the step pattern to see which rules timed it.";
 /// Real time between two rewrites of the address bar's link, s.
 const LINK_EVERY: f64 = 0.3;
 
@@ -43,7 +45,7 @@ pub struct Page {
     link_written: Option<u64>,
     since_link: f64,
     last_plot_t: f64,
-    next_plot: usize,
+    pub next_plot: usize,
     /// Main-thread milliseconds of the last frames (for the page's own figures).
     pub frame_ms: VecDeque<f64>,
     /// What the last 3D frame drew: rule arrows, support polygon edges.
@@ -52,6 +54,13 @@ pub struct Page {
     pub explained: Option<String>,
     /// Compare mode, the lesson, the embedded view.
     pub class: Classroom,
+    /// The user dismissed the warnings of the link last opened.
+    warnings_dismissed: bool,
+    /// Draw the insect (off: the empty scene, for the image tests).
+    pub insect_shown: bool,
+    /// Draw what explains the walk: support polygon, shadows, rule arrows, the margin and
+    /// timeline plots (off: the page's drawing before them, to measure their cost).
+    pub explain_drawing: bool,
     /// `performance.now()` when the first frame with the insect was drawn.
     pub first_insect_frame: Option<f64>,
     /// Main-thread milliseconds spent, summed over frames: simulating (with the background
@@ -89,6 +98,9 @@ impl Page {
             drawn: (0, 0),
             explained: None,
             class: Classroom::default(),
+            warnings_dismissed: false,
+            insect_shown: true,
+            explain_drawing: true,
             first_insect_frame: None,
             frame_parts: [0.0; 4],
         };
@@ -96,8 +108,24 @@ impl Page {
         page
     }
 
-    /// Does what the user asked, and shows the result.
+    /// Hides the warnings until the next link is opened.
+    pub fn dismiss_warnings(&mut self) {
+        self.warnings_dismissed = true;
+        show(&self.doc, "warning-box", false);
+    }
+
+    /// Does what the user asked, and shows the result. The warnings of a link go with the
+    /// first change made after opening it.
     pub fn command(&mut self, c: Command) {
+        if matches!(c, Command::OpenLink { .. }) {
+            self.warnings_dismissed = false;
+        } else if !matches!(
+            c,
+            Command::Play | Command::Pause | Command::TogglePlay | Command::Step
+        ) && !self.session.warnings().is_empty()
+        {
+            self.dismiss_warnings();
+        }
         let redraw = matches!(c, Command::Step | Command::SelectLeg { .. });
         // The camera may have been turned by hand since: these set it again.
         if matches!(
@@ -150,7 +178,8 @@ impl Page {
         if t - self.last_plot_t >= PLOT_EVERY || t < self.last_plot_t {
             self.last_plot_t = t;
             self.draw_plot(self.next_plot);
-            self.next_plot = (self.next_plot + 1) % PLOTS;
+            let plots = if self.explain_drawing { PLOTS } else { 3 };
+            self.next_plot = (self.next_plot + 1) % plots;
         }
         let t3 = now_ms();
         for (part, ms) in self
@@ -171,9 +200,14 @@ impl Page {
         if self.shown_revision != Some(revision) {
             self.shown_revision = Some(revision);
             controls::show(d, self.class.controlled(s));
-            set_text(d, "warning", &s.warnings().join(" · "));
-            show(d, "warning", !s.warnings().is_empty());
-            set_text(d, "caption", s.preset().map_or("", |p| p.caption));
+            let warnings = carausius_session::notes::bounded_warnings(s.warnings());
+            set_text(d, "warning", &warnings.join(" · "));
+            show(
+                d,
+                "warning-box",
+                !warnings.is_empty() && !self.warnings_dismissed,
+            );
+            set_text(d, "caption", s.preset().map_or(FIRST_HINT, |p| p.caption));
             if let Some(p) = s.preset() {
                 set_select(d, "preset", p.id);
             }
@@ -201,10 +235,11 @@ impl Page {
             && self.shown_metrics != Some(s.metrics_time())
         {
             self.shown_metrics = Some(s.metrics_time());
-            set_text(d, "gait", &m.gait);
-            set_text(d, "tcs", &format!("{:.2}", m.tcs));
-            set_text(d, "swing", &format!("{:.3} s", m.swing_duration));
-            set_text(d, "stance", &format!("{:.3} s", m.stance_duration));
+            let text = carausius_session::notes::MetricsText::of(m);
+            set_text(d, "gait", &text.gait);
+            set_text(d, "tcs", &text.tcs);
+            set_text(d, "swing", &text.swing);
+            set_text(d, "stance", &text.stance);
             set_text(d, "in-swing", &m.max_legs_in_swing.to_string());
             let phases: Vec<String> = m
                 .legs
@@ -247,6 +282,7 @@ impl Page {
                         ViewHint::Top => View::Top,
                     };
                     view.camera.follow = v.follow;
+                    view.reframe();
                 }
                 self.shown_view = Some(v);
             }
@@ -280,10 +316,15 @@ impl Page {
         let options = SceneOptions {
             contacts: s.view().contacts,
             highlight: Some(s.view().leg),
-            ..SceneOptions::default()
+            support: self.explain_drawing,
+            shadows: self.explain_drawing,
+            rule_arrows: self.explain_drawing,
         };
         if let Some(view) = self.view.as_mut() {
             let mut scene = carausius_render::scene(s.sim(), &options);
+            if !self.insect_shown {
+                scene.parts.clear();
+            }
             self.drawn = (scene.arrows.len(), scene.support_edges);
             if s.view().footprints {
                 carausius_render::scene::add_footprints(&mut scene, &s.footprints());
