@@ -175,7 +175,7 @@ fn bad_lesson_files_say_why() {
 #[test]
 fn the_step_pattern_in_words_names_the_gait_and_every_leg() {
     let mut tripods = 0;
-    for speed in [20.0, 45.0, 70.0, 95.0, 120.0] {
+    for speed in [20.0, 40.0, 60.0, 80.0, 100.0] {
         for seed in [3, 4] {
             let mut s = Session::new();
             s.apply(Command::SetSeed { seed });
