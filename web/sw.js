@@ -22,8 +22,11 @@ self.addEventListener('fetch', (e) => {
   })());
 });
 
-// The page sends the files it loaded before this worker took over, to keep them too.
+// The page names the files it loaded before this worker took over; those not kept yet are kept
+// (a file fetched through this worker is kept already and not fetched again).
 self.addEventListener('message', (e) => {
   const urls = (e.data?.keep ?? []).filter((u) => new URL(u).origin === self.location.origin);
-  e.waitUntil(caches.open(CACHE).then((c) => c.addAll(urls)).catch(() => {}));
+  e.waitUntil(caches.open(CACHE).then(async (c) => {
+    for (const u of urls) if (!(await c.match(u))) await c.add(u).catch(() => {});
+  }));
 });

@@ -2,7 +2,7 @@
 //! together at t = 0, play, pause, step and change rate together, so what differs between
 //! their step patterns is what differs between their experiments.
 //!
-//! A comparison's link is A's link and B's joined by [`JOIN`]: `v2&…&vs&v2&off=1,1c`. Either
+//! A comparison's link is A's link and B's joined by [`JOIN`]: `v2&…&vs&v2&off=1`. Either
 //! side opens alone too ([`split`]), which is how the CLI runs one side of such a link.
 
 use crate::{Command, Session};
