@@ -184,7 +184,7 @@ test('a lesson: every step sets up its experiment, and the link to step 3 opens 
   try {
     assert.equal((await classroom(three.page)).step, 3);
     assert.equal(await three.page.inputValue('#preset'), lesson.steps[2].preset);
-    await three.page.waitForTimeout(400);
+    await three.page.waitForFunction(() => location.hash.startsWith('#v2'));
     assert.match(three.page.url(), /lesson=paper&step=3#v2/, 'the link keeps lesson and step');
   } finally { await three.context.close(); }
 });
