@@ -135,7 +135,7 @@ test('compare: rule 1 off on B changes B, not A; the link reopens both', async (
     assert.equal((await classroom(alone.page)).a.digest, s.a.digest, 'the same step pattern on A');
     await alone.context.close();
     // The link reopens both.
-    await page.waitForTimeout(400);
+    await page.waitForFunction(() => location.hash.includes('&vs&'));
     const url = page.url();
     assert.ok(url.includes('&vs&'), `the link carries both: ${url}`);
     const again = await open(url);
