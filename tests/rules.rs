@@ -1,0 +1,152 @@
+//! Each rule matters (MODEL.md section 3, "Legs are not identical clocks"): with the legs'
+//! step-to-step variability, switching one rule path off (all others on) degrades the
+//! coordination within 20 s of walking from the default start, each in its own measure, at
+//! two speeds over 20 seeds. The measure of each path (also in the README):
+//!
+//! | path | what degrades | measure ([`GaitMetrics`]) |
+//! | --- | --- | --- |
+//! | `1` | ipsilateral neighbours swing together | `ipsilateral_overlaps` |
+//! | `2` | the phases drift from cycle to cycle | `phase_scatter` |
+//! | `2c` | the two sides stop alternating | `contralateral_phase_error` |
+//! | `3` | the back-to-front wave on each side drifts apart | `phase_scatter` |
+//! | `3c` | the two sides stop alternating | `contralateral_phase_error` |
+//! | `4` | touchdowns scatter around the rostral leg's tarsus | `targeting_scatter` |
+//!
+//! Rule 1's contralateral path `1c` is off by default and not part of this.
+//!
+//! The measures and speeds were picked on seeds 3000–3019 (where each path's switch-off shows
+//! most); the test runs seeds 0–19. "Degrades": worse than with all rules on, same seed, in
+//! at least 15 of the 20 seeds, and on average by at least a quarter (the margin: at least
+//! 1 mm lower).
+
+use carausius_sim::{GaitMetrics, Scenario, Trace};
+use carausius_tests::*;
+
+const SEEDS: u64 = 20;
+
+/// Which way a measure gets worse, and its value.
+#[derive(Clone, Copy)]
+enum Measure {
+    IpsilateralOverlaps,
+    PhaseScatter,
+    ContralateralPhaseError,
+    WorstMargin,
+    TargetingScatter,
+}
+
+impl Measure {
+    fn of(self, m: &GaitMetrics) -> f64 {
+        match self {
+            Measure::IpsilateralOverlaps => m.ipsilateral_overlaps as f64,
+            Measure::PhaseScatter => m.phase_scatter,
+            Measure::ContralateralPhaseError => m.contralateral_phase_error,
+            Measure::WorstMargin => m.min_stability_margin.max(-50.0),
+            Measure::TargetingScatter => m.targeting_scatter,
+        }
+    }
+
+    /// True if `off` is worse than `on`.
+    fn worse(self, off: f64, on: f64) -> bool {
+        match self {
+            Measure::WorstMargin => off < on,
+            _ => off > on,
+        }
+    }
+
+    /// True if the mean `off` is worse than the mean `on` by the test's margin.
+    fn clearly_worse(self, off: f64, on: f64) -> bool {
+        match self {
+            Measure::WorstMargin => off <= on - 1.0,
+            _ => off >= 1.25 * on && off > on,
+        }
+    }
+}
+
+/// The measure over 2–22 s of the default walk at `speed`, with `path` switched off.
+fn measure(speed: f64, seed: u64, path: Option<&str>, m: Measure) -> f64 {
+    let mut s = Scenario {
+        speed,
+        duration: 22.0,
+        seed,
+        ..Scenario::default()
+    };
+    if let Some(k) = path {
+        s.coordination.path_mut(k).unwrap().enabled = false;
+    }
+    let trace = Trace::record(&s, SAMPLE).unwrap();
+    m.of(&GaitMetrics::compute(&trace, 2.0))
+}
+
+fn check(path: &str, m: Measure, speeds: [f64; 2]) {
+    for v in speeds {
+        let on: Vec<f64> = (0..SEEDS).map(|s| measure(v, s, None, m)).collect();
+        let off: Vec<f64> = (0..SEEDS).map(|s| measure(v, s, Some(path), m)).collect();
+        let worse = off
+            .iter()
+            .zip(&on)
+            .filter(|(a, b)| m.worse(**a, **b))
+            .count();
+        let mean = |x: &[f64]| x.iter().sum::<f64>() / x.len() as f64;
+        let (a, b) = (mean(&off), mean(&on));
+        eprintln!("path {path} off at {v} mm/s: {a:.3} vs {b:.3} on, worse in {worse} of {SEEDS}");
+        assert!(
+            worse >= 15 && m.clearly_worse(a, b),
+            "path {path} at {v} mm/s: off {a:.3} vs on {b:.3}, worse in {worse} of {SEEDS}"
+        );
+    }
+}
+
+#[test]
+fn with_all_rules_on_ipsilateral_neighbours_never_swing_together() {
+    for v in [20.0, 40.0, 80.0] {
+        for seed in 0..SEEDS {
+            let n = measure(v, seed, None, Measure::IpsilateralOverlaps);
+            assert_eq!(n, 0.0, "{v} mm/s, seed {seed}");
+        }
+    }
+}
+
+#[test]
+fn without_rule_1_ipsilateral_neighbours_swing_together() {
+    check("1", Measure::IpsilateralOverlaps, [20.0, 80.0]);
+}
+
+#[test]
+fn without_rule_2_the_phases_drift() {
+    check("2", Measure::PhaseScatter, [20.0, 40.0]);
+}
+
+#[test]
+fn without_rule_2c_the_sides_stop_alternating() {
+    check("2c", Measure::ContralateralPhaseError, [80.0, 100.0]);
+}
+
+#[test]
+fn without_rule_3_the_wave_drifts_apart() {
+    check("3", Measure::PhaseScatter, [20.0, 40.0]);
+}
+
+/// Rule 3 off also costs static support at slow walking, but not in enough seeds for the
+/// test's criterion (seeds 0–19 at 20 mm/s: worse in 14 of 20, mean worst margin 0.7 mm
+/// against 3.4 mm): reported, not asserted beyond the mean.
+#[test]
+fn without_rule_3_the_worst_margin_falls_on_average() {
+    let mean = |path| {
+        (0..SEEDS)
+            .map(|s| measure(20.0, s, path, Measure::WorstMargin))
+            .sum::<f64>()
+            / SEEDS as f64
+    };
+    let (off, on) = (mean(Some("3")), mean(None));
+    assert!(off <= on - 1.0, "off {off:.2} vs on {on:.2}");
+}
+
+#[test]
+fn without_rule_3c_the_sides_stop_alternating() {
+    check("3c", Measure::ContralateralPhaseError, [20.0, 40.0]);
+}
+
+#[test]
+fn without_rule_4_touchdowns_scatter() {
+    check("4", Measure::TargetingScatter, [20.0, 80.0]);
+}
