@@ -172,7 +172,7 @@ fn bad_input_gives_one_line_naming_the_flag_and_exit_2() {
         assert!(!err.contains("panicked"));
     }
     // A range names the range.
-    assert!(stderr(&carausius(&["run", "--speed", "400"])).contains("between 0 and 150"));
+    assert!(stderr(&carausius(&["run", "--speed", "400"])).contains("between 0 and 100"));
 }
 
 #[test]
