@@ -141,8 +141,11 @@ pub struct Simulation {
     leg_offset: [f64; 6],
     /// The centre of mass projects inside the support polygon (stage 5 of the last step).
     supported: bool,
-    /// Static stability margin at the end of the last step, mm.
+    /// Static stability margin, mm, as last computed exactly, with the pose and the tarsi on
+    /// the ground at that moment (see `support_may_change`).
     margin: f64,
+    margin_pose: Pose,
+    margin_contacts: u8,
 }
 
 /// Why a simulation cannot start.
@@ -262,6 +265,8 @@ impl Simulation {
             leg_offset,
             supported: true,
             margin: 0.0,
+            margin_pose: Pose::default(),
+            margin_contacts: 0,
         };
         // Settle the body on its legs (the equilibrium depends on where the tarsi stand, which
         // depends on the pose; two rounds converge to well below a micrometre).
@@ -274,7 +279,7 @@ impl Simulation {
                 return Err(StartError::OutOfReach(LegId::from_index(i)));
             }
         }
-        sim.margin = sim.stability_margin();
+        sim.update_margin();
         sim.supported = sim.margin >= 0.0;
         Ok(sim)
     }
@@ -384,6 +389,33 @@ impl Simulation {
         body::stability_margin((c.x, c.y), &pts[..n])
     }
 
+    fn contact_mask(&self) -> u8 {
+        (0..6).fold(0, |m, i| m | ((self.legs[i].contact as u8) << i))
+    }
+
+    fn update_margin(&mut self) {
+        self.margin = self.stability_margin();
+        self.margin_pose = self.pose;
+        self.margin_contacts = self.contact_mask();
+    }
+
+    /// False when the sign of the margin cannot have changed since it was last computed: the
+    /// same tarsi on the ground, and the body moved too little. (An optimisation: the hull is
+    /// the costliest part of the support stage.) The bound: the centre of mass moves by the
+    /// body's travel; stance tarsi stay put in the world, but a held or dragged one moves with
+    /// the body (hence twice the travel); a tilt moves the projections of points up to 50 mm
+    /// from the body's origin, and a change of height does so on a tilted body.
+    fn support_may_change(&self) -> bool {
+        if !self.margin.is_finite() || self.contact_mask() != self.margin_contacts {
+            return true;
+        }
+        let (a, b) = (self.pose, self.margin_pose);
+        let moved = 2.0 * (a.x - b.x).abs()
+            + MAX_TILT * (a.height - b.height).abs()
+            + 50.0 * ((a.pitch - b.pitch).abs() + (a.roll - b.roll).abs());
+        moved >= self.margin.abs() - 1e-9
+    }
+
     fn is_held(&self, leg: usize, t: f64) -> bool {
         self.scenario
             .holds
@@ -456,7 +488,9 @@ impl Simulation {
         self.touch(v);
         self.keep_body_above_ground();
         // 5. support
-        self.margin = self.stability_margin();
+        if self.support_may_change() {
+            self.update_margin();
+        }
         let supported = self.margin >= 0.0;
         if supported != self.supported {
             self.supported = supported;
