@@ -34,6 +34,16 @@ pub struct SweepArgs {
     /// Write the figure (stance and swing duration, and TCS, against speed) here.
     #[arg(long, value_name = "PATH")]
     pub svg: Option<PathBuf>,
+    /// Write the gait table against speed (Markdown: swing, stance, phases, most legs in
+    /// swing, TCS, worst margin, time unsupported, steps to recovery; over the second axis:
+    /// means, the most and the worst) here.
+    #[arg(long, value_name = "PATH")]
+    pub table: Option<PathBuf>,
+    /// Write the robustness map here (SVG): one cell per run, speed across, the second axis
+    /// down, coloured by the worst stability margin; a cross where ipsilateral neighbours
+    /// swung together.
+    #[arg(long, value_name = "PATH")]
+    pub map: Option<PathBuf>,
     /// Threads (default: all cores).
     #[arg(long, value_name = "N")]
     pub jobs: Option<usize>,
@@ -253,6 +263,7 @@ pub fn run(a: SweepArgs) -> Result<(), Failure> {
     let speeds = a.speeds.0.clone();
     let vary = a.vary.clone();
     let mut points = Vec::with_capacity(total);
+    let mut cells: Vec<Cell> = Vec::with_capacity(total);
     let mut write_error = None;
     std::thread::scope(|scope| {
         scope.spawn(move || {
@@ -289,6 +300,12 @@ pub fn run(a: SweepArgs) -> Result<(), Failure> {
                     write_error = out.write_all(csv_row(next, &row).as_bytes()).err();
                 }
                 if let Ok(m) = &row.metrics {
+                    cells.push(Cell {
+                        speed_index: next / per_speed,
+                        row: next % per_speed,
+                        label: row.label.clone(),
+                        metrics: m.clone(),
+                    });
                     points.push(SweepPoint {
                         speed: row.speed,
                         group: row.label.clone(),
@@ -314,6 +331,138 @@ pub fn run(a: SweepArgs) -> Result<(), Failure> {
         std::fs::write(path, svg)
             .map_err(|e| Failure::Io(format!("cannot write {}: {e}", path.display())))?;
     }
+    let write = |path: &PathBuf, text: String| {
+        std::fs::write(path, text)
+            .map_err(|e| Failure::Io(format!("cannot write {}: {e}", path.display())))
+    };
+    if let Some(path) = &a.table {
+        write(path, gait_table(&a.speeds.0, &cells))?;
+    }
+    if let Some(path) = &a.map {
+        write(path, robustness_map(&a.speeds.0, per_speed, &cells))?;
+    }
     eprintln!("{total} runs of {duration} s");
     Ok(())
+}
+
+/// One finished run's place in the grid and its measures.
+struct Cell {
+    speed_index: usize,
+    row: usize,
+    label: String,
+    metrics: GaitMetrics,
+}
+
+/// The gait table against speed, Markdown (see `--table`).
+fn gait_table(speeds: &[f64], cells: &[Cell]) -> String {
+    use carausius_sim::LegId;
+    use carausius_sim::metrics::circular_mean;
+    let mut t = String::from(
+        "| speed mm/s | runs | gait | swing s | stance s | phase L1 L2 L3 R1 R2 R3 | most legs in swing | TCS | worst margin mm | time unsupported s | steps to recovery |\n",
+    );
+    t.push_str("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
+    for (k, v) in speeds.iter().enumerate() {
+        let runs: Vec<&GaitMetrics> = cells
+            .iter()
+            .filter(|c| c.speed_index == k)
+            .map(|c| &c.metrics)
+            .collect();
+        if runs.is_empty() {
+            continue;
+        }
+        let n = runs.len() as f64;
+        let mean = |f: &dyn Fn(&GaitMetrics) -> f64| runs.iter().map(|m| f(m)).sum::<f64>() / n;
+        let mut gaits: Vec<&str> = runs.iter().map(|m| m.gait.as_str()).collect();
+        gaits.sort();
+        gaits.dedup();
+        let phases: Vec<String> = LegId::ALL
+            .iter()
+            .map(|l| {
+                let p = circular_mean(runs.iter().map(|m| m.legs[l.index()].phase));
+                format!("{:.2}", p.unwrap_or(0.0))
+            })
+            .collect();
+        let recovery = runs
+            .iter()
+            .map(|m| m.steps_to_recovery)
+            .try_fold(0, |a, r| r.map(|r| a.max(r)))
+            .map_or("never".to_string(), |r| r.to_string());
+        t.push_str(&format!(
+            "| {v} | {} | {} | {:.3} | {:.3} | {} | {} | {:.2} | {:.2} | {:.3} | {} |\n",
+            runs.len(),
+            gaits.join(", "),
+            mean(&|m| m.swing_duration),
+            mean(&|m| m.stance_duration),
+            phases.join(" "),
+            runs.iter().map(|m| m.max_legs_in_swing).max().unwrap_or(0),
+            mean(&|m| m.tcs),
+            runs.iter()
+                .map(|m| m.min_stability_margin)
+                .fold(f64::INFINITY, f64::min),
+            runs.iter().map(|m| m.time_unsupported).sum::<f64>(),
+            recovery
+        ));
+    }
+    t
+}
+
+/// The robustness map, SVG (see `--map`): worst margin from red (unsupported) through white
+/// (0) to green (4 mm or more).
+fn robustness_map(speeds: &[f64], rows: usize, cells: &[Cell]) -> String {
+    let (cw, ch, left, top) = (36.0, 14.0, 90.0, 40.0);
+    let width = left + cw * speeds.len() as f64 + 20.0;
+    let height = top + ch * rows as f64 + 50.0;
+    let mut s = format!(
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{width}\" height=\"{height}\" font-family=\"sans-serif\" font-size=\"11\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n<text x=\"{left}\" y=\"16\" font-size=\"13\">Worst stability margin per run (red: support lost; ×: ipsilateral neighbours swung together)</text>\n"
+    );
+    for c in cells {
+        let m = &c.metrics;
+        let x = left + cw * c.speed_index as f64;
+        let y = top + ch * c.row as f64;
+        let g = m.min_stability_margin;
+        let colour = if g < 0.0 || g.is_nan() {
+            "rgb(215,48,39)".to_string()
+        } else {
+            let f = (g / 4.0).clamp(0.0, 1.0);
+            let mix = |a: f64, b: f64| (a + (b - a) * f).round() as u8;
+            format!(
+                "rgb({},{},{})",
+                mix(255.0, 26.0),
+                mix(255.0, 152.0),
+                mix(255.0, 80.0)
+            )
+        };
+        s.push_str(&format!(
+            "<rect x=\"{x}\" y=\"{y}\" width=\"{cw}\" height=\"{ch}\" fill=\"{colour}\" stroke=\"#ccc\"><title>{} mm/s {}: margin {:.2} mm, unsupported {:.3} s, {} overlaps</title></rect>\n",
+            speeds[c.speed_index], c.label, g, m.time_unsupported, m.ipsilateral_overlaps
+        ));
+        if m.ipsilateral_overlaps > 0 {
+            s.push_str(&format!(
+                "<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">×</text>\n",
+                x + cw / 2.0,
+                y + ch - 3.0
+            ));
+        }
+        if c.speed_index == 0 {
+            s.push_str(&format!(
+                "<text x=\"{}\" y=\"{}\" text-anchor=\"end\">{}</text>\n",
+                left - 4.0,
+                y + ch - 3.0,
+                c.label
+            ));
+        }
+    }
+    for (k, v) in speeds.iter().enumerate() {
+        s.push_str(&format!(
+            "<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{v}</text>\n",
+            left + cw * (k as f64 + 0.5),
+            top + ch * rows as f64 + 14.0
+        ));
+    }
+    s.push_str(&format!(
+        "<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">walking speed, mm/s</text>\n</svg>\n",
+        left + cw * speeds.len() as f64 / 2.0,
+        top + ch * rows as f64 + 34.0
+    ));
+    s
 }
