@@ -399,4 +399,44 @@ mod tests {
         assert!(pep > plan.pep);
         assert!(pep <= aep - plan.length() / 6.0 + 1e-12);
     }
+
+    #[test]
+    fn rule3_grows_with_the_senders_progress_and_rule4_aims_at_the_last_foothold() {
+        let c = Coordination::default();
+        let n = Neighbours::new(&c.graph);
+        let plan = StepPlan {
+            lateral: 15.0,
+            aep: 8.0,
+            pep: -8.0,
+        };
+        let shift3 = |progress: f64| {
+            let mut s = [standing(0.0); 6];
+            s[LegId::L1.index()].progress = progress;
+            c.thresholds(LegId::L2.index(), &plan, &n, &s, 0.4).2[4]
+        };
+        assert_eq!(shift3(0.3), 0.0, "nothing before the onset");
+        assert!(0.0 < shift3(0.6) && shift3(0.6) < shift3(0.9), "graded");
+        let full = c.rule3_ipsi.gain * plan.length();
+        assert!(
+            (shift3(1.0) - full).abs() < 1e-9,
+            "the gain at the sender's thPEP"
+        );
+        // Rule 4 while the sender swings: the target stays where it last stood.
+        let mut s = [standing(0.0); 6];
+        s[LegId::L1.index()].foothold = -4.0;
+        let standing_shift = c.thresholds(LegId::L2.index(), &plan, &n, &s, 0.4).2[6];
+        s[LegId::L1.index()].swinging = true;
+        s[LegId::L1.index()].x = 20.0;
+        let swinging_shift = c.thresholds(LegId::L2.index(), &plan, &n, &s, 0.4).2[6];
+        assert_eq!(standing_shift, swinging_shift);
+        assert!((standing_shift - c.rule4.gain * 4.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn the_papers_paths_are_on_and_rule1_contralateral_is_off() {
+        let c = Coordination::default();
+        for ((key, _), p) in PATHS.iter().zip(c.paths()) {
+            assert_eq!(p.enabled, *key != "1c", "{key}");
+        }
+    }
 }

@@ -88,9 +88,10 @@ pub struct Scenario {
     /// Seed of every random choice (random starts, step-to-step variability; rough ground
     /// takes its own).
     pub seed: u64,
-    /// Step-to-step variability of the legs, in units of the stick insect's (1 = the scatter
-    /// of PEP and AEP in the walking animal, see [`StepParams`]; 0 = the noise-free model).
-    /// Range [`VARIABILITY_RANGE`].
+    /// Step-to-step variability of the legs, as a factor on the intrinsic scatter of
+    /// [`StepParams`] (1 = the default, which leaves the PEP scattering by up to about 1 mm,
+    /// less than in the animal; see there; 0 = the noise-free model of the paper). Range
+    /// [`VARIABILITY_RANGE`].
     pub variability: f64,
     pub terrain: Terrain,
     pub start: StartPosture,
@@ -430,6 +431,32 @@ mod tests {
         assert_eq!(
             s.validate().unwrap_err().field,
             "coordination.rule2_contra.gain"
+        );
+    }
+
+    #[test]
+    fn variability_is_validated_and_zero_gives_the_noise_free_model() {
+        let mut s = Scenario {
+            variability: 3.5,
+            ..Scenario::default()
+        };
+        assert_eq!(s.validate().unwrap_err().field, "variability");
+        s.variability = 0.0;
+        s.duration = 3.0;
+        let t = crate::Trace::record(&s, 0.01).unwrap();
+        // From the default start the seed draws only the legs' variability: without it the
+        // seed changes nothing, with it the run differs.
+        let mut other = s.clone();
+        other.seed = 99;
+        assert_eq!(
+            crate::Trace::record(&other, 0.01).unwrap().digest(),
+            t.digest()
+        );
+        s.variability = 1.0;
+        other.variability = 1.0;
+        assert_ne!(
+            crate::Trace::record(&s, 0.01).unwrap().digest(),
+            crate::Trace::record(&other, 0.01).unwrap().digest()
         );
     }
 }

@@ -86,9 +86,12 @@ impl StepPlan {
 ///   intrinsic standard deviation of 1 mm for thPEP and 0.5 mm for thAEP, drawn afresh for
 ///   every step, and a fixed offset of each leg's thPEP with a standard deviation of 0.5 mm
 ///   (left and right legs, and individuals, differ: Cruse 1976b), which gives each leg its own
-///   step length and so its own free period. With the rules the PEP then scatters by about
-///   2 mm and the AEP by about 1 mm (see the README's gait table). All are scaled by
-///   [`crate::Scenario::variability`].
+///   step length and so its own free period. All are scaled by
+///   [`crate::Scenario::variability`]. A deviation: with the rules the model's PEP then
+///   scatters by 0.3–0.7 mm (s.d., per leg) at 20–40 mm/s and 0.8–1.3 mm at 80 mm/s, its AEP
+///   by about 0.5 mm: less than the animal's few millimetres. At twice these values the tuned
+///   rules no longer kept ipsilateral neighbours from swinging together (tuning runs), so the
+///   default stays at the largest scatter the coordination held.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct StepParams {
