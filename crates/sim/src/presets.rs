@@ -55,7 +55,7 @@ pub const PRESETS: &[Preset] = &[
     Preset {
         id: "fig3a",
         name: "Fig. 3a: fast walking, tripod",
-        caption: "At 100 mm/s L1, R2 and L3 swing together, then R1, L2 and R3: a tripod (TCS near 1).",
+        caption: "At 100 mm/s L1, R2 and L3 swing together, then R1, L2 and R3: a tripod (TCS about 0.7: the legs' step-to-step variability keeps the three from swinging exactly together).",
         scenario: || walk(100.0),
         leg: LegId::R2,
         view: ViewHint::Orbit,
