@@ -47,9 +47,12 @@ pub struct ScenarioArgs {
     /// Simulated time, s (0 to 3600).
     #[arg(long, value_name = "S", value_parser = duration, allow_negative_numbers = true)]
     pub duration: Option<f64>,
-    /// Seed of the random start and of rough ground.
+    /// Seed of the random start, of the legs' step-to-step variability and of rough ground.
     #[arg(long, value_name = "N")]
     pub seed: Option<u64>,
+    /// Step-to-step variability of the legs: 1 the default, 0 the noise-free model of the paper.
+    #[arg(long, value_name = "FACTOR", value_parser = variability, allow_negative_numbers = true)]
+    pub variability: Option<f64>,
     /// Start posture: default, random or contralateral-equal.
     #[arg(long, value_name = "POSTURE", value_parser = start)]
     pub start: Option<StartPosture>,
@@ -102,6 +105,9 @@ impl ScenarioArgs {
         }
         if let Some(v) = self.seed {
             s.seed = v;
+        }
+        if let Some(v) = self.variability {
+            s.variability = v;
         }
         if let Some(v) = &self.start {
             s.start = v.clone();
@@ -158,6 +164,15 @@ fn within(v: f64, what: &str, (lo, hi): (f64, f64), unit: &str) -> Result<f64, S
 
 pub fn speed(s: &str) -> Result<f64, String> {
     in_range(s, "speed", SPEED_RANGE, " mm/s").map_err(|e| format!("{e} ({SPEED_LIMIT_REASON})"))
+}
+
+pub fn variability(s: &str) -> Result<f64, String> {
+    in_range(
+        s,
+        "variability",
+        carausius_sim::scenario::VARIABILITY_RANGE,
+        "",
+    )
 }
 
 pub fn duration(s: &str) -> Result<f64, String> {
