@@ -56,9 +56,6 @@ pub struct LegState {
     pub dragging: bool,
     /// Held by a perturbation this step.
     pub held: bool,
-    /// Each rule path's current shift of this leg's threshold, mm, in the order of
-    /// [`crate::coordination::PATHS`] (rule 4: of thAEP; the others: of thPEP).
-    pub shifts: [f64; 7],
     /// This step's random offsets of thPEP and thAEP (step-to-step variability), mm.
     pub pep_noise: f64,
     pub aep_noise: f64,
@@ -135,6 +132,9 @@ pub struct Simulation {
     /// The body frame of the last pose whose angles were evaluated (a cache: the
     /// trigonometry of pitch and roll is the costliest part of a step).
     frame: Frame,
+    /// Each rule path's current shift of each leg's threshold, mm (see [`Self::rule_shifts`];
+    /// kept here rather than in [`LegState`], which a step copies).
+    shifts: [[f64; 7]; 6],
     /// Each leg's own stream of step-to-step variability, from the scenario's seed.
     noise: [SplitMix64; 6],
     /// Each leg's fixed thPEP offset (its own step length), mm.
@@ -236,7 +236,6 @@ impl Simulation {
                 since_lift_off: 1e3,
                 dragging: false,
                 held: false,
-                shifts: [0.0; 7],
                 pep_noise: vary * s.step.pep_scatter * gauss(&mut noise[l.index()]),
                 aep_noise: vary * s.step.aep_scatter * gauss(&mut noise[l.index()]),
                 foothold: pos.x,
@@ -261,6 +260,7 @@ impl Simulation {
             n_events: 0,
             frame: Frame::new(Pose::default()),
             scenario: s,
+            shifts: [[0.0; 7]; 6],
             noise,
             leg_offset,
             supported: true,
@@ -366,7 +366,7 @@ impl Simulation {
     /// [`crate::coordination::PATHS`]: rule 4's is its shift of thAEP, the others' of thPEP
     /// (before thPEP is kept L/6 behind thAEP).
     pub fn rule_shifts(&self, leg: LegId) -> [f64; 7] {
-        self.legs[leg.index()].shifts
+        self.shifts[leg.index()]
     }
 
     /// True while the centre of mass projects inside the support polygon (as of the end of the
@@ -554,7 +554,7 @@ impl Simulation {
         };
         leg.th_aep = aep;
         leg.th_pep = pep;
-        leg.shifts = shifts;
+        self.shifts[i] = shifts;
         leg.dragging = false;
         let vx_before = leg.filters.velocity(swing_speed, v);
 
