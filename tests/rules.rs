@@ -15,7 +15,9 @@
 //! Rule 1's contralateral path `1c` is off by default and not part of this.
 //!
 //! The measures and speeds were picked on seeds 3000–3019 (where each path's switch-off shows
-//! most); the test runs seeds 0–19. "Degrades": worse than with all rules on, same seed, in
+//! most); the test runs seeds 0–19. Rule 3's measure is the exception: worst margin, picked
+//! on 3000–3019, did not hold on seeds 0–19 (worse in 14 of 20), and phase scatter was then
+//! chosen with 0–19 in view; so rule 3 is tested on seeds 500–519, which no choice has seen. "Degrades": worse than with all rules on, same seed, in
 //! at least 15 of the 20 seeds, and on average by at least a quarter (the margin: at least
 //! 1 mm lower).
 
@@ -23,6 +25,9 @@ use carausius_sim::{GaitMetrics, Scenario, Trace};
 use carausius_tests::*;
 
 const SEEDS: u64 = 20;
+/// The test seeds: 0–19, and for rule 3 (see above) 500–519.
+const TEST_SEEDS: std::ops::Range<u64> = 0..SEEDS;
+const FRESH_SEEDS: std::ops::Range<u64> = 500..500 + SEEDS;
 
 /// Which way a measure gets worse, and its value.
 #[derive(Clone, Copy)]
@@ -77,10 +82,13 @@ fn measure(speed: f64, seed: u64, path: Option<&str>, m: Measure) -> f64 {
     m.of(&GaitMetrics::compute(&trace, 2.0))
 }
 
-fn check(path: &str, m: Measure, speeds: [f64; 2]) {
+fn check(path: &str, m: Measure, speeds: [f64; 2], seeds: std::ops::Range<u64>) {
     for v in speeds {
-        let on: Vec<f64> = (0..SEEDS).map(|s| measure(v, s, None, m)).collect();
-        let off: Vec<f64> = (0..SEEDS).map(|s| measure(v, s, Some(path), m)).collect();
+        let on: Vec<f64> = seeds.clone().map(|s| measure(v, s, None, m)).collect();
+        let off: Vec<f64> = seeds
+            .clone()
+            .map(|s| measure(v, s, Some(path), m))
+            .collect();
         let worse = off
             .iter()
             .zip(&on)
@@ -108,31 +116,36 @@ fn with_all_rules_on_ipsilateral_neighbours_never_swing_together() {
 
 #[test]
 fn without_rule_1_ipsilateral_neighbours_swing_together() {
-    check("1", Measure::IpsilateralOverlaps, [20.0, 80.0]);
+    check("1", Measure::IpsilateralOverlaps, [20.0, 80.0], TEST_SEEDS);
 }
 
 #[test]
 fn without_rule_2_the_phases_drift() {
-    check("2", Measure::PhaseScatter, [20.0, 40.0]);
+    check("2", Measure::PhaseScatter, [20.0, 40.0], TEST_SEEDS);
 }
 
 #[test]
 fn without_rule_2c_the_sides_stop_alternating() {
-    check("2c", Measure::ContralateralPhaseError, [80.0, 100.0]);
+    check(
+        "2c",
+        Measure::ContralateralPhaseError,
+        [80.0, 100.0],
+        TEST_SEEDS,
+    );
 }
 
 #[test]
 fn without_rule_3_the_wave_drifts_apart() {
-    check("3", Measure::PhaseScatter, [20.0, 40.0]);
+    check("3", Measure::PhaseScatter, [20.0, 40.0], FRESH_SEEDS);
 }
 
 /// Rule 3 off also costs static support at slow walking, but not in enough seeds for the
 /// test's criterion (seeds 0–19 at 20 mm/s: worse in 14 of 20, mean worst margin 0.7 mm
-/// against 3.4 mm): reported, not asserted beyond the mean.
+/// against 3.4 mm): asserted on the mean only, over the fresh seeds.
 #[test]
 fn without_rule_3_the_worst_margin_falls_on_average() {
     let mean = |path| {
-        (0..SEEDS)
+        FRESH_SEEDS
             .map(|s| measure(20.0, s, path, Measure::WorstMargin))
             .sum::<f64>()
             / SEEDS as f64
@@ -143,10 +156,15 @@ fn without_rule_3_the_worst_margin_falls_on_average() {
 
 #[test]
 fn without_rule_3c_the_sides_stop_alternating() {
-    check("3c", Measure::ContralateralPhaseError, [20.0, 40.0]);
+    check(
+        "3c",
+        Measure::ContralateralPhaseError,
+        [20.0, 40.0],
+        TEST_SEEDS,
+    );
 }
 
 #[test]
 fn without_rule_4_touchdowns_scatter() {
-    check("4", Measure::TargetingScatter, [20.0, 80.0]);
+    check("4", Measure::TargetingScatter, [20.0, 80.0], TEST_SEEDS);
 }
