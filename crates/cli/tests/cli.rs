@@ -222,7 +222,7 @@ fn sweep_writes_a_row_per_run_in_order_and_a_figure() {
     assert_eq!(rows.len(), 6);
     for (i, r) in rows.iter().enumerate() {
         assert!(
-            r.starts_with(&format!("{i},\"v1&")),
+            r.starts_with(&format!("{i},\"v2&")),
             "row {i} in order: {r}"
         );
     }
