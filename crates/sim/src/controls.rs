@@ -153,7 +153,8 @@ pub const SEED: Control = Control {
     reason: "",
 };
 
-/// Gain of a rule path, in step lengths (each path's default is in `Coordination::default`).
+/// Gain of a rule path, in step lengths (each path's default is in `Coordination::default`;
+/// the tuned gains have two decimals).
 pub const GAIN: Control = Control {
     field: "coordination.*.gain",
     key: "g",
@@ -161,7 +162,7 @@ pub const GAIN: Control = Control {
     unit: "",
     range: (0.0, 2.0),
     default: 1.0,
-    step: 0.05,
+    step: 0.01,
     reason: "",
 };
 
