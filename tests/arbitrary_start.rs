@@ -81,11 +81,20 @@ fn recovers(trace: &Trace, normal: &[f64; 6]) -> Result<(), Failure> {
 
 /// Every start at one speed: (start, seed, outcome).
 fn outcomes(speed: f64) -> Vec<(StartPosture, u64, Result<(), Failure>)> {
-    let base = walk(speed, 40.0);
+    outcomes_from(walk(speed, 40.0), 0)
+}
+
+/// Every start from scenario `base`, with the seeds counted from `first_seed`.
+fn outcomes_from(
+    base: carausius_sim::Scenario,
+    first_seed: u64,
+) -> Vec<(StartPosture, u64, Result<(), Failure>)> {
+    let speed = base.speed;
     let normal = signature(&record(&base), 15.0);
-    let starts = (0..RANDOM_STARTS)
+    let seeds = |n: u64| first_seed..first_seed + n;
+    let starts = seeds(RANDOM_STARTS)
         .map(|seed| (StartPosture::Random, seed))
-        .chain((0..EQUAL_STARTS).map(|seed| (StartPosture::ContralateralEqual, seed)));
+        .chain(seeds(EQUAL_STARTS).map(|seed| (StartPosture::ContralateralEqual, seed)));
     starts
         .map(|(start, seed)| {
             // Long enough for five steps of the slowest start and three periods after (a
@@ -114,6 +123,28 @@ fn speeds() -> impl Iterator<Item = f64> {
 /// 10 mm/s 0, 15: 28, 20: 47, 25: 52, 30: 54, 35: 57, 40–45: 59, 50: 49, 55: 37, 60: 50,
 /// 65: 56, 70–80: 59, 85–100: 60 of 60. A known deviation from the paper's Fig. 4b claim at
 /// slow speeds.
+///
+/// Why (measured with `tune_on_other_seeds` on seeds 4000+, which no check here uses): below
+/// 20 mm/s the default start itself holds no pattern. Against its own mean phases from 15 s
+/// on, its worst cycle is 0.48 at 10 mm/s and 0.50 at 15 mm/s, and with six noise seeds the
+/// front legs' contralateral phase (R1 against L1) ends anywhere from 0.10 to 0.87: the
+/// contralateral phase is neutral there, not an attractor. At 20 mm/s it still ends at 0.19
+/// to 0.87; at 25–40 mm/s at 0.20–0.32 (the default run's worst cycle 0.07–0.08); at 50–60
+/// mm/s at about 1/3 or its mirror 2/3; from 70 mm/s at 0.5. The likely reason: at slow
+/// walking each side is its own oscillator, the middle leg lifting by rule 3 from the front
+/// leg and its touchdown releasing the front leg by rule 2, a loop that the weaker
+/// contralateral paths cannot pull. In support: with ipsilateral rule 2 off, the contralateral phase at 15 mm/s ends at 0.46–0.60 for the
+/// same seeds, as in the animal. But no change of the contralateral gains and onsets, nor of
+/// ipsilateral rule 2's gain, window or onset, raised the count at every slow speed at once
+/// (21 random settings around the defaults and 15 chosen by hand: none beat them on 10, 15,
+/// 20, 50 and 55 mm/s together; rule 2 ipsilateral off with rule 3c at 0.55 L gives 31 of 60
+/// at 10 mm/s and 29 at 15, but 22 at 20 mm/s). At 55–80 mm/s the default run's own cycles scatter by
+/// 0.11–0.12 around its mean, so part of the shortfall there is the legs' variability, not
+/// another pattern. Without variability the slow gait has two stable contralateral phases:
+/// at 20 mm/s the default start settles with R1 at 0.17 against L1 (worst cycle 0.000),
+/// while half of ten random starts settle with R1 at 0.47–0.52, the animal's alternation,
+/// which this check counts as a failure; at 10 mm/s even the noise-free default run repeats
+/// no pattern (worst cycle 0.46 against its own mean).
 const UNIQUE_PATTERN_FROM: f64 = 65.0;
 
 #[test]
@@ -159,4 +190,84 @@ fn random_and_contralateral_equal_starts_recover_at_every_5_mm_per_s() {
         "{}",
         pattern.join("\n")
     );
+}
+
+/// A tuning aid, not a check: the same counts on seeds from 4000 on, which no test uses, with
+/// the scenario patched by the JSON object in `CARAUSIUS_TUNE` (e.g.
+/// `{"coordination":{"rule3_contra":{"enabled":true,"gain":0.5}}}`) at the speeds listed in
+/// `CARAUSIUS_TUNE_SPEEDS` (default 10,15,20,50,55). Run with
+/// `cargo test --release -p carausius-tests --test arbitrary_start -- --ignored --nocapture`.
+#[test]
+#[ignore]
+fn tune_on_other_seeds() {
+    let patch: serde_json::Value = std::env::var("CARAUSIUS_TUNE")
+        .map(|s| serde_json::from_str(&s).expect("CARAUSIUS_TUNE is a JSON object"))
+        .unwrap_or(serde_json::json!({}));
+    let speeds = std::env::var("CARAUSIUS_TUNE_SPEEDS").unwrap_or("10,15,20,50,55".into());
+    let (mut good, mut abnormal) = (0, 0);
+    for v in speeds
+        .split(',')
+        .map(|v| v.trim().parse::<f64>().expect("a speed"))
+    {
+        let mut base = serde_json::to_value(walk(v, 40.0)).unwrap();
+        merge(&mut base, &patch);
+        let base: carausius_sim::Scenario = serde_json::from_value(base).expect("a scenario");
+        if std::env::var("CARAUSIUS_TUNE_VERBOSE").is_ok() {
+            let sig = |s: &carausius_sim::Scenario| {
+                let from = s.duration - 6.0 * (16.0 / v + 0.12);
+                signature(&record(s), from)
+                    .map(|p| format!("{p:.2}"))
+                    .join(" ")
+            };
+            eprintln!("default: {}", sig(&base));
+            let trace = record(&base);
+            let own = signature(&trace, 15.0);
+            eprintln!(
+                "default run against its own pattern from 15 s: worst cycle {:.3}",
+                worst_cycle_distance(&trace, 15.0, &own)
+            );
+            for seed in 4000..4006 {
+                let mut s = base.clone();
+                s.seed = seed;
+                let t = record(&s);
+                eprintln!(
+                    "default start, seed {seed}: worst cycle {:.3} from 15 s, R1 phase {:.2}",
+                    worst_cycle_distance(&t, 15.0, &own).min(worst_cycle_distance(
+                        &t,
+                        15.0,
+                        &mirrored(&own)
+                    )),
+                    signature(&t, 15.0)[carausius_sim::LegId::R1.index()]
+                );
+            }
+            for seed in 4000..4012 {
+                let mut s = base.clone();
+                s.duration = 40.0;
+                s.start = StartPosture::Random;
+                s.seed = seed;
+                eprintln!("seed {seed}: {}", sig(&s));
+            }
+        }
+        let all = outcomes_from(base, 4000);
+        let ok = all.iter().filter(|o| o.2.is_ok()).count();
+        let bad = all
+            .iter()
+            .filter(|o| matches!(o.2, Err(Failure::Abnormal(_))))
+            .count();
+        eprintln!("{v:5} mm/s: {ok} of {} back, {bad} abnormal", all.len());
+        good += ok;
+        abnormal += bad;
+    }
+    eprintln!("total: {good} back, {abnormal} abnormal");
+}
+
+fn merge(a: &mut serde_json::Value, b: &serde_json::Value) {
+    match (a, b) {
+        (serde_json::Value::Object(a), serde_json::Value::Object(b)) => {
+            for (k, v) in b {
+                merge(a.entry(k.clone()).or_insert(serde_json::Value::Null), v);
+            }
+        }
+        (a, b) => *a = b.clone(),
+    }
 }
