@@ -13,13 +13,17 @@
 mod args;
 mod sweep;
 
+use std::fs::File;
+use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
 use carausius_plot::{Figure, PathFrame};
-use carausius_sim::{GaitMetrics, LegId, Scenario, Trace};
+use carausius_sim::metrics::GaitAccumulator;
+use carausius_sim::trace::{self, Sample};
+use carausius_sim::{LegId, Scenario, Simulation, Trace};
 
 use args::{ScenarioArgs, UsageError};
 
@@ -73,7 +77,8 @@ struct RunArgs {
     /// Time between trace samples, s (0.001 to 1).
     #[arg(long, value_name = "S", default_value_t = 0.01, value_parser = args::sample_interval, allow_negative_numbers = true)]
     sample: f64,
-    /// Write the figures (step pattern, podogram, tarsus paths, joint angles) as SVG into DIR.
+    /// Write the figures (step pattern, podogram, tarsus paths, joint angles) as SVG into DIR
+    /// (the only output that keeps the whole run in memory).
     #[arg(long, value_name = "DIR")]
     svg_dir: Option<PathBuf>,
     /// Print the gait metrics as JSON.
@@ -170,37 +175,109 @@ fn run(a: RunArgs) -> Result<(), Failure> {
             return Ok(());
         }
     }
-    let trace = Trace::record(&scenario, a.sample).map_err(|e| UsageError::scenario(&e))?;
     let settle = a
         .settle
         .unwrap_or((scenario.duration / 4.0).min(5.0))
         .min(scenario.duration);
-    let metrics = GaitMetrics::compute(&trace, settle);
-    if let Some(path) = &a.csv {
-        write(path, &trace.to_csv())?;
+    // The run is streamed: each sample goes to the CSV and the metrics as it is taken, and is
+    // kept only for the figures.
+    let mut sim = Simulation::new(&scenario).map_err(|e| UsageError::scenario(&e))?;
+    let mut csv = a.csv.as_deref().map(CsvOut::create).transpose()?;
+    let every = trace::steps_per_sample(&scenario, a.sample);
+    let mut metrics = GaitAccumulator::new(settle);
+    let mut kept = a.svg_dir.as_ref().map(|_| Vec::new());
+    let mut take = |sim: &Simulation, metrics: &mut GaitAccumulator| -> Result<(), Failure> {
+        let sample = Sample::of(sim);
+        metrics.sample(&sample);
+        if let Some(csv) = &mut csv {
+            csv.row(&sample)?;
+        }
+        if let Some(kept) = &mut kept {
+            kept.push(sample);
+        }
+        Ok(())
+    };
+    take(&sim, &mut metrics)?;
+    while !sim.finished() {
+        sim.step();
+        metrics.events(sim.events());
+        if sim.step_index().is_multiple_of(every) {
+            take(&sim, &mut metrics)?;
+        }
     }
-    if let Some(dir) = &a.svg_dir {
-        write_figures(dir, &scenario, &trace)?;
+    if let Some(csv) = csv {
+        csv.finish()?;
+    }
+    let metrics = metrics.finish();
+    if let (Some(dir), Some(samples)) = (&a.svg_dir, &kept) {
+        write_figures(dir, &scenario, samples)?;
     }
     if a.summary {
         let json = serde_json::to_string_pretty(&metrics).expect("metrics serialise");
         println!("{json}");
     } else if a.csv.as_deref() != Some(Path::new("-")) {
         eprintln!(
-            "{:.1} s at {} mm/s: {} gait, TCS {:.2}, swing {:.3} s, stance {:.3} s, digest {:016x}",
+            "{:.1} s at {} mm/s: {} gait, TCS {:.2}, swing {:.3} s, stance {:.3} s, fingerprint {}",
             scenario.duration,
             scenario.speed,
             metrics.gait,
             metrics.tcs,
             metrics.swing_duration,
             metrics.stance_duration,
-            trace.digest()
+            fingerprint(&scenario)?
         );
     }
     Ok(())
 }
 
-fn write_figures(dir: &Path, scenario: &Scenario, trace: &Trace) -> Result<(), Failure> {
+/// The trace's CSV, written row by row as the run goes (the text form of [`Trace::to_csv`]).
+struct CsvOut {
+    path: PathBuf,
+    out: BufWriter<Box<dyn Write>>,
+    row: String,
+}
+
+impl CsvOut {
+    fn create(path: &Path) -> Result<CsvOut, Failure> {
+        let sink: Box<dyn Write> = if path == Path::new("-") {
+            Box::new(std::io::stdout().lock())
+        } else {
+            Box::new(
+                File::create(path)
+                    .map_err(|e| Failure::Io(format!("cannot write {}: {e}", path.display())))?,
+            )
+        };
+        let mut csv = CsvOut {
+            path: path.to_path_buf(),
+            out: BufWriter::with_capacity(1 << 16, sink),
+            row: String::new(),
+        };
+        trace::csv_header(&mut csv.row);
+        csv.flush_row()?;
+        Ok(csv)
+    }
+
+    fn row(&mut self, s: &Sample) -> Result<(), Failure> {
+        trace::csv_row(&mut self.row, s);
+        self.flush_row()
+    }
+
+    fn flush_row(&mut self) -> Result<(), Failure> {
+        let r = self.out.write_all(self.row.as_bytes());
+        self.row.clear();
+        r.map_err(|e| self.failure(e))
+    }
+
+    fn finish(mut self) -> Result<(), Failure> {
+        self.out.flush().map_err(|e| self.failure(e))
+    }
+
+    fn failure(&self, e: std::io::Error) -> Failure {
+        Failure::Io(format!("cannot write {}: {e}", self.path.display()))
+    }
+}
+
+fn write_figures(dir: &Path, scenario: &Scenario, s: &[Sample]) -> Result<(), Failure> {
     std::fs::create_dir_all(dir)
         .map_err(|e| Failure::Io(format!("cannot create {}: {e}", dir.display())))?;
     let caption = format!(
@@ -208,7 +285,6 @@ fn write_figures(dir: &Path, scenario: &Scenario, trace: &Trace) -> Result<(), F
         scenario.speed,
         scenario.terrain.name()
     );
-    let s = &trace.samples;
     let figures = [
         (
             "step_pattern.svg",

@@ -15,6 +15,9 @@ use crate::geometry::LegId;
 use crate::simulation::EventKind;
 use crate::trace::Trace;
 
+mod online;
+pub use online::GaitAccumulator;
+
 /// The reference leg for phases.
 pub const REFERENCE_LEG: LegId = LegId::L1;
 
@@ -98,18 +101,34 @@ pub fn phases_per_cycle(trace: &Trace, from: f64) -> Vec<(f64, [Option<f64>; 6])
 
 /// Circular mean of phases in [0, 1).
 pub fn circular_mean(phases: impl Iterator<Item = f64>) -> Option<f64> {
-    let (mut s, mut c, mut n) = (0.0, 0.0, 0);
-    for p in phases {
+    let mut m = CircularMean::default();
+    phases.for_each(|p| m.add(p));
+    m.value()
+}
+
+/// Running circular mean of phases in [0, 1).
+#[derive(Clone, Copy, Debug, Default)]
+struct CircularMean {
+    sin: f64,
+    cos: f64,
+    n: usize,
+}
+
+impl CircularMean {
+    fn add(&mut self, p: f64) {
         let a = 2.0 * std::f64::consts::PI * p;
-        s += libm::sin(a);
-        c += libm::cos(a);
-        n += 1;
+        self.sin += libm::sin(a);
+        self.cos += libm::cos(a);
+        self.n += 1;
     }
-    if n == 0 {
-        return None;
+
+    fn value(&self) -> Option<f64> {
+        if self.n == 0 {
+            return None;
+        }
+        let m = libm::atan2(self.sin, self.cos) / (2.0 * std::f64::consts::PI);
+        Some(if m < 0.0 { m + 1.0 } else { m })
     }
-    let m = libm::atan2(s, c) / (2.0 * std::f64::consts::PI);
-    Some(if m < 0.0 { m + 1.0 } else { m })
 }
 
 /// Distance between two phases on the circle, in [0, 0.5].
@@ -162,6 +181,7 @@ pub struct GaitMetrics {
     pub gait: String,
 }
 
+#[cfg(test)]
 fn mean(v: impl Iterator<Item = f64>) -> f64 {
     let (mut s, mut n) = (0.0, 0usize);
     for x in v {
@@ -172,8 +192,186 @@ fn mean(v: impl Iterator<Item = f64>) -> f64 {
 }
 
 impl GaitMetrics {
-    /// Measures `trace` over [from, end].
+    /// Measures `trace` over [from, end], by feeding it to a [`GaitAccumulator`] as a run
+    /// would: the events of each time step after the samples before it.
     pub fn compute(trace: &Trace, from: f64) -> GaitMetrics {
+        let mut acc = GaitAccumulator::new(from);
+        let (events, mut i) = (&trace.events, 0);
+        let mut steps_before = |acc: &mut GaitAccumulator, before: f64| {
+            while i < events.len() && events[i].t < before {
+                let n = events[i..]
+                    .iter()
+                    .take_while(|e| e.t == events[i].t)
+                    .count();
+                acc.events(&events[i..i + n]);
+                i += n;
+            }
+        };
+        for s in &trace.samples {
+            steps_before(&mut acc, s.t);
+            acc.sample(s);
+        }
+        steps_before(&mut acc, f64::INFINITY);
+        acc.finish()
+    }
+
+    /// Names the coordination from the measures: a tripod when TCS ≥ 0.6; otherwise tetrapod
+    /// when two legs swinging together is commoner than one alone, else wave gait; irregular
+    /// when ipsilateral neighbours swing together or three legs or more swing at once for long.
+    pub fn name(&self) -> &'static str {
+        let swinging: f64 = self.legs_in_swing[1..].iter().sum();
+        if self.tcs >= 0.6 {
+            "tripod"
+        } else if swinging > 0.0 && self.legs_in_swing[3..].iter().sum::<f64>() > 0.2 * swinging {
+            "irregular"
+        } else if self.legs_in_swing[2] > self.legs_in_swing[1] {
+            "tetrapod"
+        } else {
+            "wave"
+        }
+    }
+}
+
+/// Fraction of [from, to] with k legs swinging, and the most at once, from whole lists of
+/// return strokes (the definition; [`GaitAccumulator`] computes the same in bounded memory).
+#[cfg(test)]
+fn swing_counts(swings: &[Vec<Swing>; 6], from: f64, to: f64) -> ([f64; 7], usize) {
+    let mut edges: Vec<(f64, i32)> = Vec::new();
+    for s in swings.iter().flatten() {
+        let (a, b) = (s.lift_off.max(from), s.touchdown.min(to));
+        if b > a {
+            edges.push((a, 1));
+            edges.push((b, -1));
+        }
+    }
+    edges.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
+    let mut hist = [0.0; 7];
+    let (mut count, mut last, mut max) = (0i32, from, 0usize);
+    for (t, d) in edges {
+        hist[count.clamp(0, 6) as usize] += t - last;
+        last = t;
+        count += d;
+        max = max.max(count.max(0) as usize);
+    }
+    hist[count.clamp(0, 6) as usize] += to - last;
+    let span = (to - from).max(1e-12);
+    (hist.map(|h| h / span), max)
+}
+
+/// How often ipsilateral neighbours are in their return strokes at the same time.
+pub fn ipsilateral_overlaps(swings: &[Vec<Swing>; 6], from: f64) -> usize {
+    let mut n = 0;
+    for leg in LegId::ALL {
+        if let Some(c) = leg.caudal() {
+            for a in swings[leg.index()].iter().filter(|s| s.lift_off >= from) {
+                n += swings[c.index()]
+                    .iter()
+                    .filter(|b| b.lift_off < a.touchdown && a.lift_off < b.touchdown)
+                    .count();
+            }
+        }
+    }
+    n
+}
+
+/// The TCS of one step of a tripod: the time its three return strokes overlap over the time
+/// from the first lift-off to the last touchdown.
+fn tripod_overlap(group: [Swing; 3]) -> f64 {
+    let first = group
+        .iter()
+        .map(|g| g.lift_off)
+        .fold(f64::INFINITY, f64::min);
+    let last = group
+        .iter()
+        .map(|g| g.touchdown)
+        .fold(f64::NEG_INFINITY, f64::max);
+    let start = group
+        .iter()
+        .map(|g| g.lift_off)
+        .fold(f64::NEG_INFINITY, f64::max);
+    let end = group
+        .iter()
+        .map(|g| g.touchdown)
+        .fold(f64::INFINITY, f64::min);
+    (end - start).max(0.0) / (last - first).max(1e-12)
+}
+
+/// Mean TCS over the steps of both tripods in [from, to], from whole lists of return strokes
+/// (the definition; [`GaitAccumulator`] computes the same in bounded memory).
+#[cfg(test)]
+fn tcs(swings: &[Vec<Swing>; 6], from: f64, to: f64) -> f64 {
+    let mut values = Vec::new();
+    for tripod in TRIPODS {
+        let [a, m, b] = tripod.map(|l| &swings[l.index()]);
+        for s in m.iter().filter(|s| s.lift_off >= from && s.touchdown <= to) {
+            let nearest = |v: &Vec<Swing>| {
+                v.iter()
+                    .min_by(|x, y| {
+                        (x.mid() - s.mid())
+                            .abs()
+                            .total_cmp(&(y.mid() - s.mid()).abs())
+                    })
+                    .copied()
+            };
+            let (Some(x), Some(y)) = (nearest(a), nearest(b)) else {
+                continue;
+            };
+            values.push(tripod_overlap([x, *s, y]));
+        }
+    }
+    mean(values.into_iter())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    #[cfg(target_arch = "wasm32")]
+    use wasm_bindgen_test::wasm_bindgen_test as test;
+
+    #[test]
+    fn circular_mean_wraps() {
+        let m = circular_mean([0.95, 0.05].into_iter()).unwrap();
+        assert!(phase_distance(m, 0.0) < 1e-9);
+        assert!((phase_distance(0.9, 0.1) - 0.2).abs() < 1e-12);
+    }
+
+    #[test]
+    fn swing_counts_measure_overlap() {
+        let mut s: [Vec<Swing>; 6] = Default::default();
+        s[0].push(Swing {
+            lift_off: 1.0,
+            touchdown: 2.0,
+        });
+        s[1].push(Swing {
+            lift_off: 1.5,
+            touchdown: 2.5,
+        });
+        let (h, max) = swing_counts(&s, 0.0, 4.0);
+        assert_eq!(max, 2);
+        assert!((h[2] - 0.125).abs() < 1e-12 && (h[0] - 0.625).abs() < 1e-12);
+        assert_eq!(ipsilateral_overlaps(&s, 0.0), 1);
+    }
+
+    #[test]
+    fn tcs_is_one_for_a_perfect_tripod_and_zero_for_none() {
+        let mut s: [Vec<Swing>; 6] = Default::default();
+        for leg in TRIPODS[0] {
+            s[leg.index()].push(Swing {
+                lift_off: 1.0,
+                touchdown: 1.1,
+            });
+        }
+        assert!((tcs(&s, 0.0, 2.0) - 1.0).abs() < 1e-12);
+        s[LegId::L3.index()][0] = Swing {
+            lift_off: 1.2,
+            touchdown: 1.3,
+        };
+        assert_eq!(tcs(&s, 0.0, 2.0), 0.0);
+    }
+
+    /// The measures from whole lists of events and samples: the definition that the
+    /// accumulator must match.
+    fn batch(trace: &Trace, from: f64) -> GaitMetrics {
         let to = trace.duration();
         let all_swings = swings(trace);
         let in_window = |s: &&Swing| s.lift_off >= from && s.touchdown <= to;
@@ -245,148 +443,70 @@ impl GaitMetrics {
         m
     }
 
-    /// Names the coordination from the measures: a tripod when TCS ≥ 0.6; otherwise tetrapod
-    /// when two legs swinging together is commoner than one alone, else wave gait; irregular
-    /// when ipsilateral neighbours swing together or three legs or more swing at once for long.
-    pub fn name(&self) -> &'static str {
-        let swinging: f64 = self.legs_in_swing[1..].iter().sum();
-        if self.tcs >= 0.6 {
-            "tripod"
-        } else if swinging > 0.0 && self.legs_in_swing[3..].iter().sum::<f64>() > 0.2 * swinging {
-            "irregular"
-        } else if self.legs_in_swing[2] > self.legs_in_swing[1] {
-            "tetrapod"
-        } else {
-            "wave"
-        }
-    }
-}
-
-/// Fraction of [from, to] with k legs swinging, and the most at once.
-fn swing_counts(swings: &[Vec<Swing>; 6], from: f64, to: f64) -> ([f64; 7], usize) {
-    let mut edges: Vec<(f64, i32)> = Vec::new();
-    for s in swings.iter().flatten() {
-        let (a, b) = (s.lift_off.max(from), s.touchdown.min(to));
-        if b > a {
-            edges.push((a, 1));
-            edges.push((b, -1));
-        }
-    }
-    edges.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
-    let mut hist = [0.0; 7];
-    let (mut count, mut last, mut max) = (0i32, from, 0usize);
-    for (t, d) in edges {
-        hist[count.clamp(0, 6) as usize] += t - last;
-        last = t;
-        count += d;
-        max = max.max(count.max(0) as usize);
-    }
-    hist[count.clamp(0, 6) as usize] += to - last;
-    let span = (to - from).max(1e-12);
-    (hist.map(|h| h / span), max)
-}
-
-/// How often ipsilateral neighbours are in their return strokes at the same time.
-pub fn ipsilateral_overlaps(swings: &[Vec<Swing>; 6], from: f64) -> usize {
-    let mut n = 0;
-    for leg in LegId::ALL {
-        if let Some(c) = leg.caudal() {
-            for a in swings[leg.index()].iter().filter(|s| s.lift_off >= from) {
-                n += swings[c.index()]
-                    .iter()
-                    .filter(|b| b.lift_off < a.touchdown && a.lift_off < b.touchdown)
-                    .count();
+    /// The accumulator gives the measures of the whole-list definition, over the paper's
+    /// presets and random scenarios (holds, rough ground, random starts), from several
+    /// settling times, with the trace sampled at several intervals.
+    #[test]
+    fn the_accumulator_matches_the_definition() {
+        let mut scenarios: Vec<_> = crate::presets::PRESETS
+            .iter()
+            .map(|p| (p.scenario)())
+            .collect();
+        scenarios.extend((100..112).map(crate::presets::random));
+        for (k, s) in scenarios.iter().enumerate() {
+            let trace = Trace::record(s, [0.01, 0.05, 0.037][k % 3]).unwrap();
+            for from in [0.0, 3.0, s.duration / 2.0] {
+                let (a, b) = (GaitMetrics::compute(&trace, from), batch(&trace, from));
+                let close = |x: f64, y: f64| x == y || (x - y).abs() <= 1e-12 * x.abs().max(1.0);
+                let fields = |m: &GaitMetrics| {
+                    let mut v = vec![
+                        m.from,
+                        m.to,
+                        m.tcs,
+                        m.swing_duration,
+                        m.stance_duration,
+                        m.period,
+                    ];
+                    v.extend(m.legs_in_swing);
+                    v.extend([
+                        m.min_stability_margin,
+                        m.body_height_min,
+                        m.body_height_max,
+                        m.body_height_mean,
+                    ]);
+                    for l in &m.legs {
+                        v.extend([
+                            l.swing_duration,
+                            l.stance_duration,
+                            l.period,
+                            l.phase,
+                            l.pep,
+                            l.aep,
+                        ]);
+                    }
+                    v
+                };
+                let (fa, fb) = (fields(&a), fields(&b));
+                let what = format!("scenario {k}, from {from}: {a:?} vs {b:?}");
+                assert!(fa.iter().zip(&fb).all(|(x, y)| close(*x, *y)), "{what}");
+                assert_eq!(
+                    (
+                        a.max_legs_in_swing,
+                        a.min_legs_in_contact,
+                        a.ipsilateral_overlaps,
+                        &a.gait
+                    ),
+                    (
+                        b.max_legs_in_swing,
+                        b.min_legs_in_contact,
+                        b.ipsilateral_overlaps,
+                        &b.gait
+                    ),
+                    "{what}"
+                );
+                let steps = |m: &GaitMetrics| m.legs.iter().map(|l| l.steps).collect::<Vec<_>>();
+                assert_eq!(steps(&a), steps(&b), "{what}");
             }
         }
-    }
-    n
-}
-
-/// Mean TCS over the steps of both tripods in [from, to].
-fn tcs(swings: &[Vec<Swing>; 6], from: f64, to: f64) -> f64 {
-    let mut values = Vec::new();
-    for tripod in TRIPODS {
-        let [a, m, b] = tripod.map(|l| &swings[l.index()]);
-        for s in m.iter().filter(|s| s.lift_off >= from && s.touchdown <= to) {
-            let nearest = |v: &Vec<Swing>| {
-                v.iter()
-                    .min_by(|x, y| {
-                        (x.mid() - s.mid())
-                            .abs()
-                            .total_cmp(&(y.mid() - s.mid()).abs())
-                    })
-                    .copied()
-            };
-            let (Some(x), Some(y)) = (nearest(a), nearest(b)) else {
-                continue;
-            };
-            let group = [x, *s, y];
-            let first = group
-                .iter()
-                .map(|g| g.lift_off)
-                .fold(f64::INFINITY, f64::min);
-            let last = group
-                .iter()
-                .map(|g| g.touchdown)
-                .fold(f64::NEG_INFINITY, f64::max);
-            let start = group
-                .iter()
-                .map(|g| g.lift_off)
-                .fold(f64::NEG_INFINITY, f64::max);
-            let end = group
-                .iter()
-                .map(|g| g.touchdown)
-                .fold(f64::INFINITY, f64::min);
-            values.push(((end - start).max(0.0)) / (last - first).max(1e-12));
-        }
-    }
-    mean(values.into_iter())
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    #[cfg(target_arch = "wasm32")]
-    use wasm_bindgen_test::wasm_bindgen_test as test;
-
-    #[test]
-    fn circular_mean_wraps() {
-        let m = circular_mean([0.95, 0.05].into_iter()).unwrap();
-        assert!(phase_distance(m, 0.0) < 1e-9);
-        assert!((phase_distance(0.9, 0.1) - 0.2).abs() < 1e-12);
-    }
-
-    #[test]
-    fn swing_counts_measure_overlap() {
-        let mut s: [Vec<Swing>; 6] = Default::default();
-        s[0].push(Swing {
-            lift_off: 1.0,
-            touchdown: 2.0,
-        });
-        s[1].push(Swing {
-            lift_off: 1.5,
-            touchdown: 2.5,
-        });
-        let (h, max) = swing_counts(&s, 0.0, 4.0);
-        assert_eq!(max, 2);
-        assert!((h[2] - 0.125).abs() < 1e-12 && (h[0] - 0.625).abs() < 1e-12);
-        assert_eq!(ipsilateral_overlaps(&s, 0.0), 1);
-    }
-
-    #[test]
-    fn tcs_is_one_for_a_perfect_tripod_and_zero_for_none() {
-        let mut s: [Vec<Swing>; 6] = Default::default();
-        for leg in TRIPODS[0] {
-            s[leg.index()].push(Swing {
-                lift_off: 1.0,
-                touchdown: 1.1,
-            });
-        }
-        assert!((tcs(&s, 0.0, 2.0) - 1.0).abs() < 1e-12);
-        s[LegId::L3.index()][0] = Swing {
-            lift_off: 1.2,
-            touchdown: 1.3,
-        };
-        assert_eq!(tcs(&s, 0.0, 2.0), 0.0);
     }
 }

@@ -186,7 +186,7 @@ impl Recorder {
     /// at least one).
     pub fn new(scenario: &Scenario, sample_interval: f64) -> Result<Recorder, StartError> {
         let sim = Simulation::new(scenario)?;
-        let every = (libm::round(sample_interval / scenario.dt) as u64).max(1);
+        let every = steps_per_sample(scenario, sample_interval);
         let mut trace = Trace {
             dt: scenario.dt,
             sample_interval: every as f64 * scenario.dt,
@@ -220,6 +220,11 @@ impl Recorder {
     pub fn finish(self) -> Trace {
         self.trace
     }
+}
+
+/// Time steps between samples: `sample_interval` s rounded to whole time steps, at least one.
+pub fn steps_per_sample(scenario: &Scenario, sample_interval: f64) -> u64 {
+    (libm::round(sample_interval / scenario.dt) as u64).max(1)
 }
 
 /// The CSV header row (see [`Trace::to_csv`]).
