@@ -83,7 +83,9 @@ after(() => {
   console.log('page figures:', JSON.stringify(figures));
 });
 
-async function open(backend, query = '', hash = '') {
+/// Opens the page in a browser with WebGPU (`webgpu`) or without it (`webgl`, which also asks for
+/// WebGL2 with `?renderer=webgl` unless `force` is false).
+async function open(backend, query = '', hash = '', force = true) {
   const browser = await chromium.launch({
     executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
     headless: true,
@@ -98,10 +100,11 @@ async function open(backend, query = '', hash = '') {
     ],
   });
   const page = await browser.newPage({ viewport: { width: 1280, height: 1000 } });
-  const errors = [];
+  const errors = [], downloads = [];
+  page.on('request', (r) => downloads.push(new URL(r.url()).pathname));
   page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
   page.on('pageerror', (e) => errors.push(e.message));
-  const q = [backend === 'webgl' ? 'renderer=webgl' : '', query].filter(Boolean).join('&');
+  const q = [backend === 'webgl' && force ? 'renderer=webgl' : '', query].filter(Boolean).join('&');
   await page.goto(base + (q ? `?${q}` : '') + hash);
   await page.waitForFunction(() => {
     const r = document.getElementById('renderer')?.textContent ?? '';
@@ -110,7 +113,7 @@ async function open(backend, query = '', hash = '') {
   const state = () => page.evaluate(() => window.wasmBindings.carausius_state());
   const at = (what) => page.evaluate((w) => window.wasmBindings.carausius_screen_position(w), what);
   const forward = (s) => page.evaluate((x) => window.wasmBindings.carausius_fast_forward(x), s);
-  return { browser, page, errors, state, at, forward };
+  return { browser, page, errors, state, at, forward, downloads };
 }
 
 const traceLengths = (page) => page.$$eval('#step-pattern path.leg-trace', (ps) => ps.map((p) => p.getAttribute('d').length));
@@ -158,6 +161,28 @@ for (const backend of ['webgpu', 'webgl']) {
     } finally { await browser.close(); }
   });
 }
+
+test('the loader: the WebGPU bundle where WebGPU works, the WebGL2 bundle otherwise or when asked', async () => {
+  const webgpuBundle = /^\/carausius-web-[0-9a-f]+_bg\.wasm$/, webglBundle = /^\/webgl\/carausius-web-[0-9a-f]+_bg\.wasm$/;
+  for (const [backend, query, bundle, renderer] of [
+    ['webgpu', '', webgpuBundle, 'WebGPU'],
+    // (This browser's WebGL2 does not work while ANGLE runs on Vulkan for WebGPU, so only the
+    // bundle is checked here; the WebGL2 runs of every other test draw with it.)
+    ['webgpu', 'renderer=webgl', webglBundle, null],
+    ['webgl', '', webglBundle, 'WebGL2'],
+  ]) {
+    const { browser, errors, state, downloads } = await open(backend, query, '', false);
+    try {
+      const wasm = downloads.filter((p) => p.endsWith('.wasm'));
+      assert.equal(wasm.length, 1, `${backend} ?${query}: one bundle downloaded: ${wasm}`);
+      assert.match(wasm[0], bundle, `${backend} ?${query}`);
+      if (renderer) {
+        assert.equal((await state()).renderer, renderer, `${backend} ?${query}`);
+        assert.deepEqual(errors, []);
+      }
+    } finally { await browser.close(); }
+  }
+});
 
 test('presets: Fig. 3a walks in a tripod, Fig. 4b slower in a tetrapod', async () => {
   const { browser, page, errors, forward } = await open('webgpu');
@@ -217,14 +242,19 @@ test('a click on a leg in the 3D view holds that leg', async () => {
 
 for (const backend of ['webgpu', 'webgl']) {
   test(`${backend}: figures: size, first insect frame, frame time, heap`, async () => {
-    let gz = 0;
-    for (const f of fs.readdirSync(dist)) {
-      if (f.endsWith('.wasm') || f.endsWith('.js')) gz += zlib.gzipSync(fs.readFileSync(path.join(dist, f)), { level: 9 }).length;
-    }
-    figures.wasm_js_gzip_kb = Math.round(gz / 1024);
     const f = (figures[backend] = {});
-    const { browser, page, state, forward } = await open(backend);
+    const { browser, page, state, forward, downloads } = await open(backend);
     try {
+      // What this visit downloaded of the page's code (its WebAssembly and JavaScript), gzipped.
+      const code = [...new Set(downloads)].filter((p) => p.endsWith('.wasm') || p.endsWith('.js'));
+      const gz = code.reduce((n, p) => n + zlib.gzipSync(fs.readFileSync(path.join(dist, p)), { level: 9 }).length, 0);
+      f.visit_wasm_js_gzip_kb = Math.round(gz / 1024);
+      f.visit_files = code;
+      assert.ok(code.some((p) => p.endsWith('.wasm')), `the visit loads a bundle: ${code}`);
+      // WebGPU: the bundle without the WebGL2 translation; WebGL2: no larger than the single
+      // bundle of both backends was (949 KB).
+      const limitKb = backend === 'webgpu' ? 300 : 949;
+      assert.ok(gz <= limitKb * 1024, `${backend} visit downloads ${f.visit_wasm_js_gzip_kb} KB gzipped (limit ${limitKb} KB)`);
       await page.waitForTimeout(4000);
       const s = await state();
       f.first_insect_frame_ms = Math.round(s.first_insect_frame_ms);
