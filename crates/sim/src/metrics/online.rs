@@ -67,6 +67,7 @@ struct Counted {
 #[derive(Clone, Debug)]
 pub struct GaitAccumulator {
     from: f64,
+    sample_interval: f64,
     now: f64,
     last_sample: Option<f64>,
     legs: [LegTally; 6],
@@ -87,6 +88,16 @@ pub struct GaitAccumulator {
     tcs: [Mean; 2],
     min_contacts: usize,
     min_margin: f64,
+    unsupported_samples: usize,
+    support_losses: usize,
+    /// Steps to recovery: the last time anything abnormal happened (an ipsilateral overlap's
+    /// later lift-off, a sample without support), how many steps every leg has made, and the
+    /// step counts n with the time every leg had made n steps, later than that: the first (the
+    /// answer unless something abnormal happens again) and those late enough to become it.
+    last_bad: f64,
+    lift_offs: [usize; 6],
+    steps_done: usize,
+    recovery: VecDeque<(usize, f64)>,
     height_min: f64,
     height_max: f64,
     height: Mean,
@@ -94,10 +105,11 @@ pub struct GaitAccumulator {
 }
 
 impl GaitAccumulator {
-    /// Measures from `from` s on.
-    pub fn new(from: f64) -> GaitAccumulator {
+    /// Measures from `from` s on, of a run sampled every `sample_interval` s.
+    pub fn new(from: f64, sample_interval: f64) -> GaitAccumulator {
         GaitAccumulator {
             from,
+            sample_interval,
             now: f64::NEG_INFINITY,
             last_sample: None,
             legs: Default::default(),
@@ -114,6 +126,12 @@ impl GaitAccumulator {
             tcs: [Mean::default(); 2],
             min_contacts: 6,
             min_margin: f64::INFINITY,
+            unsupported_samples: 0,
+            support_losses: 0,
+            last_bad: f64::NEG_INFINITY,
+            lift_offs: [0; 6],
+            steps_done: 0,
+            recovery: VecDeque::new(),
             height_min: f64::INFINITY,
             height_max: f64::NEG_INFINITY,
             height: Mean::default(),
@@ -146,7 +164,11 @@ impl GaitAccumulator {
         self.now = self.now.max(s.t);
         self.last_sample = Some(s.t);
         self.release(s.t);
+        if !s.supported {
+            self.bad(s.t);
+        }
         if s.t >= self.from {
+            self.unsupported_samples += !s.supported as usize;
             self.min_contacts = self.min_contacts.min(s.contacts());
             self.min_margin = self.min_margin.min(s.stability_margin);
             self.height_min = self.height_min.min(s.body_z);
@@ -208,6 +230,13 @@ impl GaitAccumulator {
             max_legs_in_swing: self.max_in_swing,
             min_legs_in_contact: self.min_contacts,
             min_stability_margin: self.min_margin,
+            time_unsupported: self.unsupported_samples as f64 * self.sample_interval,
+            support_losses: self.support_losses,
+            steps_to_recovery: self
+                .recovery
+                .front()
+                .filter(|&&(n, _)| n < self.steps_done)
+                .map(|&(n, _)| n),
             body_height_min: self.height_min,
             body_height_max: self.height_max,
             body_height_mean: self.height.value(),
@@ -248,7 +277,17 @@ impl GaitAccumulator {
                 l.last_lift_off = Some(e.t);
                 l.first_lift_off.get_or_insert(e.t);
                 l.open = Some(e.t);
+                self.lift_offs[i] += 1;
+                let steps = self.lift_offs.iter().copied().min().unwrap_or(0);
+                if steps > self.steps_done {
+                    // Every leg has now made `steps` steps.
+                    self.steps_done = steps;
+                    if e.t > self.last_bad {
+                        self.recovery.push_back((steps, e.t));
+                    }
+                }
             }
+            EventKind::SupportLost if e.t >= from => self.support_losses += 1,
             EventKind::TouchDown => {
                 if e.t >= from {
                     l.aep.add(e.pos.x);
@@ -275,24 +314,31 @@ impl GaitAccumulator {
             l.stance.add(s.lift_off - prev.touchdown);
         }
         l.last_swing = Some(s);
-        // Ipsilateral overlaps: each pair counted when its later stroke is complete.
+        // Ipsilateral overlaps: each pair found when its later stroke is complete; counted
+        // when the rostral stroke is in the window, abnormal wherever it is.
         let overlap = |a: &Swing, b: &Swing| b.lift_off < a.touchdown && a.lift_off < b.touchdown;
-        if let Some(c) = leg.caudal()
-            && s.lift_off >= from
-        {
-            self.overlaps += self.legs[c.index()]
+        let mut bad = f64::NEG_INFINITY;
+        let mut pair = |a: &Swing, b: &Swing, n: &mut usize| {
+            if overlap(a, b) {
+                bad = bad.max(a.lift_off.max(b.lift_off));
+                *n += (a.lift_off >= from) as usize;
+            }
+        };
+        let mut n = 0;
+        if let Some(c) = leg.caudal() {
+            self.legs[c.index()]
                 .recent
                 .iter()
-                .filter(|b| overlap(&s, b))
-                .count();
+                .for_each(|b| pair(&s, b, &mut n));
         }
         if let Some(r) = leg.rostral() {
-            self.overlaps += self.legs[r.index()]
+            self.legs[r.index()]
                 .recent
                 .iter()
-                .filter(|a| a.lift_off >= from && overlap(a, &s))
-                .count();
+                .for_each(|a| pair(a, &s, &mut n));
         }
+        self.overlaps += n;
+        self.bad(bad);
         self.legs[leg.index()].recent.push_back(s);
         let a = s.lift_off.max(from);
         if s.touchdown > a {
@@ -304,6 +350,18 @@ impl GaitAccumulator {
         }
         self.unreleased.push_back((leg, s));
         self.resolve();
+    }
+
+    /// Something abnormal happened at `t`: recovery starts after it.
+    fn bad(&mut self, t: f64) {
+        self.last_bad = self.last_bad.max(t);
+        while self
+            .recovery
+            .front()
+            .is_some_and(|&(_, d)| d <= self.last_bad)
+        {
+            self.recovery.pop_front();
+        }
     }
 
     /// Strokes done by a sample at `t` count in the window.
@@ -408,6 +466,11 @@ impl GaitAccumulator {
             .chain(self.unreleased.iter().map(|(_, s)| s))
             .map(Swing::mid)
             .fold(open, f64::min);
+        // Anything abnormal yet to be found happens at `open` or later, so of the step counts
+        // reached before that only the first can still be the answer.
+        while self.recovery.len() >= 2 && self.recovery[1].1 <= open {
+            self.recovery.remove(1);
+        }
         for l in &mut self.legs {
             // A stroke is kept while a later stroke of a neighbour may overlap it, and while it
             // may be the nearest to a middle leg's stroke yet to be measured.
