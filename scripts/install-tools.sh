@@ -2,8 +2,9 @@
 # Installs, once, every tool the tests and the demo need, checking the version already there.
 #   scripts/install-tools.sh test   everything the tests need: the wasm32 target, wasm-bindgen's
 #                                   CLI, trunk and binaryen's wasm-opt (to build the page),
-#                                   Debian's chromium, chromium-driver and lavapipe, and the
-#                                   end-to-end tests' npm packages
+#                                   Debian's chromium, chromium-driver and lavapipe, the
+#                                   end-to-end tests' npm packages, and cargo-fuzz (the link
+#                                   decoder's fuzzer, scripts/fuzz.sh)
 #   scripts/install-tools.sh serve  what building and serving the page needs
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -12,6 +13,7 @@ what=${1:-test}
 WASM_BINDGEN_VERSION=0.2.130
 TRUNK_VERSION=0.21.14
 BINARYEN_VERSION=132
+CARGO_FUZZ_VERSION=0.13.2
 
 say() { printf '[install-tools] %s\n' "$*"; }
 
@@ -31,6 +33,11 @@ have_version() { # command, expected version substring
 if ! have_version wasm-bindgen-test-runner "$WASM_BINDGEN_VERSION"; then
   say "installing wasm-bindgen-cli $WASM_BINDGEN_VERSION (about 6 minutes)"
   cargo_install wasm-bindgen-cli "$WASM_BINDGEN_VERSION"
+fi
+
+if [ "$what" = test ] && ! cargo fuzz --version 2>/dev/null | grep -q "$CARGO_FUZZ_VERSION"; then
+  say "installing cargo-fuzz $CARGO_FUZZ_VERSION (about 3 minutes)"
+  cargo_install cargo-fuzz "$CARGO_FUZZ_VERSION"
 fi
 
 # Debian packages: only what the chosen stage uses.

@@ -23,7 +23,7 @@ cargo clippy -p carausius-sim -p carausius-plot -p carausius-session -p carausiu
 step "tests, native (the paper's results, properties, CLI, renderer golden image)"
 cargo test --workspace --release --locked
 
-step "tests, wasm32 in node (the simulation crate's tests in WebAssembly; digests and run fingerprints equal to native)"
+step "tests, wasm32 in node and in headless Chromium (the simulation crate's tests in WebAssembly; digests and run fingerprints equal to native; tests/browser.rs in Chromium)"
 CARAUSIUS_NATIVE_FINGERPRINTS="$(cargo run -q --release --locked -p carausius-cli -- fingerprints --random 8)"
 export CARAUSIUS_NATIVE_FINGERPRINTS
 cargo test -p carausius-sim --target wasm32-unknown-unknown --locked
@@ -32,12 +32,8 @@ cargo test -p carausius-session --target wasm32-unknown-unknown --locked
 step "tests, wasm32 in headless Chromium (the renderer on WebGPU and WebGL2)"
 cargo test -p carausius-render --target wasm32-unknown-unknown --locked --test browser
 
-step "fuzz the link decoder for 20 s (where a nightly toolchain and cargo-fuzz are installed)"
-if cargo +nightly --version >/dev/null 2>&1 && cargo +nightly fuzz --version >/dev/null 2>&1; then
-  (cd fuzz && cargo +nightly fuzz run link_decode corpus/link_decode -- -max_total_time=20 -print_final_stats=1 2>&1 | tail -3)
-else
-  echo "skipped: no nightly toolchain or cargo-fuzz here (the proptest over the decoder above still ran)"
-fi
+step "fuzz the link decoder: 10^6 inputs from the corpus of real links (about 2 to 5 minutes)"
+scripts/fuzz.sh 1000000
 
 step "benchmarks build"
 cargo bench -p carausius-sim --no-run --locked
