@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Measures every figure of BENCHMARKS.md on this machine:
-#   the native time step (divan), a sweep of 1,000 runs × 30 s, and the page's figures
-#   (size, first insect frame, frame time, heap, the time step in WebAssembly in Chromium).
+#   the native time step (divan), a sweep of 1,000 runs × 30 s, long runs (time and memory),
+#   the fuzzer's speed, and the page's figures (the bytes a WebGPU and a WebGL2 visit download,
+#   first insect frame, frame time, heap, the time step in WebAssembly in Chromium).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-tools.sh test >/dev/null
@@ -15,6 +16,20 @@ cargo build -q --release -p carausius-cli
   --speeds 10:100:100 --vary seed:0:10 --duration 30 --out target/sweep-1000.csv
 /usr/bin/time -f "wall %e s, max resident %M KB (100 runs, for linearity)" target/release/carausius sweep \
   --speeds 10:100:10 --vary seed:0:10 --duration 30 --out target/sweep-100.csv
+
+echo "== long runs, whole process: 600 s and 3600 s walked, without and with the full CSV (0.01 s)"
+for d in 600 3600; do
+  /usr/bin/time -f "run ${d} s, no CSV: wall %e s, user %U s, max resident %M KB" \
+    target/release/carausius run --duration "$d" 2>&1 | tail -1
+done
+for d in 600 3600; do
+  /usr/bin/time -f "run ${d} s, CSV: wall %e s, user %U s, max resident %M KB" \
+    target/release/carausius run --duration "$d" --csv target/run-"$d".csv --sample 0.01 2>&1 | tail -1
+  rm -f target/run-"$d".csv
+done
+
+echo "== the link decoder fuzzed (inputs per second)"
+scripts/fuzz.sh 200000 2>&1 | grep -E "exec_per_sec|executed_units|fuzzed"
 
 echo "== the page (Chromium; WebGPU and WebGL2)"
 scripts/build-page.sh >/dev/null 2>&1
