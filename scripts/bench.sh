@@ -8,7 +8,10 @@ cd "$(dirname "$0")/.."
 scripts/install-tools.sh test >/dev/null
 
 echo "== native time step (divan)"
-cargo bench -q -p carausius-sim --bench step 2>/dev/null | grep -vE "^(Timer precision|$)"
+divan=$(cargo bench -q -p carausius-sim --bench step 2>/dev/null | grep -vE "^(Timer precision|$)")
+echo "$divan"
+# Median of the flat walk at 40 mm/s, the step the page's bench takes.
+native_step=$(grep -E "├─ 40 " <<<"$divan" | head -1 | awk -F'│' '{print $4}' | xargs)
 
 echo "== sweep: 1,000 runs × 30 s on $(nproc) cores"
 cargo build -q --release -p carausius-cli
@@ -35,3 +38,11 @@ echo "== the page (Chromium; WebGPU and WebGL2)"
 scripts/build-page.sh >/dev/null 2>&1
 (cd tests/e2e && node --test --test-name-pattern='figures' page.test.mjs >/dev/null 2>&1 || true)
 cat tests/e2e/artifacts/figures.json
+echo
+echo "== the time step, native and in WebAssembly (this run)"
+node -e '
+  const f = JSON.parse(require("fs").readFileSync("tests/e2e/artifacts/figures.json"));
+  const [v, unit] = process.argv[1].split(" "), native = Number(v) * (unit === "µs" ? 1000 : 1);
+  for (const b of ["webgpu", "webgl"]) if (f[b]?.wasm_step_ns)
+    console.log(`${b}: wasm ${f[b].wasm_step_ns} ns, native ${native} ns: ${(f[b].wasm_step_ns / native).toFixed(2)} x`);
+' "$native_step"

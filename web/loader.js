@@ -4,9 +4,11 @@
 // a WebGPU visitor does not download the WebGL2 translation it would never use.
 //
 // scripts/build-page.sh builds both and writes their files into this script's tag:
-// data-js / data-wasm (WebGPU) and data-webgl-js / data-webgl-wasm.
+// data-js / data-wasm (WebGPU) and data-webgl-js / data-webgl-wasm. A single Trunk build (e.g.
+// `trunk serve`, default features: both backends in one bundle) has only the first pair, which
+// then serves either way.
 
-const tag = document.querySelector('script[data-webgl-js]');
+const tag = document.querySelector('script[data-js][src$="loader.js"]');
 
 async function webgpuAdapter() {
   if (new URLSearchParams(location.search).get('renderer') === 'webgl' || !navigator.gpu) return false;
@@ -20,7 +22,7 @@ async function webgpuAdapter() {
 const webgpu = await webgpuAdapter();
 const { js, wasm } = webgpu
   ? { js: tag.dataset.js, wasm: tag.dataset.wasm }
-  : { js: tag.dataset.webglJs, wasm: tag.dataset.webglWasm };
+  : { js: tag.dataset.webglJs ?? tag.dataset.js, wasm: tag.dataset.webglWasm ?? tag.dataset.wasm };
 const bindings = await import(js);
 await bindings.default({ module_or_path: wasm });
 window.wasmBindings = bindings;
