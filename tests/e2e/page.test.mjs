@@ -162,7 +162,8 @@ for (const backend of ['webgpu', 'webgl']) {
   });
 }
 
-test('the loader: the WebGPU bundle where WebGPU works, the WebGL2 bundle otherwise or when asked', async () => {
+test('the loader: the WebGPU bundle where WebGPU works, the WebGL2 bundle otherwise or when asked; same fingerprint on both', async () => {
+  const fingerprints = [];
   const webgpuBundle = /^\/carausius-web-[0-9a-f]+_bg\.wasm$/, webglBundle = /^\/webgl\/carausius-web-[0-9a-f]+_bg\.wasm$/;
   for (const [backend, query, bundle, renderer] of [
     ['webgpu', '', webgpuBundle, 'WebGPU'],
@@ -171,17 +172,21 @@ test('the loader: the WebGPU bundle where WebGPU works, the WebGL2 bundle otherw
     ['webgpu', 'renderer=webgl', webglBundle, null],
     ['webgl', '', webglBundle, 'WebGL2'],
   ]) {
-    const { browser, errors, state, downloads } = await open(backend, query, '', false);
+    const { browser, page, errors, state, downloads } = await open(backend, query, '', false);
     try {
       const wasm = downloads.filter((p) => p.endsWith('.wasm'));
       assert.equal(wasm.length, 1, `${backend} ?${query}: one bundle downloaded: ${wasm}`);
       assert.match(wasm[0], bundle, `${backend} ?${query}`);
       if (renderer) {
         assert.equal((await state()).renderer, renderer, `${backend} ?${query}`);
+        await page.waitForFunction(() => /^[0-9a-f]{16}$/.test(document.getElementById('fingerprint').textContent), null, { timeout: 30000 });
+        fingerprints.push(await page.textContent('#fingerprint'));
         assert.deepEqual(errors, []);
       }
     } finally { await browser.close(); }
   }
+  assert.equal(fingerprints.length, 2);
+  assert.equal(fingerprints[0], fingerprints[1], 'both bundles run the same model: the same fingerprint');
 });
 
 test('presets: Fig. 3a walks in a tripod, Fig. 4b slower in a tetrapod', async () => {
