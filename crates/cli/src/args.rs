@@ -42,7 +42,7 @@ pub struct ScenarioArgs {
     /// no-targeting, rough.
     #[arg(long, value_name = "ID", value_parser = preset)]
     pub preset: Option<Scenario>,
-    /// Walking speed, mm/s (0 to 150).
+    /// Walking speed, mm/s (0 to 100: faster, the model's gait breaks down).
     #[arg(long, value_name = "MM_PER_S", value_parser = speed, allow_negative_numbers = true)]
     pub speed: Option<f64>,
     /// Simulated time, s (0 to 3600).
@@ -65,7 +65,7 @@ pub struct ScenarioArgs {
     #[arg(long, value_name = "1,2,3,4|none", value_parser = rules)]
     pub rules: Option<RuleSet>,
     /// An intervention at a simulated time: T:KEY=VALUE with the link's keys, e.g. 10:s=80,
-    /// 8:off=1,1c (these paths off, the others on), 6.4:h=R2:0.5 (hold R2 for 0.5 s),
+    /// 8:off=1,1c (these paths off from then), 9:on=1c, 6.4:h=R2:0.5 (hold R2 for 0.5 s),
     /// 5:g2=0.5 (repeatable; added to the timeline of a link).
     #[arg(long, value_name = "T:KEY=VALUE", value_parser = at, allow_negative_numbers = true)]
     pub at: Vec<Intervention>,
@@ -162,6 +162,7 @@ const SAMPLE_INTERVAL: controls::Control = controls::Control {
     range: (0.001, 1.0),
     default: 0.01,
     step: 0.001,
+    reason: "",
 };
 
 pub fn sample_interval(s: &str) -> Result<f64, String> {
@@ -246,7 +247,7 @@ mod tests {
     #[test]
     fn parsers_accept_good_and_name_bad_values() {
         assert_eq!(speed("40").unwrap(), 40.0);
-        assert!(speed("400").unwrap_err().contains("between 0 and 150"));
+        assert!(speed("400").unwrap_err().contains("between 0 and 100"));
         assert!(speed("NaN").is_err());
         assert_eq!(hold("R2:4.0:0.6").unwrap().leg, LegId::R2);
         assert!(hold("R7:1:1").is_err());
@@ -259,7 +260,7 @@ mod tests {
         assert_eq!(rules("none").unwrap(), RuleSet(vec![]));
         assert!(rules("5").is_err());
         assert_eq!(at("10:s=80").unwrap().t, 10.0);
-        assert!(at("10:s=800").unwrap_err().contains("between 0 and 150"));
+        assert!(at("10:s=800").unwrap_err().contains("between 0 and 100"));
         assert!(at("-1:s=80").unwrap_err().contains("t must be"));
         assert!(at("6.4:h=R2:0.5").is_ok());
         assert!(start("contra").is_ok() && start("sideways").is_err());

@@ -32,7 +32,8 @@ pub use jobs::{FingerprintJob, SweepJob};
 
 /// Seconds of walking the live plots and the metrics show.
 pub const WINDOW: f64 = 6.0;
-/// Seconds of the run kept (for the CSV download and a history to go back through).
+/// Seconds of the run kept (for the CSV download and a history to go back through; up to a
+/// tenth more before older samples are dropped).
 pub const HISTORY: f64 = 60.0;
 /// Time between recorded samples, s.
 pub const SAMPLE: f64 = 0.01;
@@ -211,9 +212,13 @@ impl Session {
             }
             Command::SetRule { path, on } => {
                 if path < PATHS.len() {
-                    let mut off = self.settings().coordination.paths().map(|p| !p.enabled);
-                    off[path] = !on;
-                    self.intervene(Change::RulesOff { off });
+                    let mut paths = [false; 7];
+                    paths[path] = true;
+                    self.intervene(if on {
+                        Change::On { paths }
+                    } else {
+                        Change::Off { paths }
+                    });
                 }
             }
             Command::SetGain { path, gain } => {
@@ -368,6 +373,15 @@ impl Session {
         self.run_for(seconds.clamp(0.0, controls::DURATION.range.1));
     }
 
+    /// Simulates up to simulated time `t` (to the nearest step; nothing if it has passed),
+    /// whatever the clock says.
+    pub fn run_to(&mut self, t: f64) {
+        let dt = self.sim().settings().dt;
+        let t = t.min(self.sim().t + controls::DURATION.range.1);
+        self.owed = 0.0;
+        self.run_steps(libm_round((t - self.sim().t) / dt));
+    }
+
     /// The background jobs' share of one frame.
     fn work(&mut self) {
         self.fingerprint.work(jobs::FINGERPRINT_STEPS);
@@ -383,6 +397,10 @@ impl Session {
         self.owed += seconds.max(0.0);
         let steps = libm_floor((self.owed + 1e-9) / dt);
         self.owed = (self.owed - steps as f64 * dt).max(0.0);
+        self.run_steps(steps);
+    }
+
+    fn run_steps(&mut self, steps: u64) {
         // Whole sample intervals at a time, so the metrics keep their pace.
         let chunk = (libm_round(METRICS_EVERY / self.sim().settings().dt)).max(1);
         let mut left = steps;

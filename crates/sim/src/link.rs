@@ -14,9 +14,10 @@
 //! | `t` | terrain | `t=obstacle:60:20:4`, `t=hole:80:40:3`, `t=rough:2:12:5` |
 //! | `st` | start posture | `st=random`, `st=contralateral-equal`, `st=x:30,2,-12,25,6,-20` |
 //! | `h` | holds, `LEG:START:DURATION` | `h=R2:6.43:0.5,L1:9:1` |
-//! | `off` | the rule paths switched off (all others on) | `off=1,1c,4`, `off=` |
+//! | `off` | rule paths switched off (of those on by default) | `off=1,4` |
+//! | `on` | rule paths switched on (of those off by default) | `on=1c` |
 //! | `g1` … `g4`, `g1c` … `g3c` | rule path gains (step lengths) | `g2=0.5` |
-//! | `at` | an intervention (see [`Intervention`]) | `at=12.5:s=80`, `at=20:off=4`, `at=6.4:h=R2:0.5` |
+//! | `at` | an intervention (see [`Intervention`]) | `at=12.5:s=80`, `at=20:off=4`, `at=21:on=1c`, `at=6.4:h=R2:0.5` |
 //! | any other field, by its path | e.g. `step.swing_speed=150`, `step.plans.0.aep=30` |
 //!
 //! Version 1 (no timeline, `st=contra`) still opens: a v1 link meant the defaults of its time,
@@ -26,6 +27,7 @@
 //! gives a warning naming the field and what was done (default used, value clamped), and a
 //! valid scenario.
 
+use serde::Deserialize;
 use serde_json::Value;
 
 use crate::coordination::PATHS;
@@ -190,20 +192,24 @@ pub fn encode(s: &Scenario) -> String {
         let hs: Vec<String> = s.holds.iter().map(Hold::to_string).collect();
         parts.push(format!("h={}", hs.join(",")));
     }
-    let mut off = Vec::new();
+    let (mut off, mut on) = (Vec::new(), Vec::new());
     let defaults = d.coordination.paths();
-    let mut switched = false;
     for (((key, _), p), q) in PATHS.iter().zip(s.coordination.paths()).zip(defaults) {
-        if !p.enabled {
+        if !p.enabled && q.enabled {
             off.push(*key);
         }
-        switched |= p.enabled != q.enabled;
+        if p.enabled && !q.enabled {
+            on.push(*key);
+        }
         if p.gain != q.gain {
             parts.push(format!("g{key}={}", num(p.gain)));
         }
     }
-    if switched {
+    if !off.is_empty() {
         parts.push(format!("off={}", off.join(",")));
+    }
+    if !on.is_empty() {
+        parts.push(format!("on={}", on.join(",")));
     }
     let (sv, dv) = (
         serde_json::to_value(s).expect("scenarios serialise"),
@@ -312,16 +318,12 @@ pub fn decode(link: &str) -> Decoded {
                 Some(v) => s.holds = v,
                 None => warnings.push(bad("not a list of LEG:START:DURATION holds")),
             },
-            "off" => {
-                for p in s.coordination.paths_mut() {
-                    p.enabled = true;
-                }
+            "off" | "on" => {
                 for k in value.split(',').filter(|k| !k.is_empty()) {
                     match s.coordination.path_mut(k) {
-                        Some(p) => p.enabled = false,
-                        None => {
-                            warnings.push(format!("off={value:.40}: no rule path {k:.8}; ignored"))
-                        }
+                        Some(p) => p.enabled = key == "on",
+                        None => warnings
+                            .push(format!("{key}={value:.40}: no rule path {k:.8}; ignored")),
                     }
                 }
             }
@@ -343,18 +345,23 @@ pub fn decode(link: &str) -> Decoded {
         let mut json = serde_json::to_value(&s).expect("scenarios serialise");
         for (path, value) in generic {
             let parsed = leaf_value(&value);
-            let mut trial = json.clone();
-            match set_path(&mut trial, &path, parsed) {
-                Err(why) => warnings.push(format!("{path:.60}: {why}; ignored")),
-                Ok(()) => match serde_json::from_value::<Scenario>(trial.clone()) {
-                    Ok(_) => json = trial,
-                    Err(e) => warnings.push(format!(
-                        "{path:.60}={value:.40}: wrong type ({e}); the default is used"
-                    )),
-                },
+            let old = match slot(&mut json, &path) {
+                Err(why) => {
+                    warnings.push(format!("{path:.60}: {why}; ignored"));
+                    continue;
+                }
+                Ok(at) => std::mem::replace(at, parsed),
+            };
+            if let Err(e) = Scenario::deserialize(&json) {
+                warnings.push(format!(
+                    "{path:.60}={value:.40}: wrong type ({e}); the default is used"
+                ));
+                if let Ok(at) = slot(&mut json, &path) {
+                    *at = old;
+                }
             }
         }
-        s = serde_json::from_value(json).unwrap_or_default();
+        s = Scenario::deserialize(&json).unwrap_or_default();
     }
     s.timeline.sort_by(|a, b| a.t.total_cmp(&b.t));
     warnings.extend(s.clamp());
@@ -419,8 +426,8 @@ fn parse_holds(v: &str) -> Option<Vec<Hold>> {
         .collect()
 }
 
-/// Sets the leaf at a dotted path that exists in `json`.
-fn set_path(json: &mut Value, path: &str, value: Value) -> Result<(), String> {
+/// The leaf at a dotted path that exists in `json`.
+fn slot<'a>(json: &'a mut Value, path: &str) -> Result<&'a mut Value, String> {
     let mut at = json;
     for part in path.split('.') {
         at = match at {
@@ -438,8 +445,7 @@ fn set_path(json: &mut Value, path: &str, value: Value) -> Result<(), String> {
             _ => return Err(format!("no field {part:.30}")),
         };
     }
-    *at = value;
-    Ok(())
+    Ok(at)
 }
 
 #[cfg(test)]
@@ -495,8 +501,11 @@ mod tests {
             speed: 90.0,
         }];
         s.start = StartPosture::Explicit {
-            x: [30.0, 2.0, -12.0, 25.0, 6.0, -20.0],
+            x: [30.0, 2.0, -22.0, 25.0, 6.0, -30.0],
         };
+        s.coordination.rule1_contra.enabled = true;
+        s.coordination.rule4.enabled = false;
+        s.variability = 0.5;
         let link = encode(&s);
         let d = decode(&link);
         assert!(d.warnings.is_empty(), "{link}: {:?}", d.warnings);
@@ -515,7 +524,7 @@ mod tests {
             "v1&s=900&t=obstacle:60:20:40&h=R9:1:1&g2=abc&step.swing_speed=fast&nonsense.field=3&seed=-1",
         );
         assert!(d.scenario.validate().is_ok());
-        assert_eq!(d.scenario.speed, 150.0);
+        assert_eq!(d.scenario.speed, crate::scenario::SPEED_RANGE.1);
         let all = d.warnings.join("\n");
         for field in [
             "speed",

@@ -8,7 +8,7 @@
 
 use std::collections::VecDeque;
 
-use super::{CircularMean, GaitMetrics, LegMetrics, REFERENCE_LEG, Swing, TRIPODS};
+use super::{CircularMean, GaitMetrics, LegMetrics, REFERENCE_LEG, Swing, TRIPODS, phase_distance};
 use crate::geometry::LegId;
 use crate::simulation::{EventKind, StepEvent};
 use crate::trace::Sample;
@@ -101,6 +101,15 @@ pub struct GaitAccumulator {
     height_min: f64,
     height_max: f64,
     height: Mean,
+    /// Contralateral phase error, per segment: the left leg's last lift-off, the right leg's
+    /// first since, and the errors so far.
+    left_lift_off: [Option<f64>; 3],
+    right_first: [Option<f64>; 3],
+    contralateral: [Mean; 3],
+    /// Targeting: each leg's last foothold (world x while in contact, from the samples) and the
+    /// running mean and sum of squares (Welford) of caudal touchdowns minus rostral footholds.
+    foothold: [f64; 6],
+    targeting: (usize, f64, f64),
     buf: Vec<StepEvent>,
 }
 
@@ -135,6 +144,11 @@ impl GaitAccumulator {
             height_min: f64::INFINITY,
             height_max: f64::NEG_INFINITY,
             height: Mean::default(),
+            left_lift_off: [None; 3],
+            right_first: [None; 3],
+            contralateral: [Mean::default(); 3],
+            foothold: [f64::NAN; 6],
+            targeting: (0, 0.0, 0.0),
             buf: Vec::new(),
         }
     }
@@ -148,8 +162,13 @@ impl GaitAccumulator {
             |e: &StepEvent| matches!(e.kind, EventKind::LiftOff | EventKind::ExtendedLiftOff);
         // The reference leg's lift-off opens a new cycle before the other legs' lift-offs of the
         // same instant are placed in it.
-        for e in buf.iter().filter(|e| e.leg == REFERENCE_LEG && is_lift(e)) {
-            self.cycle(e.t);
+        for e in buf.iter().filter(|e| is_lift(e)) {
+            if e.leg == REFERENCE_LEG {
+                self.cycle(e.t);
+            }
+            if e.leg.index() < 3 {
+                self.left_cycle(e.leg.index(), e.t);
+            }
         }
         for e in &buf {
             self.now = self.now.max(e.t);
@@ -166,6 +185,11 @@ impl GaitAccumulator {
         self.release(s.t);
         if !s.supported {
             self.bad(s.t);
+        }
+        for (f, l) in self.foothold.iter_mut().zip(&s.legs) {
+            if l.contact {
+                *f = l.world[0];
+            }
         }
         if s.t >= self.from {
             self.unsupported_samples += !s.supported as usize;
@@ -214,9 +238,22 @@ impl GaitAccumulator {
             legs.iter().for_each(|l| m.add(f(l)));
             m.value()
         };
-        let tcs = Mean {
-            sum: self.tcs[0].sum + self.tcs[1].sum,
-            n: self.tcs[0].n + self.tcs[1].n,
+        let pooled = |m: &[Mean]| Mean {
+            sum: m.iter().map(|m| m.sum).sum(),
+            n: m.iter().map(|m| m.n).sum(),
+        };
+        let tcs = pooled(&self.tcs);
+        let mut phase_scatter = Mean::default();
+        for (i, l) in self.legs.iter().enumerate() {
+            if i != REFERENCE_LEG.index() {
+                phase_scatter.add(l.phase.circular_sd());
+            }
+        }
+        let (n, _, m2) = self.targeting;
+        let targeting_scatter = if n == 0 {
+            0.0
+        } else {
+            libm::sqrt(m2 / n as f64)
         };
         let mut m = GaitMetrics {
             from,
@@ -230,6 +267,9 @@ impl GaitAccumulator {
             max_legs_in_swing: self.max_in_swing,
             min_legs_in_contact: self.min_contacts,
             min_stability_margin: self.min_margin,
+            contralateral_phase_error: pooled(&self.contralateral).value(),
+            phase_scatter: phase_scatter.value(),
+            targeting_scatter,
             time_unsupported: self.unsupported_samples as f64 * self.sample_interval,
             support_losses: self.support_losses,
             steps_to_recovery: self
@@ -262,6 +302,18 @@ impl GaitAccumulator {
         self.cycle_start = Some(t);
     }
 
+    /// The left leg of segment `k` lifted off at `t`: where in its step cycle since its last
+    /// lift-off the right leg lifted off.
+    fn left_cycle(&mut self, k: usize, t: f64) {
+        if let Some(t0) = self.left_lift_off[k].filter(|&t0| t0 >= self.from)
+            && let Some(r) = self.right_first[k].filter(|&r| r < t)
+        {
+            self.contralateral[k].add(phase_distance((r - t0) / (t - t0), 0.5));
+        }
+        self.right_first[k] = self.right_first[k].filter(|&r| r >= t);
+        self.left_lift_off[k] = Some(t);
+    }
+
     fn event(&mut self, e: &StepEvent) {
         let from = self.from;
         let i = e.leg.index();
@@ -277,6 +329,9 @@ impl GaitAccumulator {
                 l.last_lift_off = Some(e.t);
                 l.first_lift_off.get_or_insert(e.t);
                 l.open = Some(e.t);
+                if i >= 3 {
+                    self.right_first[i - 3].get_or_insert(e.t);
+                }
                 self.lift_offs[i] += 1;
                 let steps = self.lift_offs.iter().copied().min().unwrap_or(0);
                 if steps > self.steps_done {
@@ -291,6 +346,16 @@ impl GaitAccumulator {
             EventKind::TouchDown => {
                 if e.t >= from {
                     l.aep.add(e.pos.x);
+                    if let Some(r) = e.leg.rostral()
+                        && self.foothold[r.index()].is_finite()
+                    {
+                        let d = e.world.x - self.foothold[r.index()];
+                        let (n, mean, m2) = &mut self.targeting;
+                        *n += 1;
+                        let delta = d - *mean;
+                        *mean += delta / *n as f64;
+                        *m2 += delta * (d - *mean);
+                    }
                 }
                 if let Some(lift_off) = l.open.take() {
                     self.complete(
