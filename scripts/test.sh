@@ -32,7 +32,7 @@ cargo test -p carausius-session --target wasm32-unknown-unknown --locked
 step "tests, wasm32 in headless Chromium (the renderer on WebGPU and WebGL2)"
 cargo test -p carausius-render --target wasm32-unknown-unknown --locked --test browser
 
-step "fuzz the link decoder: 10^6 inputs from the corpus of real links (about 2 to 5 minutes)"
+step "fuzz the link decoder: 10^6 inputs from the corpus of real links (build about 2 min, run 1 to 2 min)"
 scripts/fuzz.sh 1000000
 
 step "benchmarks build"
