@@ -405,6 +405,7 @@ mod tests {
 
     /// The measures from whole lists of events and samples: the definition that the
     /// accumulator must match.
+    #[cfg(not(target_arch = "wasm32"))]
     fn batch(trace: &Trace, from: f64) -> GaitMetrics {
         let to = trace.duration();
         let all_swings = swings(trace);
@@ -491,6 +492,7 @@ mod tests {
     }
 
     /// See [`GaitMetrics::steps_to_recovery`].
+    #[cfg(not(target_arch = "wasm32"))]
     fn steps_to_recovery(
         trace: &Trace,
         swings: &[Vec<Swing>; 6],
@@ -522,6 +524,7 @@ mod tests {
     }
 
     /// See [`GaitMetrics::contralateral_phase_error`].
+    #[cfg(not(target_arch = "wasm32"))]
     fn contralateral_phase_error(lifts: &[Vec<f64>; 6], from: f64) -> f64 {
         let mut errors = Vec::new();
         for left in [LegId::L1, LegId::L2, LegId::L3] {
@@ -536,6 +539,7 @@ mod tests {
     }
 
     /// See [`GaitMetrics::phase_scatter`].
+    #[cfg(not(target_arch = "wasm32"))]
     fn phase_scatter(cycles: &[(f64, [Option<f64>; 6])]) -> f64 {
         let sd = |i: usize| {
             let (mut s, mut c, mut n) = (0.0, 0.0, 0.0);
@@ -555,6 +559,7 @@ mod tests {
     }
 
     /// See [`GaitMetrics::targeting_scatter`].
+    #[cfg(not(target_arch = "wasm32"))]
     fn targeting_scatter(trace: &Trace, from: f64) -> f64 {
         let mut d = Vec::new();
         let mut foothold = [f64::NAN; 6];
@@ -583,7 +588,9 @@ mod tests {
 
     /// The accumulator gives the measures of the whole-list definition, over the paper's
     /// presets and random scenarios (holds, rough ground, random starts), from several
-    /// settling times, with the trace sampled at several intervals.
+    /// settling times, with the trace sampled at several intervals. (Natively only: it checks
+    /// logic, not arithmetic, and takes a minute in the wasm test build.)
+    #[cfg(not(target_arch = "wasm32"))]
     #[test]
     fn the_accumulator_matches_the_definition() {
         let mut scenarios: Vec<_> = crate::presets::PRESETS
