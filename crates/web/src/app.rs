@@ -20,6 +20,8 @@ const PLOT_EVERY: f64 = 0.05;
 /// The plots redrawn in turn: step pattern, tarsus path, joint angles, stability margin,
 /// timeline.
 const PLOTS: usize = 5;
+/// Simulated time between two redraws of the timeline, s.
+const TIMELINE_EVERY: f64 = 1.0;
 /// What the page says until a preset is chosen.
 const FIRST_HINT: &str = "Try: choose Fig. 4a to see a leg held and the others wait, switch rule 1 off and watch the wave break, or click a lift-off on the step pattern to see which rules timed it.";
 /// Real time between two rewrites of the address bar's link, s.
@@ -44,6 +46,7 @@ pub struct Page {
     since_link: f64,
     last_plot_t: f64,
     pub next_plot: usize,
+    last_timeline_t: f64,
     /// Main-thread milliseconds of the last frames (for the page's own figures).
     pub frame_ms: VecDeque<f64>,
     /// What the last 3D frame drew: rule arrows, support polygon edges.
@@ -89,6 +92,7 @@ impl Page {
             link_written: None,
             since_link: 0.0,
             last_plot_t: f64::NEG_INFINITY,
+            last_timeline_t: f64::NEG_INFINITY,
             next_plot: 0,
             frame_ms: VecDeque::new(),
             drawn: (0, 0),
@@ -161,6 +165,13 @@ impl Page {
             self.draw_plot(self.next_plot);
             let plots = if self.explain_drawing { PLOTS } else { 3 };
             self.next_plot = (self.next_plot + 1) % plots;
+            // The timeline covers a minute: redrawn once a simulated second is enough.
+            if self.next_plot == PLOTS - 1 && (t - self.last_timeline_t).abs() < TIMELINE_EVERY {
+                self.next_plot = 0;
+            }
+            if self.next_plot == PLOTS - 1 {
+                self.last_timeline_t = t;
+            }
         }
         let t3 = now_ms();
         for (part, ms) in self
