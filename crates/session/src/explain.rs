@@ -24,7 +24,7 @@ impl Session {
         Figure::new(
             STEP_PATTERN.0,
             STEP_PATTERN.1,
-            "Step pattern: leg-tip x, return stroke up; thresholds dashed, coloured where a rule shifts them",
+            "Step pattern: leg-tip x, return stroke up",
         )
     }
 
