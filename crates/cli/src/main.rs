@@ -23,6 +23,7 @@ use clap::{Parser, Subcommand};
 
 use carausius_plot::{Figure, PathFrame};
 use carausius_sim::metrics::GaitAccumulator;
+use carausius_sim::simulation::StepEvent;
 use carausius_sim::trace::{self, Sample};
 use carausius_sim::{LegId, Scenario, Simulation, Trace};
 
@@ -188,6 +189,7 @@ fn run(a: RunArgs) -> Result<(), Failure> {
     let every = trace::steps_per_sample(&scenario, a.sample);
     let mut metrics = GaitAccumulator::new(settle, every as f64 * scenario.dt);
     let mut kept = a.svg_dir.as_ref().map(|_| Vec::new());
+    let mut kept_events: Option<Vec<StepEvent>> = a.svg_dir.as_ref().map(|_| Vec::new());
     let mut take = |sim: &Simulation, metrics: &mut GaitAccumulator| -> Result<(), Failure> {
         let sample = Sample::of(sim);
         metrics.sample(&sample);
@@ -203,6 +205,9 @@ fn run(a: RunArgs) -> Result<(), Failure> {
     while !sim.finished() {
         sim.step();
         metrics.events(sim.events());
+        if let Some(kept) = &mut kept_events {
+            kept.extend(sim.events().cloned());
+        }
         if sim.step_index().is_multiple_of(every) {
             take(&sim, &mut metrics)?;
         }
@@ -211,8 +216,8 @@ fn run(a: RunArgs) -> Result<(), Failure> {
         csv.finish()?;
     }
     let metrics = metrics.finish();
-    if let (Some(dir), Some(samples)) = (&a.svg_dir, &kept) {
-        write_figures(dir, &scenario, samples)?;
+    if let (Some(dir), Some(samples), Some(events)) = (&a.svg_dir, &kept, &kept_events) {
+        write_figures(dir, &scenario, samples, events)?;
     }
     if a.summary {
         let json = serde_json::to_string_pretty(&metrics).expect("metrics serialise");
@@ -279,7 +284,12 @@ impl CsvOut {
     }
 }
 
-fn write_figures(dir: &Path, scenario: &Scenario, s: &[Sample]) -> Result<(), Failure> {
+fn write_figures(
+    dir: &Path,
+    scenario: &Scenario,
+    s: &[Sample],
+    events: &[StepEvent],
+) -> Result<(), Failure> {
     std::fs::create_dir_all(dir)
         .map_err(|e| Failure::Io(format!("cannot create {}: {e}", dir.display())))?;
     let caption = format!(
@@ -307,6 +317,7 @@ fn write_figures(dir: &Path, scenario: &Scenario, s: &[Sample]) -> Result<(), Fa
             "tarsus_path_R1.svg",
             carausius_plot::tarsus_path(
                 s,
+                events,
                 LegId::R1,
                 PathFrame::Body,
                 &scenario.terrain,
@@ -317,10 +328,18 @@ fn write_figures(dir: &Path, scenario: &Scenario, s: &[Sample]) -> Result<(), Fa
             "tarsus_world_R1.svg",
             carausius_plot::tarsus_path(
                 s,
+                events,
                 LegId::R1,
                 PathFrame::World,
                 &scenario.terrain,
                 &Figure::new(900.0, 320.0, "R1 tarsus over the ground"),
+            ),
+        ),
+        (
+            "stability_margin.svg",
+            carausius_plot::stability_margin(
+                s,
+                &Figure::new(900.0, 260.0, format!("Stability margin: {caption}")),
             ),
         ),
         (

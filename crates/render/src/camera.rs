@@ -39,7 +39,9 @@ impl Default for Camera {
             view: View::Orbit,
             target: Vec3::new(0.0, 0.0, 5.0),
             yaw: -0.6,
-            pitch: 0.45,
+            // High enough that the legs on the far side are seen against the ground beside
+            // the body, not behind it.
+            pitch: 0.6,
             distance: 140.0,
             fov: 0.7,
             follow: true,
@@ -107,6 +109,36 @@ impl Camera {
         self.target += (-right * dx + true_up * dy) * scale;
     }
 
+    /// Frames `points` (world mm; the insect's joints and body ends) around `target` in an
+    /// image of aspect `aspect` (width / height): the distance at which every point lies
+    /// within the middle `fill` (0 to 1) of the image, in this view's direction. The insect
+    /// then fills the view whatever the canvas's shape. Non-finite points or aspect leave the
+    /// camera as it is.
+    pub fn frame(&mut self, points: &[Vec3], aspect: f32, fill: f32) {
+        let valid = !points.is_empty() && points.iter().all(|p| p.is_finite());
+        if !valid || !aspect.is_finite() || aspect <= 0.0 {
+            return;
+        }
+        let fits = |c: &Camera| {
+            let m = c.view_projection(aspect);
+            points.iter().all(|p| {
+                let clip = m * p.extend(1.0);
+                clip.w > 0.0 && (clip.xy() / clip.w).abs().max_element() <= fill
+            })
+        };
+        let (mut near, mut far) = (MIN_DISTANCE, MAX_DISTANCE);
+        let mut probe = *self;
+        for _ in 0..30 {
+            probe.distance = 0.5 * (near + far);
+            if fits(&probe) {
+                far = probe.distance;
+            } else {
+                near = probe.distance;
+            }
+        }
+        self.distance = far;
+    }
+
     /// Follows the insect: the target moves to `focus` (in follow mode only).
     pub fn track(&mut self, focus: Vec3) {
         if self.follow {
@@ -172,6 +204,52 @@ mod tests {
                 "{view:?}: {p}"
             );
         }
+    }
+
+    #[test]
+    fn framing_fits_the_points_snugly_in_every_view_and_aspect() {
+        let points: Vec<Vec3> = (0..40)
+            .map(|k| {
+                let f = k as f32 / 39.0;
+                Vec3::new(
+                    -70.0 + 95.0 * f,
+                    30.0 * (7.0 * f).sin(),
+                    12.0 * f * (1.0 - f),
+                )
+            })
+            .collect();
+        for view in [View::Orbit, View::Side, View::Top] {
+            for aspect in [0.6, 1.0, 1.6, 2.4] {
+                let mut c = Camera {
+                    view,
+                    target: Vec3::new(-22.0, 0.0, 5.0),
+                    ..Camera::default()
+                };
+                c.frame(&points, aspect, 0.9);
+                let size = Vec2::new(1000.0 * aspect, 1000.0);
+                let (mut lo, mut hi) = (Vec2::splat(f32::MAX), Vec2::splat(f32::MIN));
+                for p in &points {
+                    let px = c.project(*p, size).unwrap();
+                    lo = lo.min(px);
+                    hi = hi.max(px);
+                }
+                // Inside the image, and reaching the 90 % frame on one side or another.
+                assert!(
+                    lo.cmpge(Vec2::ZERO).all() && hi.cmple(size).all(),
+                    "{view:?} {aspect}"
+                );
+                let edge = (lo / size)
+                    .min_element()
+                    .min((1.0 - hi / size).min_element());
+                assert!(edge < 0.06, "{view:?} {aspect}: {edge} from the edge");
+            }
+        }
+        // Nonsense leaves the camera as it was.
+        let mut c = Camera::default();
+        c.frame(&[Vec3::splat(f32::NAN)], 1.0, 0.9);
+        c.frame(&[], 1.0, 0.9);
+        c.frame(&points, f32::NAN, 0.9);
+        assert_eq!(c, Camera::default());
     }
 
     #[test]

@@ -14,7 +14,9 @@
 //! No web, no clock of its own: the same session runs under `cargo test` and in the browser.
 
 mod clock;
+pub mod explain;
 mod jobs;
+pub mod notes;
 
 use carausius_plot::{Figure, PathFrame, SweepPoint};
 use carausius_sim::controls::{self, Control};
@@ -577,7 +579,7 @@ impl Session {
         carausius_plot::step_pattern(
             &self.plot_samples(),
             &self.settings().step,
-            &Figure::new(720.0, 330.0, "Step pattern: leg-tip x, return stroke up"),
+            &Self::step_pattern_figure(),
         )
     }
 
@@ -585,6 +587,7 @@ impl Session {
         let leg = self.view.leg;
         carausius_plot::tarsus_path(
             &self.plot_samples(),
+            self.window_events(),
             leg,
             PathFrame::Body,
             &self.settings().terrain,

@@ -106,6 +106,18 @@ impl Neighbours {
         n
     }
 
+    /// The senders of rule path `path` (an index into [`PATHS`]) to `receiver`, as a bit mask:
+    /// rules 1 and 2 hear the caudal neighbours, rules 3 and 4 the rostral ones, and the
+    /// contralateral paths the other leg of the segment.
+    pub fn senders(&self, path: usize, receiver: usize) -> u8 {
+        match PATHS.get(path).map(|p| p.0) {
+            Some("1" | "2") => self.caudal[receiver],
+            Some("3" | "4") => self.rostral[receiver],
+            Some(_) => self.contra[receiver],
+            None => 0,
+        }
+    }
+
     /// Every neighbour of `leg`, in any role.
     pub fn all(&self, leg: usize) -> u8 {
         self.caudal[leg] | self.rostral[leg] | self.contra[leg]
@@ -209,6 +221,10 @@ impl Default for Coordination {
         }
     }
 }
+
+/// A rule path is said to act on its receiver while its shift exceeds this, mm (what the
+/// plots and the 3D view show as acting).
+pub const ACTING_SHIFT: f64 = 0.05;
 
 /// The seven rule paths: (short key, field). The short keys name them in links and in the
 /// CLI: a rule's number, `c` for its contralateral path.

@@ -99,6 +99,9 @@ pub struct StepEvent {
     pub world: DVec3,
     /// The threshold that applied (see [`EventKind`]); NaN-free: the leg's plan value otherwise.
     pub threshold: f64,
+    /// The leg's rule-path shifts in this step, mm, as [`Simulation::rule_shifts`]: for a
+    /// lift-off or the end of a return stroke, the rules' parts of `threshold`.
+    pub shifts: [f64; 7],
     /// Tarsus x velocity relative to the body, mm/s.
     pub vx: f64,
     /// Walking speed, mm/s.
@@ -452,9 +455,7 @@ impl Simulation {
             pts[n] = (leg.world.x, leg.world.y);
             n += 1;
         }
-        let c = self
-            .frame()
-            .to_world(DVec3::new(self.scenario.body.centre_of_mass_x, 0.0, 0.0));
+        let c = self.centre_of_mass();
         body::stability_margin((c.x, c.y), &pts[..n])
     }
 
@@ -483,6 +484,12 @@ impl Simulation {
             + MAX_TILT * (a.height - b.height).abs()
             + 50.0 * ((a.pitch - b.pitch).abs() + (a.roll - b.roll).abs());
         moved >= self.margin.abs() - 1e-9
+    }
+
+    /// The centre of mass now, world mm.
+    pub fn centre_of_mass(&self) -> DVec3 {
+        self.frame()
+            .to_world(DVec3::new(self.scenario.body.centre_of_mass_x, 0.0, 0.0))
     }
 
     fn is_held(&self, leg: usize, t: f64) -> bool {
@@ -523,6 +530,7 @@ impl Simulation {
                 pos,
                 world: self.legs[leg].world,
                 threshold,
+                shifts: self.shifts[leg],
                 vx,
                 speed,
             });

@@ -17,6 +17,13 @@ use crate::view3d::View3d;
 /// Simulated time between two redraws of a plot, s (one plot per redraw, in turn, so no frame
 /// pays for all three).
 const PLOT_EVERY: f64 = 0.05;
+/// The plots redrawn in turn: step pattern, tarsus path, joint angles, stability margin,
+/// timeline.
+const PLOTS: usize = 5;
+/// Simulated time between two redraws of the timeline, s.
+const TIMELINE_EVERY: f64 = 1.0;
+/// What the page says until a preset is chosen.
+const FIRST_HINT: &str = "Try: choose Fig. 4a to see a leg held and the others wait, switch rule 1 off and watch the wave break, or click a lift-off on the step pattern to see which rules timed it.";
 /// Real time between two rewrites of the address bar's link, s.
 const LINK_EVERY: f64 = 0.3;
 
@@ -38,9 +45,21 @@ pub struct Page {
     link_written: Option<u64>,
     since_link: f64,
     last_plot_t: f64,
-    next_plot: usize,
+    pub next_plot: usize,
+    last_timeline_t: f64,
     /// Main-thread milliseconds of the last frames (for the page's own figures).
     pub frame_ms: VecDeque<f64>,
+    /// What the last 3D frame drew: rule arrows, support polygon edges.
+    pub drawn: (usize, usize),
+    /// The explanation last shown for a click on the step pattern.
+    pub explained: Option<String>,
+    /// The user dismissed the warnings of the link last opened.
+    warnings_dismissed: bool,
+    /// Draw the insect (off: the empty scene, for the image tests).
+    pub insect_shown: bool,
+    /// Draw what explains the walk: support polygon, shadows, rule arrows, the margin and
+    /// timeline plots (off: the page's drawing before them, to measure their cost).
+    pub explain_drawing: bool,
     /// `performance.now()` when the first frame with the insect was drawn.
     pub first_insect_frame: Option<f64>,
     /// Main-thread milliseconds spent, summed over frames: simulating (with the background
@@ -73,8 +92,14 @@ impl Page {
             link_written: None,
             since_link: 0.0,
             last_plot_t: f64::NEG_INFINITY,
+            last_timeline_t: f64::NEG_INFINITY,
             next_plot: 0,
             frame_ms: VecDeque::new(),
+            drawn: (0, 0),
+            explained: None,
+            warnings_dismissed: false,
+            insect_shown: true,
+            explain_drawing: true,
             first_insect_frame: None,
             frame_parts: [0.0; 4],
         };
@@ -82,8 +107,24 @@ impl Page {
         page
     }
 
-    /// Does what the user asked, and shows the result.
+    /// Hides the warnings until the next link is opened.
+    pub fn dismiss_warnings(&mut self) {
+        self.warnings_dismissed = true;
+        show(&self.doc, "warning-box", false);
+    }
+
+    /// Does what the user asked, and shows the result. The warnings of a link go with the
+    /// first change made after opening it.
     pub fn command(&mut self, c: Command) {
+        if matches!(c, Command::OpenLink { .. }) {
+            self.warnings_dismissed = false;
+        } else if !matches!(
+            c,
+            Command::Play | Command::Pause | Command::TogglePlay | Command::Step
+        ) && !self.session.warnings().is_empty()
+        {
+            self.dismiss_warnings();
+        }
         let redraw = matches!(c, Command::Step | Command::SelectLeg { .. });
         // The camera may have been turned by hand since: these set it again.
         if matches!(
@@ -122,7 +163,15 @@ impl Page {
         if t - self.last_plot_t >= PLOT_EVERY || t < self.last_plot_t {
             self.last_plot_t = t;
             self.draw_plot(self.next_plot);
-            self.next_plot = (self.next_plot + 1) % 3;
+            let plots = if self.explain_drawing { PLOTS } else { 3 };
+            self.next_plot = (self.next_plot + 1) % plots;
+            // The timeline covers a minute: redrawn once a simulated second is enough.
+            if self.next_plot == PLOTS - 1 && (t - self.last_timeline_t).abs() < TIMELINE_EVERY {
+                self.next_plot = 0;
+            }
+            if self.next_plot == PLOTS - 1 {
+                self.last_timeline_t = t;
+            }
         }
         let t3 = now_ms();
         for (part, ms) in self
@@ -142,9 +191,14 @@ impl Page {
         if self.shown_revision != Some(s.revision()) {
             self.shown_revision = Some(s.revision());
             controls::show(d, s);
-            set_text(d, "warning", &s.warnings().join(" · "));
-            show(d, "warning", !s.warnings().is_empty());
-            set_text(d, "caption", s.preset().map_or("", |p| p.caption));
+            let warnings = carausius_session::notes::bounded_warnings(s.warnings());
+            set_text(d, "warning", &warnings.join(" · "));
+            show(
+                d,
+                "warning-box",
+                !warnings.is_empty() && !self.warnings_dismissed,
+            );
+            set_text(d, "caption", s.preset().map_or(FIRST_HINT, |p| p.caption));
             if let Some(p) = s.preset() {
                 set_select(d, "preset", p.id);
             }
@@ -172,10 +226,11 @@ impl Page {
             && self.shown_metrics != Some(s.metrics_time())
         {
             self.shown_metrics = Some(s.metrics_time());
-            set_text(d, "gait", &m.gait);
-            set_text(d, "tcs", &format!("{:.2}", m.tcs));
-            set_text(d, "swing", &format!("{:.3} s", m.swing_duration));
-            set_text(d, "stance", &format!("{:.3} s", m.stance_duration));
+            let text = carausius_session::notes::MetricsText::of(m);
+            set_text(d, "gait", &text.gait);
+            set_text(d, "tcs", &text.tcs);
+            set_text(d, "swing", &text.swing);
+            set_text(d, "stance", &text.stance);
             set_text(d, "in-swing", &m.max_legs_in_swing.to_string());
             let phases: Vec<String> = m
                 .legs
@@ -218,6 +273,7 @@ impl Page {
                         ViewHint::Top => View::Top,
                     };
                     view.camera.follow = v.follow;
+                    view.reframe();
                 }
                 self.shown_view = Some(v);
             }
@@ -250,9 +306,16 @@ impl Page {
         let options = SceneOptions {
             contacts: s.view().contacts,
             highlight: Some(s.view().leg),
+            support: self.explain_drawing,
+            shadows: self.explain_drawing,
+            rule_arrows: self.explain_drawing,
         };
         if let Some(view) = self.view.as_mut() {
             let mut scene = carausius_render::scene(s.sim(), &options);
+            if !self.insect_shown {
+                scene.parts.clear();
+            }
+            self.drawn = (scene.arrows.len(), scene.support_edges);
             if s.view().footprints {
                 carausius_render::scene::add_footprints(&mut scene, &s.footprints());
             }
@@ -265,18 +328,21 @@ impl Page {
 
     /// Redraws every plot.
     pub fn draw_plots(&mut self) {
-        for k in 0..3 {
+        for k in 0..PLOTS {
             self.draw_plot(k);
         }
     }
 
-    /// Redraws plot `k` (0 step pattern, 1 tarsus path, 2 joint angles) and the clock.
+    /// Redraws plot `k` (0 step pattern, 1 tarsus path, 2 joint angles, 3 stability margin,
+    /// 4 timeline) and the clock.
     fn draw_plot(&mut self, k: usize) {
         let s = &self.session;
         match k {
             0 => set_html(&self.doc, "step-pattern", &s.step_pattern_svg()),
             1 => set_html(&self.doc, "tarsus-path", &s.tarsus_svg()),
-            _ => set_html(&self.doc, "joint-angles", &s.angles_svg()),
+            2 => set_html(&self.doc, "joint-angles", &s.angles_svg()),
+            3 => set_html(&self.doc, "margin", &s.margin_svg()),
+            _ => set_html(&self.doc, "timeline", &s.timeline_svg()),
         }
         set_text(&self.doc, "clock", &s.clock_text());
     }

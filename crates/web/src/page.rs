@@ -50,6 +50,7 @@ fn wire_controls(app: &Shared) {
     on(app, "play", "click", |p| p.command(Command::TogglePlay));
     on(app, "step", "click", |p| p.command(Command::Step));
     on(app, "reset", "click", |p| p.command(Command::Reset));
+    on(app, "warning-close", "click", |p| p.dismiss_warnings());
     on(app, "sweep-run", "click", |p| {
         p.command(Command::ToggleSweep)
     });
@@ -122,14 +123,52 @@ fn wire_controls(app: &Shared) {
     });
 }
 
+/// A click on the step pattern: why the lift-off or touchdown under it happened then.
+fn wire_explain(app: &Shared, doc: &web_sys::Document) -> Result<(), JsValue> {
+    let Some(plot) = doc.get_element_by_id("step-pattern") else {
+        return Ok(());
+    };
+    let app = app.clone();
+    let target = plot.clone();
+    let click = Closure::<dyn Fn(web_sys::MouseEvent)>::new(move |e: web_sys::MouseEvent| {
+        let Some(svg) = target.query_selector("svg").ok().flatten() else {
+            return;
+        };
+        let r = svg.get_bounding_client_rect();
+        let (w, h) = carausius_session::explain::STEP_PATTERN;
+        let x = (e.client_x() as f64 - r.left()) * w / r.width().max(1.0);
+        let y = (e.client_y() as f64 - r.top()) * h / r.height().max(1.0);
+        let mut a = app.borrow_mut();
+        let text = match a.session.why_at(x, y) {
+            Some(why) => why.to_string(),
+            None => {
+                "No lift-off or touchdown there: click on a leg's trace where it turns.".to_string()
+            }
+        };
+        set_text(&a.doc, "why", &text);
+        a.explained = Some(text);
+    });
+    plot.add_event_listener_with_callback("click", click.as_ref().unchecked_ref())?;
+    click.forget();
+    Ok(())
+}
+
 fn wire_keys(app: &Shared, doc: &web_sys::Document) -> Result<(), JsValue> {
     let app = app.clone();
     let keys = Closure::<dyn Fn(web_sys::KeyboardEvent)>::new(move |e: web_sys::KeyboardEvent| {
-        let typing = e
+        let tag = e
             .target()
             .and_then(|t| t.dyn_into::<web_sys::HtmlElement>().ok())
-            .is_some_and(|el| matches!(el.tag_name().as_str(), "INPUT" | "SELECT" | "TEXTAREA"));
-        if typing && e.key() != "Escape" {
+            .map(|el| el.tag_name());
+        let typing = tag
+            .as_deref()
+            .is_some_and(|t| matches!(t, "INPUT" | "SELECT" | "TEXTAREA"));
+        // Space and Enter on a focused button or summary press it, as everywhere else.
+        let pressing = tag
+            .as_deref()
+            .is_some_and(|t| matches!(t, "BUTTON" | "SUMMARY"))
+            && matches!(e.key().as_str(), " " | "Enter");
+        if (typing && e.key() != "Escape") || pressing {
             return;
         }
         let mut a = app.borrow_mut();
@@ -291,6 +330,16 @@ fn report_panics() {
     }));
 }
 
+/// How long the page waits for a graphics adapter, ms.
+const ADAPTER_TIMEOUT_MS: i32 = 8000;
+
+/// No 3D view: a plain message in its place, the canvas and its buttons hidden.
+fn no_view(doc: &web_sys::Document, message: &str) {
+    set_text(doc, "renderer", message);
+    show(doc, "view", false);
+    show(doc, "view-tools", false);
+}
+
 #[wasm_bindgen(start)]
 pub fn start() -> Result<(), JsValue> {
     report_panics();
@@ -308,6 +357,7 @@ pub fn start() -> Result<(), JsValue> {
     APP.with(|a| *a.borrow_mut() = Some(app.clone()));
     wire_controls(&app);
     wire_keys(&app, &doc)?;
+    wire_explain(&app, &doc)?;
     let query = window.location().search().unwrap_or_default();
     let hash = window.location().hash().unwrap_or_default();
     if !hash.trim_start_matches('#').is_empty() {
@@ -335,27 +385,48 @@ pub fn start() -> Result<(), JsValue> {
     }
     if let Some(canvas) = element::<HtmlCanvasElement>(&doc, "view") {
         wire_pointer(&app, &canvas)?;
-        let app = app.clone();
+        let view_app = app.clone();
         wasm_bindgen_futures::spawn_local(async move {
             match view3d::View3d::new(canvas, force_webgl).await {
                 Ok(view) => {
-                    let mut a = app.borrow_mut();
+                    let mut a = view_app.borrow_mut();
                     set_text(&a.doc, "renderer", &format!("3D view: {}", view.backend));
+                    show(&a.doc, "view", true);
+                    show(&a.doc, "view-tools", true);
                     a.view = Some(view);
                     a.show();
                     a.draw_3d();
                 }
                 Err(e) => {
-                    let a = app.borrow();
-                    set_text(
-                        &a.doc,
-                        "renderer",
-                        &format!("No 3D view: {e}. The plots and controls still work."),
+                    web_sys::console::warn_1(&format!("carausius 3D view: {e}").into());
+                    no_view(
+                        &view_app.borrow().doc,
+                        "This browser gives the page no 3D graphics (neither WebGPU nor WebGL2), so there is no 3D view. The plots and controls still work.",
                     );
-                    show(&a.doc, "view", false);
                 }
             }
         });
+        // The adapter may never come (another tab may hold it): say so rather than wait.
+        let waiting = app.clone();
+        let timeout = Closure::once(move || {
+            let a = waiting.borrow();
+            if a.view.is_none()
+                && a.doc
+                    .get_element_by_id("renderer")
+                    .and_then(|r| r.text_content())
+                    .is_some_and(|t| t.contains("starting"))
+            {
+                no_view(
+                    &a.doc,
+                    "The 3D view did not start: the browser gave no graphics adapter within 8 s (another tab may be using it). The plots and controls still work; reload the page to try again.",
+                );
+            }
+        });
+        window.set_timeout_with_callback_and_timeout_and_arguments_0(
+            timeout.as_ref().unchecked_ref(),
+            ADAPTER_TIMEOUT_MS,
+        )?;
+        timeout.forget();
     }
     start_loop(app)?;
     if let Some(loading) = doc.get_element_by_id("loading") {
@@ -391,6 +462,11 @@ pub fn carausius_state() -> JsValue {
             link: String,
             /// Mean main-thread ms per frame: simulating, drawing in 3D, plotting.
             frame_mean_ms: [f64; 3],
+            /// In the last 3D frame: rule arrows drawn, and support polygon edges.
+            rule_arrows: usize,
+            support_edges: usize,
+            /// The last explanation shown for a click on the step pattern.
+            explained: Option<&'a str>,
         }
         let state = State {
             t: a.session.sim().t,
@@ -408,6 +484,9 @@ pub fn carausius_state() -> JsValue {
                 let n = n.max(1.0);
                 [sim / n, view / n, plots / n]
             },
+            rule_arrows: a.drawn.0,
+            support_edges: a.drawn.1,
+            explained: a.explained.as_deref(),
         };
         let json = serde_wasm_bindgen::Serializer::json_compatible();
         serde::Serialize::serialize(&state, &json).unwrap_or(JsValue::NULL)
@@ -449,6 +528,27 @@ pub fn carausius_screen_position(what: &str) -> JsValue {
     })
     .flatten()
     .unwrap_or(JsValue::NULL)
+}
+
+/// Draws the scene with or without the insect (image tests compare the two).
+#[wasm_bindgen]
+pub fn carausius_show_insect(on: bool) {
+    with_app(|a| {
+        a.insect_shown = on;
+        a.draw_3d();
+    });
+}
+
+/// Draws with or without what explains the walk (support polygon, shadows, rule arrows, the
+/// margin and timeline plots), and starts the frame figures afresh: to measure what it costs.
+#[wasm_bindgen]
+pub fn carausius_explain_drawing(on: bool) {
+    with_app(|a| {
+        a.explain_drawing = on;
+        a.next_plot = 0;
+        a.frame_parts = [0.0; 4];
+        a.frame_ms.clear();
+    });
 }
 
 /// Size of the WebAssembly memory, bytes (the page's heap figure).
