@@ -1,13 +1,17 @@
 #!/usr/bin/env bash
 # Measures every figure of BENCHMARKS.md on this machine:
-#   the native time step (divan), a sweep of 1,000 runs × 30 s, and the page's figures
-#   (size, first insect frame, frame time, heap, the time step in WebAssembly in Chromium).
+#   the native time step (divan), a sweep of 1,000 runs × 30 s, long runs (time and memory),
+#   the fuzzer's speed, and the page's figures (the bytes a WebGPU and a WebGL2 visit download,
+#   first insect frame, frame time, heap, the time step in WebAssembly in Chromium).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-tools.sh test >/dev/null
 
 echo "== native time step (divan)"
-cargo bench -q -p carausius-sim --bench step 2>/dev/null | grep -vE "^(Timer precision|$)"
+divan=$(cargo bench -q -p carausius-sim --bench step 2>/dev/null | grep -vE "^(Timer precision|$)")
+echo "$divan"
+# Median of the flat walk at 40 mm/s, the step the page's bench takes.
+native_step=$(grep -E "├─ 40 " <<<"$divan" | head -1 | awk -F'│' '{print $4}' | xargs)
 
 echo "== sweep: 1,000 runs × 30 s on $(nproc) cores"
 cargo build -q --release -p carausius-cli
@@ -16,7 +20,29 @@ cargo build -q --release -p carausius-cli
 /usr/bin/time -f "wall %e s, max resident %M KB (100 runs, for linearity)" target/release/carausius sweep \
   --speeds 10:100:10 --vary seed:0:10 --duration 30 --out target/sweep-100.csv
 
+echo "== long runs, whole process: 600 s and 3600 s walked, without and with the full CSV (0.01 s)"
+for d in 600 3600; do
+  /usr/bin/time -f "run ${d} s, no CSV: wall %e s, user %U s, max resident %M KB" \
+    target/release/carausius run --duration "$d" 2>&1 | tail -1
+done
+for d in 600 3600; do
+  /usr/bin/time -f "run ${d} s, CSV: wall %e s, user %U s, max resident %M KB" \
+    target/release/carausius run --duration "$d" --csv target/run-"$d".csv --sample 0.01 2>&1 | tail -1
+  rm -f target/run-"$d".csv
+done
+
+echo "== the link decoder fuzzed (inputs per second)"
+scripts/fuzz.sh 200000 2>&1 | grep -E "exec_per_sec|executed_units|fuzzed"
+
 echo "== the page (Chromium; WebGPU and WebGL2)"
 scripts/build-page.sh >/dev/null 2>&1
 (cd tests/e2e && node --test --test-name-pattern='figures' page.test.mjs >/dev/null 2>&1 || true)
 cat tests/e2e/artifacts/figures.json
+echo
+echo "== the time step, native and in WebAssembly (this run)"
+node -e '
+  const f = JSON.parse(require("fs").readFileSync("tests/e2e/artifacts/figures.json"));
+  const [v, unit] = process.argv[1].split(" "), native = Number(v) * (unit === "µs" ? 1000 : 1);
+  for (const b of ["webgpu", "webgl"]) if (f[b]?.wasm_step_ns)
+    console.log(`${b}: wasm ${f[b].wasm_step_ns} ns, native ${native} ns: ${(f[b].wasm_step_ns / native).toFixed(2)} x`);
+' "$native_step"

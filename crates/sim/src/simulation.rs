@@ -56,9 +56,6 @@ pub struct LegState {
     pub dragging: bool,
     /// Held by a perturbation this step.
     pub held: bool,
-    /// Each rule path's current shift of this leg's threshold, mm, in the order of
-    /// [`crate::coordination::PATHS`] (rule 4: of thAEP; the others: of thPEP).
-    pub shifts: [f64; 7],
     /// This step's random offsets of thPEP and thAEP (step-to-step variability), mm.
     pub pep_noise: f64,
     pub aep_noise: f64,
@@ -143,14 +140,20 @@ pub struct Simulation {
     /// The body frame of the last pose whose angles were evaluated (a cache: the
     /// trigonometry of pitch and roll is the costliest part of a step).
     frame: Frame,
+    /// Each rule path's current shift of each leg's threshold, mm (see [`Self::rule_shifts`];
+    /// kept here rather than in [`LegState`], which a step copies).
+    shifts: [[f64; 7]; 6],
     /// Each leg's own stream of step-to-step variability, from the scenario's seed.
     noise: [SplitMix64; 6],
     /// Each leg's fixed thPEP offset (its own step length), mm.
     leg_offset: [f64; 6],
     /// The centre of mass projects inside the support polygon (stage 5 of the last step).
     supported: bool,
-    /// Static stability margin at the end of the last step, mm.
+    /// Static stability margin, mm, as last computed exactly, with the pose and the tarsi on
+    /// the ground at that moment (see `support_may_change`).
     margin: f64,
+    margin_pose: Pose,
+    margin_contacts: u8,
 }
 
 /// Why a simulation cannot start.
@@ -247,7 +250,6 @@ impl Simulation {
                 since_lift_off: 1e3,
                 dragging: false,
                 held: false,
-                shifts: [0.0; 7],
                 pep_noise: vary * s.step.pep_scatter * gauss(&mut noise[l.index()]),
                 aep_noise: vary * s.step.aep_scatter * gauss(&mut noise[l.index()]),
                 foothold: pos.x,
@@ -274,10 +276,13 @@ impl Simulation {
             scenario: s,
             experiment: scenario.clone(),
             next_event: 0,
+            shifts: [[0.0; 7]; 6],
             noise,
             leg_offset,
             supported: true,
             margin: 0.0,
+            margin_pose: Pose::default(),
+            margin_contacts: 0,
         };
         // Settle the body on its legs (the equilibrium depends on where the tarsi stand, which
         // depends on the pose; two rounds converge to well below a micrometre).
@@ -290,7 +295,7 @@ impl Simulation {
                 return Err(StartError::OutOfReach(LegId::from_index(i)));
             }
         }
-        sim.margin = sim.stability_margin();
+        sim.update_margin();
         sim.supported = sim.margin >= 0.0;
         Ok(sim)
     }
@@ -433,7 +438,7 @@ impl Simulation {
     /// [`crate::coordination::PATHS`]: rule 4's is its shift of thAEP, the others' of thPEP
     /// (before thPEP is kept L/6 behind thAEP).
     pub fn rule_shifts(&self, leg: LegId) -> [f64; 7] {
-        self.legs[leg.index()].shifts
+        self.shifts[leg.index()]
     }
 
     /// True while the centre of mass projects inside the support polygon (as of the end of the
@@ -452,6 +457,33 @@ impl Simulation {
         }
         let c = self.centre_of_mass();
         body::stability_margin((c.x, c.y), &pts[..n])
+    }
+
+    fn contact_mask(&self) -> u8 {
+        (0..6).fold(0, |m, i| m | ((self.legs[i].contact as u8) << i))
+    }
+
+    fn update_margin(&mut self) {
+        self.margin = self.stability_margin();
+        self.margin_pose = self.pose;
+        self.margin_contacts = self.contact_mask();
+    }
+
+    /// False when the sign of the margin cannot have changed since it was last computed: the
+    /// same tarsi on the ground, and the body moved too little. (An optimisation: the hull is
+    /// the costliest part of the support stage.) The bound: the centre of mass moves by the
+    /// body's travel; stance tarsi stay put in the world, but a held or dragged one moves with
+    /// the body (hence twice the travel); a tilt moves the projections of points up to 50 mm
+    /// from the body's origin, and a change of height does so on a tilted body.
+    fn support_may_change(&self) -> bool {
+        if !self.margin.is_finite() || self.contact_mask() != self.margin_contacts {
+            return true;
+        }
+        let (a, b) = (self.pose, self.margin_pose);
+        let moved = 2.0 * (a.x - b.x).abs()
+            + MAX_TILT * (a.height - b.height).abs()
+            + 50.0 * ((a.pitch - b.pitch).abs() + (a.roll - b.roll).abs());
+        moved >= self.margin.abs() - 1e-9
     }
 
     /// The centre of mass now, world mm.
@@ -498,7 +530,7 @@ impl Simulation {
                 pos,
                 world: self.legs[leg].world,
                 threshold,
-                shifts: self.legs[leg].shifts,
+                shifts: self.shifts[leg],
                 vx,
                 speed,
             });
@@ -534,7 +566,9 @@ impl Simulation {
         self.touch(v);
         self.keep_body_above_ground();
         // 5. support
-        self.margin = self.stability_margin();
+        if self.support_may_change() {
+            self.update_margin();
+        }
         let supported = self.margin >= 0.0;
         if supported != self.supported {
             self.supported = supported;
@@ -598,7 +632,7 @@ impl Simulation {
         };
         leg.th_aep = aep;
         leg.th_pep = pep;
-        leg.shifts = shifts;
+        self.shifts[i] = shifts;
         leg.dragging = false;
         let vx_before = leg.filters.velocity(swing_speed, v);
 
