@@ -10,10 +10,17 @@
 
 const tag = document.querySelector('script[data-js][src$="loader.js"]');
 
+// How long the loader waits for the adapter, ms. When it does not answer (another tab may hold
+// it), the WebGPU bundle is loaded anyway: the browser has WebGPU, and the page itself then says
+// plainly that the 3D view did not start, while its plots and controls work.
+const ADAPTER_WAIT_MS = 3000;
+
 async function webgpuAdapter() {
   if (new URLSearchParams(location.search).get('renderer') === 'webgl' || !navigator.gpu) return false;
   try {
-    return (await navigator.gpu.requestAdapter()) !== null;
+    const late = new Promise((resolve) => setTimeout(() => resolve('late'), ADAPTER_WAIT_MS));
+    const adapter = await Promise.race([navigator.gpu.requestAdapter(), late]);
+    return adapter === 'late' || adapter !== null;
   } catch {
     return false;
   }
