@@ -22,9 +22,13 @@ mkdir -p "$work"
 cp corpus/link_decode/link-* "$work"/
 cargo fuzz build -s none link_decode
 start=$(date +%s)
+# The fuzzer's own status decides (a crash fails the run); the filter only shortens its output.
+set +e
 cargo fuzz run -s none link_decode "$work" -- \
-  -runs="$runs" -max_total_time=1200 -print_final_stats=1 2>&1 |
-  grep -E "^(stat::number_of_executed_units|stat::average_exec_per_sec|stat::peak_rss_mb)|DONE|panicked|ERROR|SUMMARY|Test unit written" || true
-status=${PIPESTATUS[0]}
+  -runs="$runs" -max_total_time=1200 -print_final_stats=1 >"$work.log" 2>&1
+status=$?
+set -e
+grep -E "^(stat::number_of_executed_units|stat::average_exec_per_sec|stat::peak_rss_mb)|DONE|panicked|ERROR|SUMMARY|Test unit written" "$work.log" || true
+[ "$status" = 0 ] || echo "the fuzzer found a crash: keep the input in fuzz/regressions/link_decode/ as a test" >&2
 echo "fuzzed the link decoder in $(($(date +%s) - start)) s"
 exit "$status"

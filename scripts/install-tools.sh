@@ -68,7 +68,9 @@ if ! [ -x .tools/node_modules/.bin/wasm-opt ] || ! .tools/node_modules/.bin/wasm
   npm install --no-audit --no-fund --prefix .tools "binaryen@$BINARYEN_VERSION"
 fi
 
-if [ "$what" = test ] && [ ! -d tests/e2e/node_modules/playwright-core ]; then
+# Again whenever the lock file is newer than what npm last installed.
+if [ "$what" = test ] && { [ ! -f tests/e2e/node_modules/.package-lock.json ] ||
+  [ tests/e2e/package-lock.json -nt tests/e2e/node_modules/.package-lock.json ]; }; then
   say "installing end-to-end test packages"
   (cd tests/e2e && npm ci --no-audit --no-fund)
 fi

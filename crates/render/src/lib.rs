@@ -1,6 +1,7 @@
 //! # carausius-render: the insect in 3D
 //!
-//! A wgpu renderer of the stick insect at its true proportions and of the ground it walks on.
+//! A wgpu renderer of the stick insect (its true lengths, legs and body drawn about twice as
+//! thick, to be readable) and of the ground it walks on.
 //! The legs are posed every frame from the simulation's joint angles by forward kinematics, so
 //! what is drawn is what the inverse kinematics computed. It draws into a browser canvas
 //! (WebGPU, or WebGL2 where WebGPU is missing) or offscreen (natively on lavapipe for image

@@ -486,21 +486,6 @@ impl Scenario {
             last = p.t;
         }
         walk_terrain(&mut self.terrain, v)?;
-        if let StartPosture::Explicit { x } = &mut self.start {
-            for (i, (leg, x)) in LegId::ALL.iter().zip(x).enumerate() {
-                let plan = self.step.plan(leg.segment());
-                let range = (
-                    plan.pep - plan.length() / 4.0,
-                    plan.aep + plan.length() / 4.0,
-                );
-                v(
-                    &|| format!("start.x[{i}]"),
-                    x,
-                    range,
-                    &format!("mm ({leg})"),
-                )?;
-            }
-        }
         for (i, h) in self.holds.iter_mut().enumerate() {
             let r = (HOLD_START.range, HOLD_DURATION.range);
             v(&|| format!("holds[{i}].start"), &mut h.start, r.0, "s")?;
@@ -553,6 +538,14 @@ impl Scenario {
                 (4.0, 30.0),
                 "mm",
             )?;
+            // The PEP first, so that the AEP's range (and the start positions' ranges, from
+            // both) is a range.
+            v(
+                &|| format!("step.plans[{i}].pep"),
+                &mut p.pep,
+                (-80.0, 80.0),
+                "mm",
+            )?;
             let range = (p.pep + 2.0, p.pep + 40.0);
             v(
                 &|| format!("step.plans[{i}].aep"),
@@ -560,6 +553,22 @@ impl Scenario {
                 range,
                 "mm (2 to 40 mm ahead of pep)",
             )?;
+        }
+        // After the step plans: each start position's range comes from its leg's plan.
+        if let StartPosture::Explicit { x } = &mut self.start {
+            for (i, (leg, x)) in LegId::ALL.iter().zip(x).enumerate() {
+                let plan = self.step.plan(leg.segment());
+                let range = (
+                    plan.pep - plan.length() / 4.0,
+                    plan.aep + plan.length() / 4.0,
+                );
+                v(
+                    &|| format!("start.x[{i}]"),
+                    x,
+                    range,
+                    &format!("mm ({leg})"),
+                )?;
+            }
         }
         let b = &mut self.body;
         v(
