@@ -19,6 +19,7 @@ use web_sys::{Document, KeyboardEvent};
 
 use crate::app::Page;
 use crate::dom::*;
+use crate::page::on;
 
 type Shared = Rc<RefCell<Page>>;
 
@@ -295,17 +296,6 @@ fn toggle_compare(p: &mut Page) {
     p.show();
 }
 
-/// Calls `handler` on the page when element `id` fires `event`.
-fn on(app: &Shared, doc: &Document, id: &str, event: &str, handler: impl Fn(&mut Page) + 'static) {
-    let Some(target) = doc.get_element_by_id(id) else {
-        return;
-    };
-    let app = app.clone();
-    let closure = Closure::<dyn Fn()>::new(move || handler(&mut app.borrow_mut()));
-    let _ = target.add_event_listener_with_callback(event, closure.as_ref().unchecked_ref());
-    closure.forget();
-}
-
 /// Wires the classroom's controls and reads the page's query: `embed`, `lesson=ID&step=N`. A
 /// lesson's step is set up unless the link carries an experiment already (what its sender saw).
 pub fn start(
@@ -322,31 +312,31 @@ pub fn start(
             select.append_child(&option)?;
         }
     }
-    on(app, doc, "compare", "click", toggle_compare);
-    on(app, doc, "side", "change", |p| {
+    on(app, "compare", "click", toggle_compare);
+    on(app, "side", "change", |p| {
         p.class.side = select_value(&p.doc, "side").parse().unwrap_or_default();
         p.show();
     });
-    on(app, doc, "lesson", "change", |p| {
+    on(app, "lesson", "change", |p| {
         let id = select_value(&p.doc, "lesson");
         p.class.lesson = lesson::find(&id).map(|lesson| Place { lesson, step: 0 });
         set_up_step(p);
     });
     for (id, by) in [("lesson-back", -1), ("lesson-next", 1)] {
-        on(app, doc, id, "click", move |p| {
+        on(app, id, "click", move |p| {
             if p.class.lesson.as_mut().is_some_and(|l| l.go(by)) {
                 set_up_step(p);
             }
         });
     }
-    on(app, doc, "lesson-close", "click", |p| {
+    on(app, "lesson-close", "click", |p| {
         p.class.lesson = None;
         p.show();
     });
-    on(app, doc, "embed-play", "click", |p| {
+    on(app, "embed-play", "click", |p| {
         p.command(Command::TogglePlay)
     });
-    on(app, doc, "drawer", "click", |p| {
+    on(app, "drawer", "click", |p| {
         let Some(body) = p.doc.body() else { return };
         let open = body.class_list().toggle("drawer-open").unwrap_or(false);
         if let Some(b) = p.doc.get_element_by_id("drawer") {

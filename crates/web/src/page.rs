@@ -26,7 +26,7 @@ thread_local! {
 }
 
 /// Calls `handler` on the page when element `id` fires `event`.
-fn on(app: &Shared, id: &str, event: &str, handler: impl Fn(&mut Page) + 'static) {
+pub(crate) fn on(app: &Shared, id: &str, event: &str, handler: impl Fn(&mut Page) + 'static) {
     let doc = app.borrow().doc.clone();
     let Some(target) = doc.get_element_by_id(id) else {
         return;
