@@ -21,15 +21,18 @@ pub enum MarkKind {
     TerrainContact,
     /// The centre of mass left the support polygon.
     SupportLost,
+    /// The start or the end of a preset's key moment (the event its caption names).
+    KeyMoment,
 }
 
 impl MarkKind {
-    pub const ALL: [MarkKind; 5] = [
+    pub const ALL: [MarkKind; 6] = [
         MarkKind::Hold,
         MarkKind::RuleChange,
         MarkKind::SpeedChange,
         MarkKind::TerrainContact,
         MarkKind::SupportLost,
+        MarkKind::KeyMoment,
     ];
 
     /// Its name in the timeline's key and in the `data-kind` of its marks.
@@ -40,6 +43,7 @@ impl MarkKind {
             MarkKind::SpeedChange => "speed change",
             MarkKind::TerrainContact => "terrain contact",
             MarkKind::SupportLost => "support lost",
+            MarkKind::KeyMoment => "key moment",
         }
     }
 
@@ -50,6 +54,7 @@ impl MarkKind {
             MarkKind::SpeedChange => "#1b9e77",
             MarkKind::TerrainContact => "#8c6d31",
             MarkKind::SupportLost => "#d7191c",
+            MarkKind::KeyMoment => "#2b83ba",
         }
     }
 }

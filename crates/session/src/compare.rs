@@ -142,10 +142,17 @@ pub fn apply(a: &mut Session, b: &mut Session, side: Side, command: Command) {
     }
 }
 
-/// Advances both insects by `real_seconds` on one clock (A's, which B follows).
+/// Advances both insects by `real_seconds` on one clock (A's, which B follows, also where A's
+/// key moment slows or pauses it).
 pub fn advance(a: &mut Session, b: &mut Session, real_seconds: f64) {
     a.advance(real_seconds);
-    b.advance(real_seconds);
+    if a.clock() != b.clock() {
+        follow_clock(a, b);
+    }
+    // B walks to A's time (which A's key moment may have cut short), then does its share of
+    // background work.
+    b.run_to(a.sim().t);
+    b.advance(0.0);
 }
 
 /// What differs between the two experiments, in the link's words ("off=1,1c" on B), or

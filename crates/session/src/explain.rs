@@ -55,8 +55,8 @@ impl Session {
     }
 
     /// The marks of the history: those the run shows by itself (holds of the settings, speed
-    /// changes, terrain contacts, lost support) and those of the experiment's timeline (rule
-    /// changes, holds).
+    /// changes, terrain contacts, lost support), those of the experiment's timeline (rule
+    /// changes, holds) and the start and end of the preset's key moment.
     pub fn marks(&self) -> Vec<Mark> {
         let kept = self.history();
         let mut out = marks(&kept.samples, &kept.events, self.settings());
@@ -77,6 +77,18 @@ impl Session {
             let mark = Mark { t: i.t, kind, leg };
             if !out.contains(&mark) {
                 out.push(mark);
+            }
+        }
+        if let Some(m) = self.preset().and_then(|p| p.moment) {
+            for t in [m.from, m.to]
+                .into_iter()
+                .filter(|t| (t0..=self.sim().t).contains(t))
+            {
+                out.push(Mark {
+                    t,
+                    kind: MarkKind::KeyMoment,
+                    leg: None,
+                });
             }
         }
         out.sort_by(|a, b| a.t.total_cmp(&b.t));

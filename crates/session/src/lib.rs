@@ -19,6 +19,7 @@ pub mod describe;
 pub mod explain;
 mod jobs;
 pub mod lesson;
+pub mod moment;
 pub mod notes;
 
 use carausius_plot::{Figure, PathFrame, SweepPoint};
@@ -168,6 +169,8 @@ pub struct Session {
     applied: usize,
     /// Simulated time owed to the clock, less than one time step.
     owed: f64,
+    /// The preset's key moment, while it is being played.
+    moment: Option<moment::Playing>,
 }
 
 impl Default for Session {
@@ -197,6 +200,7 @@ impl Session {
             restarts: 0,
             applied: 0,
             owed: 0.0,
+            moment: None,
         }
     }
 
@@ -278,8 +282,10 @@ impl Session {
                     self.view.leg = p.leg;
                     self.view.view = p.view;
                     self.view.follow = true;
+                    self.view.footprints = p.footprints;
                     self.start((p.scenario)());
                     self.preset = Some(p);
+                    self.moment = p.moment.map(moment::Playing::new);
                 }
                 None => self.status = format!("no preset {id:.20}"),
             },
@@ -339,6 +345,7 @@ impl Session {
     fn changed(&mut self) {
         self.revision += 1;
         self.preset = None;
+        self.end_moment();
         self.fingerprint = FingerprintJob::new(self.sim().scenario());
     }
 
@@ -366,10 +373,10 @@ impl Session {
 
     /// Advances by `real_seconds` of elapsed real time: the walk by that times the playback
     /// rate (at most [`Clock::MAX_PER_FRAME`], so a slow machine falls behind instead of
-    /// freezing), and the fingerprint and the sweep by a fixed share of work.
+    /// freezing), and the fingerprint and the sweep by a fixed share of work. A preset's key
+    /// moment is played slowed and paused at (see [`moment`]).
     pub fn advance(&mut self, real_seconds: f64) {
-        let sim_seconds = self.clock.simulated(real_seconds);
-        self.run_for(sim_seconds);
+        self.play_moment(real_seconds);
         self.work();
     }
 

@@ -18,6 +18,25 @@ pub enum ViewHint {
     Top,
 }
 
+/// The moment of a preset its caption is about (a leg held, the first steps from a hard start,
+/// the climb over an obstacle): the page plays into it slowed and pauses at its end, so that
+/// the event is on screen, in the step pattern's last seconds, when the walk stops.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct KeyMoment {
+    /// Simulated time the event begins, s (from here the walk is slowed).
+    pub from: f64,
+    /// Simulated time it is over, s (here the walk pauses). At most [`KEY_MOMENT_SPAN`] after
+    /// `from`, so that the whole event fits the step pattern's window.
+    pub to: f64,
+    /// What happens, as a short phrase ("R2 held").
+    pub what: &'static str,
+    /// What to look at when the walk pauses, one sentence.
+    pub look: &'static str,
+}
+
+/// The longest key moment, s: the step pattern shows the last 6 s.
+pub const KEY_MOMENT_SPAN: f64 = 5.0;
+
 /// A ready-made experiment.
 pub struct Preset {
     pub id: &'static str,
@@ -28,6 +47,11 @@ pub struct Preset {
     /// The leg whose tarsus path and joint angles are plotted.
     pub leg: LegId,
     pub view: ViewHint,
+    /// The 3D view's footprints (the last touchdowns) shown: where the caption is about where
+    /// the legs touch down.
+    pub footprints: bool,
+    /// The moment the caption names, where it is a moment and not the whole walk.
+    pub moment: Option<KeyMoment>,
 }
 
 fn walk(speed: f64) -> Scenario {
@@ -52,6 +76,8 @@ pub const PRESETS: &[Preset] = &[
         },
         leg: LegId::R1,
         view: ViewHint::Side,
+        footprints: false,
+        moment: None,
     },
     Preset {
         id: "fig3a",
@@ -60,14 +86,18 @@ pub const PRESETS: &[Preset] = &[
         scenario: || walk(100.0),
         leg: LegId::R2,
         view: ViewHint::Orbit,
+        footprints: false,
+        moment: None,
     },
     Preset {
         id: "fig3b",
         name: "Fig. 3b: middle speed",
-        caption: "At 60 mm/s two legs swing at a time in a back-to-front wave on each side: a tetrapod.",
+        caption: "At 60 mm/s the legs swing in a back-to-front wave on each side, mostly two at a time and for moments three (the metrics' most in swing): a tetrapod.",
         scenario: || walk(60.0),
         leg: LegId::R2,
         view: ViewHint::Orbit,
+        footprints: false,
+        moment: None,
     },
     Preset {
         id: "fig4a",
@@ -83,6 +113,14 @@ pub const PRESETS: &[Preset] = &[
         },
         leg: LegId::R2,
         view: ViewHint::Orbit,
+        footprints: false,
+        // From a step before the hold to a step after its release at 6.93 s.
+        moment: Some(KeyMoment {
+            from: 6.0,
+            to: 7.6,
+            what: "R2 held from 6.43 to 6.93 s",
+            look: "R2's row of the step pattern is flat from 6.43 to 6.93 s, where it was held; after its release it steps again and the others keep their rhythm.",
+        }),
     },
     Preset {
         id: "fig4b",
@@ -95,6 +133,14 @@ pub const PRESETS: &[Preset] = &[
         },
         leg: LegId::L2,
         view: ViewHint::Top,
+        footprints: false,
+        // The first six or so steps of each leg.
+        moment: Some(KeyMoment {
+            from: 0.0,
+            to: 3.0,
+            what: "the first steps from the hard start",
+            look: "The first steps from the hard start: though left and right legs began at the same x, rows L and R lift in turn from the first step on, and the slow tetrapod holds.",
+        }),
     },
     Preset {
         id: "fig5",
@@ -110,6 +156,14 @@ pub const PRESETS: &[Preset] = &[
         },
         leg: LegId::R1,
         view: ViewHint::Side,
+        footprints: false,
+        // The front legs touch the box's top at about 1.7 s, the hind legs at about 4.4 s.
+        moment: Some(KeyMoment {
+            from: 1.4,
+            to: 4.6,
+            what: "the climb over the box",
+            look: "The climb: front, middle, then hind legs touch down on the box (the brown marks of the history), and the body rises by about 2.5 mm as the stance springs carry it.",
+        }),
     },
     Preset {
         id: "fig6",
@@ -118,6 +172,8 @@ pub const PRESETS: &[Preset] = &[
         scenario: || walk(40.0),
         leg: LegId::L3,
         view: ViewHint::Orbit,
+        footprints: false,
+        moment: None,
     },
     Preset {
         id: "rule1-off",
@@ -131,6 +187,8 @@ pub const PRESETS: &[Preset] = &[
         },
         leg: LegId::L2,
         view: ViewHint::Orbit,
+        footprints: false,
+        moment: None,
     },
     Preset {
         id: "no-targeting",
@@ -143,6 +201,8 @@ pub const PRESETS: &[Preset] = &[
         },
         leg: LegId::L3,
         view: ViewHint::Top,
+        footprints: true,
+        moment: None,
     },
     Preset {
         id: "rough",
@@ -158,6 +218,8 @@ pub const PRESETS: &[Preset] = &[
         },
         leg: LegId::R1,
         view: ViewHint::Side,
+        footprints: false,
+        moment: None,
     },
 ];
 
@@ -235,6 +297,20 @@ mod tests {
             (p.scenario)().validate().unwrap();
             assert!(PRESETS[i + 1..].iter().all(|q| q.id != p.id));
             assert!(find(p.id).is_some());
+            if let Some(m) = p.moment {
+                assert!(0.0 <= m.from && m.from < m.to, "{}", p.id);
+                assert!(m.to - m.from <= KEY_MOMENT_SPAN, "{}", p.id);
+                assert!(m.to <= (p.scenario)().duration, "{}", p.id);
+            }
         }
+    }
+
+    #[test]
+    fn the_captions_of_moments_have_their_moment_and_targeting_shows_its_footprints() {
+        for id in ["fig4a", "fig4b", "fig5"] {
+            assert!(find(id).unwrap().moment.is_some(), "{id}");
+        }
+        let p = find("no-targeting").unwrap();
+        assert!(p.caption.contains("touchdown") && p.footprints);
     }
 }

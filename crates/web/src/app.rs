@@ -44,6 +44,8 @@ pub struct Page {
     shown_sweep: Option<(usize, usize)>,
     shown_status: String,
     shown_playing: Option<bool>,
+    /// The key moment's line last shown under the caption.
+    shown_moment: Option<String>,
     link_written: Option<u64>,
     since_link: f64,
     last_plot_t: f64,
@@ -93,6 +95,7 @@ impl Page {
             shown_sweep: None,
             shown_status: String::new(),
             shown_playing: None,
+            shown_moment: None,
             link_written: None,
             since_link: 0.0,
             last_plot_t: f64::NEG_INFINITY,
@@ -222,6 +225,12 @@ impl Page {
             if let Some(p) = s.preset() {
                 set_select(d, "preset", p.id);
             }
+        }
+        let moment = s.moment_note();
+        if self.shown_moment != moment {
+            set_text(d, "moment", moment.as_deref().unwrap_or(""));
+            show(d, "moment", moment.is_some());
+            self.shown_moment = moment;
         }
         if self.shown_playing != Some(s.clock().playing) {
             self.shown_playing = Some(s.clock().playing);

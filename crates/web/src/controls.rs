@@ -30,7 +30,7 @@ const NUMBERS: [(&str, &Control); 6] = [
     ("terrain-length", &controls::TERRAIN_LENGTH),
 ];
 
-/// The inputs that restart the walk from the settings in force (they apply on reset).
+/// The inputs that restart the walk from the settings in force, at once (their fieldset says so).
 pub const RESTARTING: [&str; 6] = [
     "start",
     "seed",
