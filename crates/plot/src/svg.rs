@@ -79,7 +79,14 @@ pub struct Svg {
     pub width: f64,
     pub height: f64,
     body: String,
+    /// The smallest font size of its text, px.
+    smallest_font: f64,
 }
+
+/// The smallest text a figure shows on any screen, CSS px: each figure says in its root's
+/// `min-width` how wide it must be drawn for that (a page scrolls it sideways rather than
+/// shrink it further).
+pub const MIN_TEXT_PX: f64 = 12.0;
 
 /// Escapes text for SVG.
 pub fn escape(s: &str) -> String {
@@ -101,13 +108,14 @@ impl Svg {
         let mut body = String::new();
         let _ = write!(
             body,
-            r#"<title>{}</title><rect width="100%" height="100%" fill="white"/>"#,
+            r#"<title>{}</title><rect class="ground" width="100%" height="100%" fill="white"/>"#,
             escape(title)
         );
         Svg {
             width,
             height,
             body,
+            smallest_font: f64::INFINITY,
         }
     }
 
@@ -116,6 +124,7 @@ impl Svg {
     }
 
     pub fn text(&mut self, x: f64, y: f64, anchor: &str, size: f64, s: &str) {
+        self.smallest_font = self.smallest_font.min(size);
         let _ = write!(
             self.body,
             r#"<text x="{x:.2}" y="{y:.2}" text-anchor="{anchor}" font-size="{size}">{}</text>"#,
@@ -190,13 +199,28 @@ impl Svg {
         );
     }
 
+    /// The width below which its smallest text would be drawn smaller than [`MIN_TEXT_PX`], px
+    /// (its own width if it has no text, or none smaller). Text written with [`Svg::raw`] is not
+    /// counted: the figures' raw text (rotated axis labels) is never their smallest.
+    pub fn min_width(&self) -> f64 {
+        if self.smallest_font.is_finite() && self.smallest_font > 0.0 {
+            self.width * (MIN_TEXT_PX / self.smallest_font).max(1.0)
+        } else {
+            self.width
+        }
+    }
+
+    /// The figure: an SVG document of its size, never drawn narrower than
+    /// [`Svg::min_width`], on a white ground (`class="ground"`, which a page that gives the
+    /// figure its own white ground may hide, so that a contrast checker sees the text on it).
     pub fn finish(self) -> String {
         format!(
-            r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" font-family="Helvetica, Arial, sans-serif">{}</svg>
+            r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" style="min-width:{m:.0}px" font-family="Helvetica, Arial, sans-serif">{}</svg>
 "#,
             self.body,
             w = self.width,
-            h = self.height
+            h = self.height,
+            m = self.min_width(),
         )
     }
 }
@@ -204,6 +228,19 @@ impl Svg {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_figure_says_how_narrow_it_may_be_drawn_for_its_smallest_text() {
+        let mut svg = Svg::new(360.0, 200.0, "t");
+        assert_eq!(svg.min_width(), 360.0);
+        svg.text(0.0, 0.0, "start", 12.0, "a");
+        assert_eq!(svg.min_width(), 360.0);
+        svg.text(0.0, 0.0, "start", 9.0, "b");
+        assert!((svg.min_width() - 480.0).abs() < 1e-9);
+        let out = svg.finish();
+        assert!(out.starts_with("<svg ") && out.contains(r#"style="min-width:480px""#));
+        assert!(out.contains(r#"<rect class="ground""#));
+    }
 
     #[test]
     fn ticks_are_round_and_inside() {

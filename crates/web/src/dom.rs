@@ -84,38 +84,9 @@ pub fn download_url(doc: &Document, name: &str, url: &str) -> Result<(), JsValue
     Ok(())
 }
 
-/// The smallest text a plot shows on any screen, CSS px.
-pub const MIN_TEXT_PX: f64 = 12.0;
-
-/// The numbers of attribute `name` in `svg` (`font-size="10"` → 10).
-fn attribute_values<'a>(svg: &'a str, name: &'a str) -> impl Iterator<Item = f64> + 'a {
-    let key = format!("{name}=\"");
-    svg.match_indices(name).filter_map(move |(i, _)| {
-        let rest = svg[i..].strip_prefix(key.as_str())?;
-        rest[..rest.find('"')?].parse().ok()
-    })
-}
-
-/// Shows the figure `svg` in plot `id`. The plot element is the image (its role, name and text
-/// alternative are in the page), so the drawing is hidden from assistive technology; it is
-/// never drawn narrower than keeps its smallest text at [`MIN_TEXT_PX`] (the plot scrolls
-/// sideways instead), and its white ground is the page's (CSS), not a shape over which a
-/// contrast checker cannot see.
+/// Shows the figure `svg` in plot `id`, as the plot crate made it (its width floor, its white
+/// ground the page's CSS replaces). The plot element is the image (its role, name and text
+/// alternative are in the page), so the drawing inside it is presentational.
 pub fn set_plot(doc: &Document, id: &str, svg: &str) {
-    let Some(rest) = svg.strip_prefix("<svg ") else {
-        return set_html(doc, id, svg);
-    };
-    let width = attribute_values(svg, "width").next().unwrap_or(0.0);
-    let smallest = attribute_values(svg, "font-size").fold(f64::INFINITY, f64::min);
-    let min_width = if smallest.is_finite() && smallest > 0.0 {
-        width * (MIN_TEXT_PX / smallest).max(1.0)
-    } else {
-        width
-    };
-    let rest = rest.replacen(r#"<rect width="100%" height="100%" fill="white"/>"#, "", 1);
-    set_html(
-        doc,
-        id,
-        &format!(r#"<svg aria-hidden="true" style="min-width:{min_width:.0}px" {rest}"#),
-    );
+    set_html(doc, id, svg);
 }
