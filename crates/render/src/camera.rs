@@ -31,6 +31,9 @@ pub struct Camera {
     pub fov: f32,
     /// Keep the target on the insect as it walks.
     pub follow: bool,
+    /// Where the target lies from the point followed, world mm: set by [`Camera::frame`] so
+    /// that the insect, not the point followed, is in the middle of the image.
+    pub offset: Vec3,
 }
 
 impl Default for Camera {
@@ -38,13 +41,18 @@ impl Default for Camera {
         Camera {
             view: View::Orbit,
             target: Vec3::new(0.0, 0.0, 5.0),
-            yaw: -0.6,
-            // High enough that the legs on the far side are seen against the ground beside
+            // Nearly from the side, a little from the front: the insect's long axis lies
+            // along the page's wide view, which it then fills (at -0.6, seen more from the
+            // front, it covered 6 to 9 % of a 900 × 320 view; at -0.15, 14 to 16 %: the
+            // render crate's first-view test).
+            yaw: -0.15,
+            // High enough that the legs on the far side are seen against the ground above
             // the body, not behind it.
             pitch: 0.6,
             distance: 140.0,
             fov: 0.7,
             follow: true,
+            offset: Vec3::ZERO,
         }
     }
 }
@@ -96,53 +104,83 @@ impl Camera {
     /// pixels high; stops following.
     pub fn pan(&mut self, dx: f32, dy: f32, height: f32) {
         self.follow = false;
-        let eye = self.eye();
-        let forward = (self.target - eye).normalize_or_zero();
+        let (right, true_up) = self.image_axes();
+        let scale = 2.0 * self.distance * libm::tanf(self.fov / 2.0) / height.max(1.0);
+        self.target += (-right * dx + true_up * dy) * scale;
+    }
+
+    /// Frames `points` (world mm; the insect's outline) in an image of aspect `aspect` (width /
+    /// height), in this view's direction: the target moves (and [`Camera::offset`] with it) so
+    /// that the points' image is centred, and the distance becomes the one at which every point
+    /// lies within the middle `fill` (0 to 1) of the image. The insect then fills the view
+    /// whatever the canvas's shape. Non-finite points or aspect leave the camera as it is.
+    pub fn frame(&mut self, points: &[Vec3], aspect: f32, fill: f32) {
+        let valid = !points.is_empty() && points.iter().all(|p| p.is_finite());
+        if !valid || !aspect.is_finite() || aspect <= 0.0 {
+            return;
+        }
+        // The points' extent in normalised device coordinates, if all are in front.
+        let extent = |c: &Camera| {
+            let m = c.view_projection(aspect);
+            let (mut lo, mut hi) = (Vec2::splat(f32::MAX), Vec2::splat(f32::MIN));
+            for p in points {
+                let clip = m * p.extend(1.0);
+                if clip.w <= 0.0 {
+                    return None;
+                }
+                let ndc = clip.xy() / clip.w;
+                lo = lo.min(ndc);
+                hi = hi.max(ndc);
+            }
+            Some((lo, hi))
+        };
+        let fits = |c: &Camera| {
+            extent(c).is_some_and(|(lo, hi)| lo.min_element() >= -fill && hi.max_element() <= fill)
+        };
+        let fit_distance = |c: &mut Camera| {
+            let (mut near, mut far) = (MIN_DISTANCE, MAX_DISTANCE);
+            let mut probe = *c;
+            for _ in 0..30 {
+                probe.distance = 0.5 * (near + far);
+                if fits(&probe) {
+                    far = probe.distance;
+                } else {
+                    near = probe.distance;
+                }
+            }
+            c.distance = far;
+        };
+        fit_distance(self);
+        // Centre the image of the points, then fit again; a few rounds settle it (the shift is
+        // exact at the target's depth, perspective moves the rest a little).
+        for _ in 0..4 {
+            let Some((lo, hi)) = extent(self) else { break };
+            let centre = 0.5 * (lo + hi);
+            let (right, up) = self.image_axes();
+            let half_height = self.distance * libm::tanf(self.fov / 2.0);
+            let shift = right * centre.x * half_height * aspect + up * centre.y * half_height;
+            self.target += shift;
+            self.offset += shift;
+            fit_distance(self);
+        }
+    }
+
+    /// The image plane's right and up directions in the world.
+    fn image_axes(&self) -> (Vec3, Vec3) {
+        let forward = (self.target - self.eye()).normalize_or_zero();
         let up = if self.view == View::Top {
             Vec3::X
         } else {
             Vec3::Z
         };
         let right = forward.cross(up).normalize_or_zero();
-        let true_up = right.cross(forward);
-        let scale = 2.0 * self.distance * libm::tanf(self.fov / 2.0) / height.max(1.0);
-        self.target += (-right * dx + true_up * dy) * scale;
-    }
-
-    /// Frames `points` (world mm; the insect's joints and body ends) around `target` in an
-    /// image of aspect `aspect` (width / height): the distance at which every point lies
-    /// within the middle `fill` (0 to 1) of the image, in this view's direction. The insect
-    /// then fills the view whatever the canvas's shape. Non-finite points or aspect leave the
-    /// camera as it is.
-    pub fn frame(&mut self, points: &[Vec3], aspect: f32, fill: f32) {
-        let valid = !points.is_empty() && points.iter().all(|p| p.is_finite());
-        if !valid || !aspect.is_finite() || aspect <= 0.0 {
-            return;
-        }
-        let fits = |c: &Camera| {
-            let m = c.view_projection(aspect);
-            points.iter().all(|p| {
-                let clip = m * p.extend(1.0);
-                clip.w > 0.0 && (clip.xy() / clip.w).abs().max_element() <= fill
-            })
-        };
-        let (mut near, mut far) = (MIN_DISTANCE, MAX_DISTANCE);
-        let mut probe = *self;
-        for _ in 0..30 {
-            probe.distance = 0.5 * (near + far);
-            if fits(&probe) {
-                far = probe.distance;
-            } else {
-                near = probe.distance;
-            }
-        }
-        self.distance = far;
+        (right, right.cross(forward))
     }
 
     /// Follows the insect: the target moves to `focus` (in follow mode only).
     pub fn track(&mut self, focus: Vec3) {
         if self.follow {
-            self.target = focus;
+            self.target = focus + self.offset;
         }
     }
 

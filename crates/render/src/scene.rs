@@ -92,8 +92,9 @@ pub struct Scene {
     /// The body's middle (halfway between head and abdomen tip), world mm: the point the
     /// camera looks at and follows.
     pub focus: Vec3,
-    /// The insect's outline for framing: every joint of every leg and the ends of the body
-    /// parts, world mm.
+    /// The insect's outline for framing, world mm: every joint of every leg, the ends of the
+    /// body parts, and each leg's joints at the ends of its step ([`step_reach`]), so that a
+    /// view framed on it holds the insect in every pose of its walk, whenever it is framed.
     pub outline: Vec<Vec3>,
     /// The rule arrows drawn.
     pub arrows: Vec<RuleArrow>,
@@ -181,6 +182,35 @@ pub fn leg_joints(sim: &Simulation) -> [[Vec3; 4]; 6] {
     })
 }
 
+/// Each leg's joints (world mm) with its tarsus along its step: from its plan's PEP to its AEP,
+/// a millimetre beyond each (where the turning points fall), in quarters, on the ground of its
+/// stance legs and at swing height above it; the leg's tarsus plane is where it is now.
+pub fn step_reach(sim: &Simulation) -> Vec<Vec3> {
+    let frame = sim.frame();
+    let step = &sim.settings().step;
+    let ground = sim
+        .legs
+        .iter()
+        .map(|l| l.pos.z)
+        .fold(f64::INFINITY, f64::min);
+    let mut out = Vec::with_capacity(6 * 10 * 3);
+    for leg in LegId::ALL {
+        let plan = step.plan(leg.segment());
+        let y = sim.legs[leg.index()].pos.y;
+        let k = &sim.kinematics()[leg.index()];
+        let (back, front) = (plan.pep - 1.0, plan.aep + 1.0);
+        for f in [0.0, 0.25, 0.5, 0.75, 1.0] {
+            for z in [ground, ground + step.swing_height] {
+                let x = back + f * (front - back);
+                let p = k.pose(k.inverse_nearest(DVec3::new(x, y, z)));
+                out.extend([p.coxa_end, p.knee, p.tarsus].map(|x| v(frame.to_world(x))));
+            }
+        }
+    }
+    out.retain(|p| p.is_finite());
+    out
+}
+
 /// The insect as solids, posed from the simulation.
 pub fn scene(sim: &Simulation, options: &SceneOptions) -> Scene {
     let frame = sim.frame();
@@ -244,7 +274,13 @@ pub fn scene(sim: &Simulation, options: &SceneOptions) -> Scene {
         .into_iter()
         .flat_map(|(f, b)| [f, b])
         .map(|x| v(frame.to_world(DVec3::new(x, 0.0, 0.0))));
-    let outline: Vec<Vec3> = joints.iter().flatten().copied().chain(ends).collect();
+    let outline: Vec<Vec3> = joints
+        .iter()
+        .flatten()
+        .copied()
+        .chain(ends)
+        .chain(step_reach(sim))
+        .collect();
     let mut scene = Scene {
         parts,
         terrain: terrain.clone(),
@@ -419,6 +455,54 @@ pub fn pick_leg(
 mod tests {
     use super::*;
     use carausius_sim::Scenario;
+
+    /// The page frames its view once, on whatever pose the first frame shows; the outline's
+    /// step reach makes that framing hold every later pose of the walk, at any speed, in a wide
+    /// and a squarer view.
+    #[test]
+    fn a_view_framed_at_any_moment_holds_every_later_pose_of_the_walk() {
+        use crate::{Camera, FIRST_VIEW_FILL, View};
+        for speed in [10.0, 40.0, 70.0, 100.0] {
+            for aspect in [900.0 / 320.0, 4.0 / 3.0] {
+                let mut sim = Simulation::new(&Scenario {
+                    speed,
+                    ..Scenario::default()
+                })
+                .unwrap();
+                let mut cameras: Vec<Camera> = Vec::new();
+                let mut worst = 0.0f32;
+                for step in 0..6000 {
+                    if step % 600 == 0 {
+                        let s = scene(&sim, &SceneOptions::default());
+                        let mut c = Camera {
+                            view: View::Orbit,
+                            target: s.focus,
+                            ..Camera::default()
+                        };
+                        c.frame(&s.outline, aspect, FIRST_VIEW_FILL);
+                        cameras.push(c);
+                    }
+                    if step % 10 == 0 {
+                        let s = scene(&sim, &SceneOptions::default());
+                        for c in cameras.iter_mut() {
+                            c.track(s.focus);
+                            let m = c.view_projection(aspect);
+                            for p in leg_joints(&sim).iter().flatten() {
+                                let clip = m * p.extend(1.0);
+                                let ndc = (clip.truncate().truncate() / clip.w).abs();
+                                worst = worst.max(ndc.max_element());
+                            }
+                        }
+                    }
+                    sim.step();
+                }
+                assert!(
+                    worst <= 1.0,
+                    "{speed} mm/s, aspect {aspect}: a leg at {worst}"
+                );
+            }
+        }
+    }
 
     #[test]
     fn legs_are_posed_from_the_joint_angles_and_end_at_the_tarsus() {

@@ -107,10 +107,11 @@ fn the_insect_is_drawn_where_it_stands_and_matches_the_golden_image() {
 }
 
 /// The page's first view at 1280 × 800 (a canvas of about 900 × 320 CSS pixels) and two less
-/// wide ones: the insect, framed as the page frames it, covers a fair share of the view. A
-/// stick insect is mostly air: framed to 96 % of a 900 × 420 view it covers about 12 %, of a
-/// view as wide as the page's at 1280 × 800 about 9 %; 8 % is asserted. (Leg thickness, fill
-/// and camera pitch were chosen on this pose; the page's test measures its live pose.)
+/// wide ones: the insect, framed as the page frames it (centred on its step reach, seen nearly
+/// from the side), covers a fair share of the view. At 900 × 320 and 900 × 420 it covers about
+/// 14 %, and the 12 % is asserted; a 4:3 view (a narrow window), where the side view
+/// leaves air above and below, about 10 %, and 8 % is asserted there. (Yaw and pitch were
+/// chosen on the default walk's poses at 1 to 3 s in a 900 × 320 view; this pose is at 2 s.)
 #[test]
 fn the_first_view_is_filled_by_the_insect() {
     let (device, queue, _) = pollster::block_on(carausius_render::headless(
@@ -162,5 +163,8 @@ fn the_first_view_is_filled_by_the_insect() {
         shares.push(share);
         let _ = &sim;
     }
-    assert!(shares.iter().all(|s| *s >= 0.08), "{shares:?}");
+    assert!(
+        shares[0] >= 0.12 && shares[1] >= 0.12 && shares[2] >= 0.08,
+        "{shares:?}"
+    );
 }

@@ -87,7 +87,7 @@ impl View3d {
         self.framed = false;
     }
 
-    /// Matches the drawing buffer to the canvas's displayed size.
+    /// Matches the drawing buffer to the canvas's displayed size; a new shape is framed again.
     fn fit(&mut self) {
         let ratio = web_sys::window()
             .map_or(1.0, |w| w.device_pixel_ratio())
@@ -95,6 +95,10 @@ impl View3d {
         let w = ((self.canvas.client_width() as f64 * ratio) as u32).clamp(1, 2048);
         let h = ((self.canvas.client_height() as f64 * ratio) as u32).clamp(1, 2048);
         if w != self.config.width || h != self.config.height {
+            let aspect = |w: u32, h: u32| w as f32 / h.max(1) as f32;
+            if (aspect(w, h) / aspect(self.config.width, self.config.height) - 1.0).abs() > 0.02 {
+                self.framed = false;
+            }
             self.canvas.set_width(w);
             self.canvas.set_height(h);
             self.config.width = w;
