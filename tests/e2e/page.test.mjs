@@ -571,10 +571,10 @@ for (const backend of ['webgpu', 'webgl']) {
       }
       const share = differ / (insect.width * insect.height);
       figures[`first_view_insect_share_${backend}`] = Number(share.toFixed(3));
-      // A stick insect is mostly air: framed to fill this wide view it covers about 9 % of
-      // it (crates/render/tests/golden.rs measures the same natively); the issue's 12 % holds
-      // only for views nearer 4:3.
-      assert.ok(share >= 0.08, `the insect covers ${(100 * share).toFixed(1)} % of the view`);
+      // Framed on its step reach and seen nearly from the side, the insect covers about 14 %
+      // of this wide view (crates/render/tests/golden.rs measures the same natively): the
+      // issue's 12 %.
+      assert.ok(share >= 0.12, `the insect covers ${(100 * share).toFixed(1)} % of the view`);
       const view = await page.locator('#view').boundingBox();
       assert.ok(view.y + view.height <= 800, `3D view ends at ${view.y + view.height}`);
       const rows = await page.$$eval('#step-pattern path.leg-trace', (ps) => ps.map((p) => p.getBoundingClientRect().bottom));

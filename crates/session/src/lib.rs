@@ -286,6 +286,8 @@ impl Session {
                     self.start((p.scenario)());
                     self.preset = Some(p);
                     self.moment = p.moment.map(moment::Playing::new);
+                    // A preset with a key moment plays into it, paused as it was or not.
+                    self.clock.playing |= self.moment.is_some();
                 }
                 None => self.status = format!("no preset {id:.20}"),
             },

@@ -198,7 +198,10 @@ mod tests {
         s.advance(FRAME);
         assert!(s.moment().is_none() && s.clock().playing && s.clock().rate == 1.0);
 
+        // Opened while paused (at another moment's end), a preset with a moment plays into it.
+        s.apply(Command::Pause);
         s.apply(Command::ApplyPreset { id: "fig4b".into() });
+        assert!(s.clock().playing);
         s.advance(FRAME);
         s.apply(Command::ApplyPreset { id: "fig3a".into() });
         assert!(s.moment().is_none());

@@ -168,6 +168,7 @@ impl Page {
     /// One animation frame at `now` (ms).
     pub fn frame(&mut self, now: f64) {
         let t0 = now_ms();
+        let playing = self.session.clock().playing;
         if let Some(last) = self.last_frame {
             let real = (now - last) / 1000.0;
             match self.class.b.as_mut() {
@@ -176,6 +177,10 @@ impl Page {
             }
         }
         self.last_frame = Some(now);
+        if playing && !self.session.clock().playing {
+            // Paused by the session (at a key moment): every plot shows that moment.
+            self.draw_plots();
+        }
         self.since_link += 1.0 / 60.0;
         let t1 = now_ms();
         self.draw_3d();
