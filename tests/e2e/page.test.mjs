@@ -117,9 +117,22 @@ for (const backend of ['webgpu', 'webgl']) {
       fs.writeFileSync(path.join(artifacts, `view-${backend}.png`), await page.locator('#view').screenshot());
       const [x, y] = await at('body');
       const px = (x, y) => { const i = (Math.round(y) * shot.width + Math.round(x)) * 4; return [shot.rgba[i], shot.rgba[i + 1], shot.rgba[i + 2]]; };
-      const body = px(x, y), corner = px(3, 3);
-      assert.ok(body[1] > body[2] + 15 && body[1] > body[0], `greenish body at ${x},${y}: ${body}`);
-      assert.notDeepEqual(body, corner, 'the body differs from the background');
+      // The body's olive (no leg, arrow, polygon or ground colour is olive) covers a fair part
+      // of the view and is centred near where the model's body projects; legs and rule arrows in
+      // front of it may hide any one pixel of it, so no single pixel is asked for.
+      const olive = ([r, g, b]) => g > r && r > b + 10 && g > b + 15;
+      let n = 0;
+      for (let j = 0; j < shot.height; j++) for (let i = 0; i < shot.width; i++) {
+        n += olive(px(i, j));
+      }
+      let nearest = Infinity;
+      for (let dy = -60; dy <= 60; dy++) for (let dx = -60; dx <= 60; dx++) {
+        if (olive(px(x + dx, y + dy))) nearest = Math.min(nearest, Math.hypot(dx, dy));
+      }
+      const share = n / (shot.width * shot.height);
+      assert.ok(share >= 0.01, `olive body pixels: ${(100 * share).toFixed(2)} % of the view`);
+      assert.ok(nearest <= 40, `the body is drawn where it is: the nearest olive pixel ${nearest.toFixed(0)} px from its projection at ${x},${y}`);
+      assert.ok(!olive(px(3, 3)), 'the background is not the body colour');
       assert.deepEqual(errors, [], 'no console errors');
       await page.screenshot({ path: path.join(artifacts, `page-${backend}.png`) });
     } finally { await browser.close(); }
@@ -176,17 +189,21 @@ test('the loader: the WebGPU bundle where WebGPU works, the WebGL2 bundle otherw
 });
 
 test('presets: Fig. 3a walks in a tripod, Fig. 4b slower in a tetrapod', async () => {
-  const { browser, page, errors, forward } = await open('webgpu');
+  const { browser, page, errors, state } = await open('webgpu');
   try {
+    // Paused and run to a set simulated time, so that the metrics' window does not depend on how
+    // fast the page got there.
+    const runTo = (t) => page.evaluate((x) => window.wasmBindings.carausius_run_to(x), t);
+    const pause = async () => { if ((await state()).playing) await page.click('#play'); };
     await page.selectOption('#preset', 'fig3a');
-    await forward(8);
-    await page.waitForTimeout(700);
+    await pause();
+    await runTo(9);
     assert.equal(await page.textContent('#gait'), 'tripod');
     assert.ok(Number(await page.textContent('#tcs')) >= 0.7);
     assert.match(await page.textContent('#caption'), /tripod/);
     await page.selectOption('#preset', 'fig4b');
-    await forward(10);
-    await page.waitForTimeout(700);
+    await pause();
+    await runTo(11);
     assert.equal(await page.textContent('#gait'), 'tetrapod');
     assert.ok(Number(await page.textContent('#tcs')) < 0.3);
     assert.ok(Number(await page.inputValue('#speed')) < 100);
