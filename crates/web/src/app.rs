@@ -66,6 +66,9 @@ pub struct Page {
     /// Draw what explains the walk: support polygon, shadows, rule arrows, the margin and
     /// timeline plots (off: the page's drawing before them, to measure their cost).
     pub explain_drawing: bool,
+    /// The last 3D frame showed insect B beside A (compare mode): the view is framed again
+    /// when that changes.
+    framed_b: bool,
     /// `performance.now()` when the first frame with the insect was drawn.
     pub first_insect_frame: Option<f64>,
     /// Main-thread milliseconds spent, summed over frames: simulating (with the background
@@ -108,6 +111,7 @@ impl Page {
             warnings_dismissed: false,
             insect_shown: true,
             explain_drawing: true,
+            framed_b: false,
             first_insect_frame: None,
             frame_parts: [0.0; 4],
         };
@@ -356,6 +360,10 @@ impl Page {
             }
             if let Some(b) = self.class.b.as_ref() {
                 classroom::add_b(&mut scene, b, &options);
+            }
+            if self.framed_b != self.class.b.is_some() {
+                self.framed_b = self.class.b.is_some();
+                view.reframe();
             }
             view.draw(&scene);
             if self.first_insect_frame.is_none() {

@@ -141,6 +141,10 @@ pub fn add_b(scene: &mut Scene, b: &Session, options: &SceneOptions) {
         p
     }));
     scene.focus = (scene.focus + other.focus + B_SHIFT) * 0.5;
+    // The view frames both.
+    scene
+        .outline
+        .extend(other.outline.into_iter().map(|p| p + B_SHIFT));
 }
 
 /// The share panel: the link and the code that embeds this experiment in another page.
