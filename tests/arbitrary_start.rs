@@ -116,36 +116,34 @@ fn speeds() -> impl Iterator<Item = f64> {
 }
 
 /// Lowest speed from which the step pattern itself is unique: below it, with the legs'
-/// variability, the rules hold the coordination normal (the test above) but let the two
-/// sides settle at more than one phase to each other, and at 10 mm/s the hind legs slip a
-/// step against the front legs now and then. Measured (seeds 0–49 random, 0–9
-/// contralateral-equal, 60 starts per speed, the default pattern within 0.1):
-/// 10 mm/s 0, 15: 28, 20: 47, 25: 52, 30: 54, 35: 57, 40–45: 59, 50: 49, 55: 37, 60: 50,
-/// 65: 56, 70–80: 59, 85–100: 60 of 60. A known deviation from the paper's Fig. 4b claim at
-/// slow speeds.
+/// variability, the rules hold the coordination normal (the test above: no ipsilateral
+/// neighbours swinging together) and the two sides alternate, but the hind legs slip a step
+/// against the front legs now and then, so that no pattern repeats within 0.1 from cycle to
+/// cycle, not even the default start's own (its worst cycle 0.47 against its own mean phases
+/// at 10 mm/s). A known deviation from the paper's Fig. 4b claim at slow walking (that figure
+/// is a slow walk).
 ///
-/// Why (measured with `tune_on_other_seeds` on seeds 4000+, which no check here uses): below
-/// 20 mm/s the default start itself holds no pattern. Against its own mean phases from 15 s
-/// on, its worst cycle is 0.48 at 10 mm/s and 0.50 at 15 mm/s, and with six noise seeds the
-/// front legs' contralateral phase (R1 against L1) ends anywhere from 0.10 to 0.87: the
-/// contralateral phase is neutral there, not an attractor. At 20 mm/s it still ends at 0.19
-/// to 0.87; at 25–40 mm/s at 0.20–0.32 (the default run's worst cycle 0.07–0.08); at 50–60
-/// mm/s at about 1/3 or its mirror 2/3; from 70 mm/s at 0.5. The likely reason: at slow
-/// walking each side is its own oscillator, the middle leg lifting by rule 3 from the front
-/// leg and its touchdown releasing the front leg by rule 2, a loop that the weaker
-/// contralateral paths cannot pull. In support: with ipsilateral rule 2 off, the contralateral phase at 15 mm/s ends at 0.46–0.60 for the
-/// same seeds, as in the animal. But no change of the contralateral gains and onsets, nor of
-/// ipsilateral rule 2's gain, window or onset, raised the count at every slow speed at once
-/// (21 random settings around the defaults and 15 chosen by hand: none beat them on 10, 15,
-/// 20, 50 and 55 mm/s together; rule 2 ipsilateral off with rule 3c at 0.55 L gives 31 of 60
-/// at 10 mm/s and 29 at 15, but 22 at 20 mm/s). At 55–80 mm/s the default run's own cycles scatter by
-/// 0.11–0.12 around its mean, so part of the shortfall there is the legs' variability, not
-/// another pattern. Without variability the slow gait has two stable contralateral phases:
-/// at 20 mm/s the default start settles with R1 at 0.17 against L1 (worst cycle 0.000),
-/// while half of ten random starts settle with R1 at 0.47–0.52, the animal's alternation,
-/// which this check counts as a failure; at 10 mm/s even the noise-free default run repeats
-/// no pattern (worst cycle 0.46 against its own mean).
-const UNIQUE_PATTERN_FROM: f64 = 65.0;
+/// Measured on the tuning seeds 4000–4059 (`tune_on_other_seeds`; 60 starts per speed, back
+/// to the default pattern within 0.1), before and after contralateral rule 2's delay was made
+/// to grow at slow walking (`Coordination::rule2_contra_lag`, chosen on these seeds):
+///
+/// | mm/s | 5 | 10 | 15 | 20 | 25 | 30 | 35 | 40 | 45 | 50 | 55 | 60 | 65–70 | 75–85 | 90 | 95–100 |
+/// |---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|
+/// | before | 0 | 1 | 27 | 48 | 53 | 56 | 60 | 59 | 57 | 49 | 41 | 50 | 57 | 57, 56, 56 | 54 | 58 |
+/// | after | 0 | 0 | 44 | 60 | 59 | 59 | 60 | 60 | 59 | 60 | 60 | 60 | 60 | 59 | 58 | 59, 58 |
+///
+/// Why the slow band fails: each side runs as its own oscillator through rules 2 and 3 (the
+/// front leg lifts on its middle leg's touchdown by rule 2, the middle leg by rule 3 from the
+/// front leg), which shortens the front and middle legs' steps to about 11 mm at 10 mm/s. The
+/// hind leg, with a 16 mm step of its own, keeps up only by rule 3 from the middle leg, whose
+/// drive at that point of the middle leg's stance is barely enough: now and then it is not,
+/// and the hind leg runs on to full extension and lifts a step late. With the fixed delay,
+/// contralateral rule 2 also made a second contralateral pattern (R1 at 0.17–0.2 of L1's
+/// cycle) beside the animal's alternation at 15–30 mm/s; that one is gone. Earlier settings
+/// of the contralateral gains and onsets, of ipsilateral rule 2 and of rule 3's slow onset
+/// (36 settings on seeds 4000 and up, and onsets 0.2–0.3 after this change) made some speed
+/// worse and were not kept.
+const UNIQUE_PATTERN_FROM: f64 = 20.0;
 
 #[test]
 fn random_and_contralateral_equal_starts_recover_at_every_5_mm_per_s() {
@@ -183,7 +181,7 @@ fn random_and_contralateral_equal_starts_recover_at_every_5_mm_per_s() {
         "{}",
         unsupported.join("\n")
     );
-    // Above UNIQUE_PATTERN_FROM at most one start in twenty keeps another pattern.
+    // From UNIQUE_PATTERN_FROM on at most one start in twenty keeps another pattern.
     let n = speeds().filter(|v| *v >= UNIQUE_PATTERN_FROM).count() as u64;
     assert!(
         pattern.len() as u64 * 20 <= n * (RANDOM_STARTS + EQUAL_STARTS),
@@ -255,6 +253,13 @@ fn tune_on_other_seeds() {
             .filter(|o| matches!(o.2, Err(Failure::Abnormal(_))))
             .count();
         eprintln!("{v:5} mm/s: {ok} of {} back, {bad} abnormal", all.len());
+        if std::env::var("CARAUSIUS_TUNE_FAILURES").is_ok() {
+            for (start, seed, r) in &all {
+                if let Err(e) = r {
+                    eprintln!("  {start:?} {seed}: {e:?}");
+                }
+            }
+        }
         good += ok;
         abnormal += bad;
     }

@@ -36,9 +36,15 @@ fn slow_walking_is_a_wave_or_tetrapod_gait_never_three_legs_up() {
 /// At intermediate speeds a tetrapod: two legs swing together more often than one alone,
 /// three only for moments at a touchdown (under 5 % of the time), and on each side the
 /// rostral leg lifts about a third of a cycle after its caudal neighbour.
+///
+/// From 45 mm/s: with the two sides alternating (contralateral phase 0.5, as in the animal,
+/// since contralateral rule 2's delay grows at slow walking), 40 mm/s is the edge of the
+/// wave–tetrapod transition, one leg alone in swing about as often as two (0.50 against
+/// 0.46 of the time, seeds 4000–4004); it was inside the tetrapod while the sides settled at
+/// a phase of 0.2–0.3.
 #[test]
 fn intermediate_speeds_walk_a_tetrapod() {
-    for v in [40.0, 50.0, 60.0] {
+    for v in [45.0, 50.0, 60.0] {
         for seed in 0..5 {
             let (m, sig) = run(v, seed);
             assert_eq!(m.gait, "tetrapod", "{v} mm/s, seed {seed}");

@@ -158,8 +158,17 @@ pub struct Signal {
 ///   makes the inhibition absolute), decaying over 9 ms after its touchdown; the
 ///   contralateral path (not the paper's, off by default) −1.0 L;
 /// - rule 2: +0.29 L ipsilateral (Walknet +0.5 L), +0.17 L contralateral (Walknet +0.14 L),
-///   from 22 ms to 116 ms after the sender's touchdown (Walknet's pulse comes later, suiting
-///   its slower walking);
+///   for 94 ms from 22 ms after the sender's touchdown (Walknet's pulse comes later, suiting
+///   its slower walking). The contralateral pulse comes later at slower walking: its delay
+///   grows by `rule2_contra_lag` = 8 mm over the walking speed, less its value at
+///   `fast_speed` (22 ms at 100 mm/s, 0.1 s at 50, 0.34 s at 20, 0.74 s at 10 mm/s), so that
+///   it falls at about the same point of the sender's stance at every speed, as Walknet's
+///   0.27 s does at its slow walking. With the fixed delay the pulse came so soon after the
+///   sender's touchdown at slow walking that it made the receiver lift right after the
+///   sender's return stroke: a second contralateral pattern (R1 at 0.17–0.2 of L1's cycle,
+///   against the animal's alternation, Cruse 1990), and random starts settled into either.
+///   The lag was chosen on the recovery from random starts with seeds 4000–4059 (tried:
+///   5–12 mm, and the delay as lag/v alone; 8 mm was best at 15–100 mm/s together);
 /// - rule 3, graded: up to +1.24 L ipsilateral at the sender's thPEP (Walknet +0.4 L as a
 ///   step; the ramp gives about half of its gain on average), up to +0.37 L contralateral
 ///   (Walknet +0.3 L). Ipsilateral onset at 0.4 of the sender's stance at rest, falling
@@ -180,6 +189,12 @@ pub struct Coordination {
     pub rule2_delay: f64,
     /// Duration of rule 2's excitation, s.
     pub rule2_duration: f64,
+    /// Start of contralateral rule 2's excitation after the sender's touchdown, as the
+    /// distance the body walks in that time, mm (so the delay is this over the walking speed,
+    /// and never shorter than `rule2_delay`).
+    pub rule2_contra_lag: f64,
+    /// Walking speed below which contralateral rule 2's delay grows, mm/s.
+    pub rule2_contra_from: f64,
     pub rule3_ipsi: RulePath,
     pub rule3_contra: RulePath,
     /// Onset of ipsilateral rule 3 as progress through the sender's stance, at rest and at
@@ -209,6 +224,8 @@ impl Default for Coordination {
             rule2_contra: RulePath::on(0.17),
             rule2_delay: 0.022,
             rule2_duration: 0.094,
+            rule2_contra_lag: 8.0,
+            rule2_contra_from: 100.0,
             rule3_ipsi: RulePath::on(1.24),
             rule3_contra: RulePath::on(0.37),
             rule3_onset_slow: 0.4,
@@ -220,6 +237,15 @@ impl Default for Coordination {
             graph: NeighbourGraph::default(),
         }
     }
+}
+
+/// The parts of the rules that depend on the walking speed (see [`Coordination::at_speed`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AtSpeed {
+    /// Onset of ipsilateral rule 3, progress through the sender's stance.
+    pub rule3_onset: f64,
+    /// Start of contralateral rule 2's excitation after the sender's touchdown, s.
+    pub rule2_contra_delay: f64,
 }
 
 /// A rule path is said to act on its receiver while its shift exceeds this, mm (what the
@@ -290,6 +316,20 @@ impl Coordination {
         self.rule3_onset_slow + (self.rule3_onset_fast - self.rule3_onset_slow) * f
     }
 
+    /// The start of contralateral rule 2's excitation at walking speed `v`, s.
+    pub fn rule2_contra_delay(&self, v: f64) -> f64 {
+        let later = self.rule2_contra_lag * (1.0 / v.max(1e-3) - 1.0 / self.rule2_contra_from);
+        self.rule2_delay + later.clamp(0.0, 1.0)
+    }
+
+    /// The parts of the rules that depend on the walking speed `v`.
+    pub fn at_speed(&self, v: f64) -> AtSpeed {
+        AtSpeed {
+            rule3_onset: self.rule3_onset(v),
+            rule2_contra_delay: self.rule2_contra_delay(v),
+        }
+    }
+
     /// The receiver's shifted thresholds (thAEP, thPEP), from its plan and its neighbours'
     /// signals, and each rule path's share of the shift in mm, in the order of [`PATHS`]
     /// (rule 4: its shift of thAEP; the others: of thPEP, before the L/6 limit).
@@ -299,7 +339,7 @@ impl Coordination {
         plan: &StepPlan,
         neighbours: &Neighbours,
         signals: &[Signal; 6],
-        onset: f64,
+        at: &AtSpeed,
     ) -> (f64, f64, [f64; 7]) {
         let l = plan.length();
         let mut shifts = [0.0; 7];
@@ -308,17 +348,18 @@ impl Coordination {
         for s in each(neighbours.caudal[receiver]) {
             let sig = &signals[s];
             shifts[0] -= self.rule1.value() * l * self.rule1_inhibition(sig);
-            shifts[2] += self.rule2_ipsi.value() * l * self.rule2_window(sig);
+            shifts[2] += self.rule2_ipsi.value() * l * self.rule2_window(sig, self.rule2_delay);
         }
         for s in each(neighbours.contra[receiver]) {
             let sig = &signals[s];
             shifts[1] -= self.rule1_contra.value() * l * self.rule1_inhibition(sig);
-            shifts[3] += self.rule2_contra.value() * l * self.rule2_window(sig);
+            shifts[3] +=
+                self.rule2_contra.value() * l * self.rule2_window(sig, at.rule2_contra_delay);
             shifts[5] += self.rule3_contra.value() * l * rule3_drive(sig, self.rule3_contra_onset);
         }
         for s in each(neighbours.rostral[receiver]) {
             let sig = &signals[s];
-            shifts[4] += self.rule3_ipsi.value() * l * rule3_drive(sig, onset);
+            shifts[4] += self.rule3_ipsi.value() * l * rule3_drive(sig, at.rule3_onset);
             // Rule 4, targeting: aim where the rostral leg stands, or last stood.
             shifts[6] = (self.rule4.value() * (sig.foothold - sig.pep)).clamp(-l / 4.0, l / 4.0);
         }
@@ -341,9 +382,9 @@ impl Coordination {
     }
 
     /// 1 inside rule 2's excitation window after the sender's touchdown, else 0.
-    fn rule2_window(&self, sig: &Signal) -> f64 {
+    fn rule2_window(&self, sig: &Signal, delay: f64) -> f64 {
         let t = sig.since_touchdown;
-        if !sig.swinging && t >= self.rule2_delay && t < self.rule2_delay + self.rule2_duration {
+        if !sig.swinging && t >= delay && t < delay + self.rule2_duration {
             1.0
         } else {
             0.0
@@ -367,6 +408,14 @@ mod tests {
     #[cfg(target_arch = "wasm32")]
     use wasm_bindgen_test::wasm_bindgen_test as test;
 
+    /// Rule 3's onset `onset`, contralateral rule 2 as ipsilateral.
+    fn at(onset: f64) -> AtSpeed {
+        AtSpeed {
+            rule3_onset: onset,
+            rule2_contra_delay: Coordination::default().rule2_delay,
+        }
+    }
+
     fn standing(x: f64) -> Signal {
         Signal {
             swinging: false,
@@ -388,13 +437,13 @@ mod tests {
             pep: -8.0,
         };
         let mut s = [standing(0.0); 6];
-        let (_, pep_free, _) = c.thresholds(LegId::L2.index(), &plan, &n, &s, 0.9);
+        let (_, pep_free, _) = c.thresholds(LegId::L2.index(), &plan, &n, &s, &at(0.9));
         s[LegId::L3.index()].swinging = true;
-        let (_, pep_inhibited, _) = c.thresholds(LegId::L2.index(), &plan, &n, &s, 0.9);
+        let (_, pep_inhibited, _) = c.thresholds(LegId::L2.index(), &plan, &n, &s, &at(0.9));
         assert!(pep_inhibited < pep_free - 10.0);
         let mut off = c.clone();
         off.rule1.enabled = false;
-        let (_, pep_off, _) = off.thresholds(LegId::L2.index(), &plan, &n, &s, 0.9);
+        let (_, pep_off, _) = off.thresholds(LegId::L2.index(), &plan, &n, &s, &at(0.9));
         assert_eq!(pep_off, pep_free);
     }
 
@@ -411,7 +460,7 @@ mod tests {
         s[LegId::L3.index()].since_touchdown = 0.02;
         s[LegId::R2.index()].since_touchdown = 0.02;
         s[LegId::R2.index()].progress = 1.0;
-        let (aep, pep, _) = c.thresholds(LegId::L2.index(), &plan, &n, &s, 0.5);
+        let (aep, pep, _) = c.thresholds(LegId::L2.index(), &plan, &n, &s, &at(0.5));
         assert!(pep > plan.pep);
         assert!(pep <= aep - plan.length() / 6.0 + 1e-12);
     }
@@ -428,7 +477,7 @@ mod tests {
         let shift3 = |progress: f64| {
             let mut s = [standing(0.0); 6];
             s[LegId::L1.index()].progress = progress;
-            c.thresholds(LegId::L2.index(), &plan, &n, &s, 0.4).2[4]
+            c.thresholds(LegId::L2.index(), &plan, &n, &s, &at(0.4)).2[4]
         };
         assert_eq!(shift3(0.3), 0.0, "nothing before the onset");
         assert!(0.0 < shift3(0.6) && shift3(0.6) < shift3(0.9), "graded");
@@ -440,10 +489,10 @@ mod tests {
         // Rule 4 while the sender swings: the target stays where it last stood.
         let mut s = [standing(0.0); 6];
         s[LegId::L1.index()].foothold = -4.0;
-        let standing_shift = c.thresholds(LegId::L2.index(), &plan, &n, &s, 0.4).2[6];
+        let standing_shift = c.thresholds(LegId::L2.index(), &plan, &n, &s, &at(0.4)).2[6];
         s[LegId::L1.index()].swinging = true;
         s[LegId::L1.index()].x = 20.0;
-        let swinging_shift = c.thresholds(LegId::L2.index(), &plan, &n, &s, 0.4).2[6];
+        let swinging_shift = c.thresholds(LegId::L2.index(), &plan, &n, &s, &at(0.4)).2[6];
         assert_eq!(standing_shift, swinging_shift);
         assert!((standing_shift - c.rule4.gain * 4.0).abs() < 1e-9);
     }

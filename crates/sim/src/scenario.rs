@@ -511,6 +511,18 @@ impl Scenario {
             ("rule1_tail", &mut co.rule1_tail, unit, "s"),
             ("rule2_delay", &mut co.rule2_delay, unit, "s"),
             ("rule2_duration", &mut co.rule2_duration, unit, "s"),
+            (
+                "rule2_contra_lag",
+                &mut co.rule2_contra_lag,
+                (0.0, 50.0),
+                "mm",
+            ),
+            (
+                "rule2_contra_from",
+                &mut co.rule2_contra_from,
+                (1.0, 1000.0),
+                "mm/s",
+            ),
             ("rule3_onset_slow", &mut co.rule3_onset_slow, onset, ""),
             ("rule3_onset_fast", &mut co.rule3_onset_fast, onset, ""),
             ("rule3_contra_onset", &mut co.rule3_contra_onset, onset, ""),

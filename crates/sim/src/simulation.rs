@@ -27,7 +27,7 @@
 use glam::DVec3;
 
 use crate::body::{self, Frame, Pose, Support};
-use crate::coordination::{Neighbours, Signal};
+use crate::coordination::{AtSpeed, Neighbours, Signal};
 use crate::geometry::{JointAngles, LegId, LegKinematics, all_legs};
 use crate::rng::{self, SplitMix64};
 use crate::scenario::{Change, Hold, Intervention, Scenario, ScenarioError, StartPosture};
@@ -544,7 +544,7 @@ impl Simulation {
         self.n_events = 0;
         let dt = self.scenario.dt;
         let v = self.speed();
-        let onset = self.scenario.coordination.rule3_onset(v);
+        let at = self.scenario.coordination.at_speed(v);
         let mut signals = [Signal::default(); 6];
         for (i, s) in signals.iter_mut().enumerate() {
             *s = self.signal(i);
@@ -554,7 +554,7 @@ impl Simulation {
             let held = self.is_held(i, self.t);
             self.legs[i].held = held;
             if !held {
-                self.step_leg(i, v, &signals, onset);
+                self.step_leg(i, v, &signals, &at);
             }
             signals[i] = self.signal(i);
         }
@@ -601,7 +601,7 @@ impl Simulation {
 
     /// Stage 1 for one leg: thresholds from the neighbours, state switches, filters, movement
     /// in the body frame and the reach strategies.
-    fn step_leg(&mut self, i: usize, v: f64, signals: &[Signal; 6], onset: f64) {
+    fn step_leg(&mut self, i: usize, v: f64, signals: &[Signal; 6], at: &AtSpeed) {
         let leg_id = LegId::from_index(i);
         let plan = *self.scenario.step.plan(leg_id.segment());
         // This leg's own plan for this step: its fixed offset and this step's scatter.
@@ -613,7 +613,7 @@ impl Simulation {
         let (aep, pep, shifts) =
             self.scenario
                 .coordination
-                .thresholds(i, &own, &self.neighbours, signals, onset);
+                .thresholds(i, &own, &self.neighbours, signals, at);
         let swing_speed = self.scenario.step.swing_speed;
         let (gain_x, gain_z) = (self.gain_x, self.gain_z);
         let dt = self.scenario.dt;
