@@ -21,15 +21,17 @@ enum Failure {
     /// five steps: abnormal coordination.
     Abnormal(String),
     /// Coordination is normal but the step pattern differs from the default run's (another
-    /// phase between the two sides, or a hind leg slipping a step against the front legs).
-    Pattern(String),
+    /// phase between the two sides, or a hind leg slipping a step against the front legs):
+    /// the worst phase error, and what happened.
+    Pattern(f64, String),
 }
 
 /// The check: once every leg has made five steps, and over the three step periods after that,
 /// ipsilateral neighbours never swing together and support holds (else `Abnormal`), and
 /// every leg's phase in every cycle is within 0.1 of the default run's pattern or of its
 /// mirror image (else `Pattern`).
-fn recovers(trace: &Trace, normal: &[f64; 6]) -> Result<(), Failure> {
+/// On success, the worst phase error (against the default pattern or its mirror).
+fn recovers(trace: &Trace, normal: &[f64; 6]) -> Result<f64, Failure> {
     let abnormal = |m: &str| Failure::Abnormal(m.to_string());
     let settled = after_steps(trace, 5).ok_or(abnormal("fewer than five steps"))?;
     let lifts = metrics::lift_offs(trace);
@@ -71,16 +73,18 @@ fn recovers(trace: &Trace, normal: &[f64; 6]) -> Result<(), Failure> {
             .fold(0.0, f64::max)
     };
     let (direct, mirror) = (worst(normal), worst(&mirrored(normal)));
-    if direct.min(mirror) > 0.1 {
-        return Err(Failure::Pattern(format!(
-            "phase error {direct:.3} (mirror {mirror:.3}) after {settled:.2} s"
-        )));
+    let error = direct.min(mirror);
+    if error > 0.1 {
+        return Err(Failure::Pattern(
+            error,
+            format!("phase error {direct:.3} (mirror {mirror:.3}) after {settled:.2} s"),
+        ));
     }
-    Ok(())
+    Ok(error)
 }
 
 /// Every start at one speed: (start, seed, outcome).
-fn outcomes(speed: f64) -> Vec<(StartPosture, u64, Result<(), Failure>)> {
+fn outcomes(speed: f64) -> Vec<(StartPosture, u64, Result<f64, Failure>)> {
     outcomes_from(walk(speed, 40.0), 0)
 }
 
@@ -88,7 +92,7 @@ fn outcomes(speed: f64) -> Vec<(StartPosture, u64, Result<(), Failure>)> {
 fn outcomes_from(
     base: carausius_sim::Scenario,
     first_seed: u64,
-) -> Vec<(StartPosture, u64, Result<(), Failure>)> {
+) -> Vec<(StartPosture, u64, Result<f64, Failure>)> {
     let speed = base.speed;
     let normal = signature(&record(&base), 15.0);
     let seeds = |n: u64| first_seed..first_seed + n;
@@ -153,15 +157,16 @@ fn random_and_contralateral_equal_starts_recover_at_every_5_mm_per_s() {
         let all = outcomes(v);
         let bad = all.iter().filter(|o| o.2.is_err()).count();
         eprintln!(
-            "{v:5} mm/s: {} of {} starts back to the default pattern",
+            "{v:5} mm/s: {} of {} starts back to the default pattern; worst phase error {:.3}",
             all.len() - bad,
-            all.len()
+            all.len(),
+            worst_phase_error(&all)
         );
         for (start, seed, r) in all {
             let at = format!("{v} mm/s, {start:?} start, seed {seed}");
             match r {
                 Err(Failure::Abnormal(e)) => abnormal.push(format!("{at}: {e}")),
-                Err(Failure::Pattern(e)) if v >= UNIQUE_PATTERN_FROM => {
+                Err(Failure::Pattern(_, e)) if v >= UNIQUE_PATTERN_FROM => {
                     pattern.push(format!("{at}: {e}"))
                 }
                 _ => {}
@@ -252,7 +257,11 @@ fn tune_on_other_seeds() {
             .iter()
             .filter(|o| matches!(o.2, Err(Failure::Abnormal(_))))
             .count();
-        eprintln!("{v:5} mm/s: {ok} of {} back, {bad} abnormal", all.len());
+        eprintln!(
+            "{v:5} mm/s: {ok} of {} back, {bad} abnormal, worst phase error {:.3}",
+            all.len(),
+            worst_phase_error(&all)
+        );
         if std::env::var("CARAUSIUS_TUNE_FAILURES").is_ok() {
             for (start, seed, r) in &all {
                 if let Err(e) = r {
@@ -264,6 +273,16 @@ fn tune_on_other_seeds() {
         abnormal += bad;
     }
     eprintln!("total: {good} back, {abnormal} abnormal");
+}
+
+/// The largest phase error of the starts whose coordination was normal.
+fn worst_phase_error(all: &[(StartPosture, u64, Result<f64, Failure>)]) -> f64 {
+    all.iter()
+        .filter_map(|o| match &o.2 {
+            Ok(e) | Err(Failure::Pattern(e, _)) => Some(*e),
+            Err(Failure::Abnormal(_)) => None,
+        })
+        .fold(0.0, f64::max)
 }
 
 fn merge(a: &mut serde_json::Value, b: &serde_json::Value) {
