@@ -1,6 +1,7 @@
 //! Fig. 4b, arbitrary start: from random leg positions, and from the hard case of
 //! contralateral neighbours at the same x, normal coordination returns after a few steps, at
-//! every 5 mm/s of the speed range.
+//! every 5 mm/s of the speed range (5–100 mm/s), and from 20 mm/s up the default run's step
+//! pattern (or its mirror) returns too (see `UNIQUE_PATTERN_FROM` for the slow band).
 //!
 //! Seeds: the random starts use seeds 0–49 and the contralateral-equal starts 0–9 at each
 //! speed; the gains were tuned on other seeds (see `Coordination`'s documentation).
@@ -113,8 +114,9 @@ fn outcomes_from(
         .collect()
 }
 
+/// Every 5 mm/s of the range at which the insect walks (from 5 mm/s).
 fn speeds() -> impl Iterator<Item = f64> {
-    (2..)
+    (1..)
         .map(|k| 5.0 * k as f64)
         .take_while(|v| *v <= SPEED_RANGE.1)
 }
@@ -174,7 +176,7 @@ fn random_and_contralateral_equal_starts_recover_at_every_5_mm_per_s() {
         }
     }
     // Static support is lost now and then even so, at slow walking: counted and bounded (at
-    // most one start in a hundred; measured: 2 of 1140, at 10 and 15 mm/s).
+    // most one start in a hundred; measured: 1 of 1,200).
     let (unsupported, other): (Vec<_>, Vec<_>) = abnormal
         .into_iter()
         .partition(|e| e.contains("support lost"));

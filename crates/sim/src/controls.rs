@@ -96,8 +96,8 @@ pub const SPEED_LIMIT_REASON: &str = "faster, the power stroke becomes hardly lo
 /// variability (see [`SPEED_LIMIT_REASON`] and the tests in `tests/speed_and_gait.rs`,
 /// `tests/stability.rs`); it is already a tripod there. At the bottom, below 20 mm/s, random
 /// starts keep normal coordination (no ipsilateral neighbours swinging together, the two sides
-/// alternating) but do not all come back to one step pattern: of 60 starts 0 at 10 mm/s and 46
-/// at 15 mm/s do, against 54–60 at every 5 mm/s from 20 mm/s up (`tests/arbitrary_start.rs`,
+/// alternating) but do not all come back to one step pattern: of 60 starts 0 at 5 and 10 mm/s and
+/// 46 at 15 mm/s do, against 54–60 at every 5 mm/s from 20 mm/s up (`tests/arbitrary_start.rs`,
 /// `UNIQUE_PATTERN_FROM`). The range keeps the slow band, since the walk there is normal; the
 /// reason text says what it lacks.
 pub const SPEED: Control = Control {
