@@ -15,7 +15,9 @@ const GOLDEN_V1: &[(&str, &str)] = &[
     ("fig3a", "v1&s=100"),
     ("fig3b", "v1&s=60"),
     ("fig4a", "v1&h=R2:6.43:0.5"),
-    ("fig4b", "v1&seed=3&st=contra"),
+    // Fig. 4b walks at 50 mm/s since the two sides alternate at every speed (at 40 mm/s, as
+    // before, the gait is at the edge of the wave); links to the old preset still open it.
+    ("fig4b", "v1&s=50&seed=3&st=contra"),
     ("fig5", "v1&s=20&t=obstacle:60:20:4"),
     ("fig6", "v1"),
     ("rule1-off", "v1&off=1"),
@@ -30,7 +32,7 @@ const GOLDEN: &[(&str, &str)] = &[
     ("fig3a", "v2&s=100"),
     ("fig3b", "v2&s=60"),
     ("fig4a", "v2&h=R2:6.43:0.5"),
-    ("fig4b", "v2&seed=3&st=contralateral-equal"),
+    ("fig4b", "v2&s=50&seed=3&st=contralateral-equal"),
     ("fig5", "v2&s=20&t=obstacle:60:20:4"),
     ("fig6", "v2"),
     ("rule1-off", "v2&off=1"),

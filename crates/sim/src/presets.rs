@@ -86,12 +86,14 @@ pub const PRESETS: &[Preset] = &[
     },
     Preset {
         id: "fig4b",
-        name: "Fig. 4b: slow walk from a hard start",
-        caption: "Contralateral legs start at the same x, so left and right would lift together; after a few steps they alternate in a slow tetrapod.",
+        name: "Fig. 4b: walking from a hard start",
+        caption: "Contralateral legs start at the same x, so left and right would lift together; after a few steps they alternate in a tetrapod.",
+        // 50 mm/s: at 40 mm/s, with the two sides alternating, the gait is at the edge between
+        // the wave and the tetrapod (see `tests/speed_and_gait.rs`).
         scenario: || Scenario {
             start: StartPosture::ContralateralEqual,
             seed: 3,
-            ..walk(40.0)
+            ..walk(50.0)
         },
         leg: LegId::L2,
         view: ViewHint::Top,
