@@ -200,7 +200,8 @@ fn random_and_contralateral_equal_starts_recover_at_every_5_mm_per_s() {
 /// A tuning aid, not a check: the same counts on seeds from 4000 on, which no test uses, with
 /// the scenario patched by the JSON object in `CARAUSIUS_TUNE` (e.g.
 /// `{"coordination":{"rule3_contra":{"enabled":true,"gain":0.5}}}`) at the speeds listed in
-/// `CARAUSIUS_TUNE_SPEEDS` (default 10,15,20,50,55). Run with
+/// `CARAUSIUS_TUNE_SPEEDS` (default 10,15,20,50,55), from seed `CARAUSIUS_TUNE_FIRST_SEED`
+/// (4000 and up; default 4000). `CARAUSIUS_TUNE_FAILURES` lists each failed start. Run with
 /// `cargo test --release -p carausius-tests --test arbitrary_start -- --ignored --nocapture`.
 #[test]
 #[ignore]
@@ -253,7 +254,12 @@ fn tune_on_other_seeds() {
                 eprintln!("seed {seed}: {}", sig(&s));
             }
         }
-        let all = outcomes_from(base, 4000);
+        let first: u64 = std::env::var("CARAUSIUS_TUNE_FIRST_SEED").map_or(4000, |s| {
+            let first = s.parse().expect("a seed");
+            assert!(first >= 4000, "the tuning seeds start at 4000");
+            first
+        });
+        let all = outcomes_from(base, first);
         let ok = all.iter().filter(|o| o.2.is_ok()).count();
         let bad = all
             .iter()
