@@ -147,8 +147,20 @@ fn speeds() -> impl Iterator<Item = f64> {
 /// contralateral rule 2 also made a second contralateral pattern (R1 at 0.17–0.2 of L1's
 /// cycle) beside the animal's alternation at 15–30 mm/s; that one is gone. Earlier settings
 /// of the contralateral gains and onsets, of ipsilateral rule 2 and of rule 3's slow onset
-/// (36 settings on seeds 4000 and up, and onsets 0.2–0.3 after this change) made some speed
-/// worse and were not kept.
+/// (36 settings on seeds 4000 and up) made some speed worse and were not kept, and so did,
+/// after this change, rule 3's slow onset at 0.2, 0.3, 0.5 and 0.6 (the two later ones: more
+/// starts back at 10 mm/s, 9 and 21 of 60, but ipsilateral neighbours swinging together after
+/// up to 6), ipsilateral rule 3 at 1.5 and 1.8 L, ipsilateral rule 2 at 0.1 and 0.2 L, and
+/// contralateral rule 3 at 0.5 and 0.7 L (15 mm/s: 49 and 50 of 60, support lost after more).
+///
+/// A known fault at the top of the range, not seen on the test's seeds: over the seeds
+/// 4000–4059 and 5000–5149 at 70, 80, 90 and 100 mm/s (840 runs), 6 stall, from two starts
+/// (contralateral-equal 4000, random 5098, at 80–100 mm/s): four legs lift in the first
+/// step, the body sinks, and a middle leg is then caught in the air (its thPEP, pushed
+/// forward by rule 3 from its front leg standing at full extension, lies within L/6 of its
+/// thAEP, so it lifts again before it reaches the ground), while the front leg is held by
+/// rule 1 from that "swinging" middle leg. Letting only a leg on the ground lift off cured
+/// these two and stalled another (random 5053 at 100 mm/s); not kept.
 const UNIQUE_PATTERN_FROM: f64 = 20.0;
 
 #[test]
