@@ -1,6 +1,7 @@
 //! Fig. 4b, arbitrary start: from random leg positions, and from the hard case of
 //! contralateral neighbours at the same x, normal coordination returns after a few steps, at
-//! every 5 mm/s of the speed range.
+//! every 5 mm/s of the speed range (5–100 mm/s), and from 20 mm/s up the default run's step
+//! pattern (or its mirror) returns too (see `UNIQUE_PATTERN_FROM` for the slow band).
 //!
 //! Seeds: the random starts use seeds 0–49 and the contralateral-equal starts 0–9 at each
 //! speed; the gains were tuned on other seeds (see `Coordination`'s documentation).
@@ -21,15 +22,17 @@ enum Failure {
     /// five steps: abnormal coordination.
     Abnormal(String),
     /// Coordination is normal but the step pattern differs from the default run's (another
-    /// phase between the two sides, or a hind leg slipping a step against the front legs).
-    Pattern(String),
+    /// phase between the two sides, or a hind leg slipping a step against the front legs):
+    /// the worst phase error, and what happened.
+    Pattern(f64, String),
 }
 
 /// The check: once every leg has made five steps, and over the three step periods after that,
 /// ipsilateral neighbours never swing together and support holds (else `Abnormal`), and
 /// every leg's phase in every cycle is within 0.1 of the default run's pattern or of its
 /// mirror image (else `Pattern`).
-fn recovers(trace: &Trace, normal: &[f64; 6]) -> Result<(), Failure> {
+/// On success, the worst phase error (against the default pattern or its mirror).
+fn recovers(trace: &Trace, normal: &[f64; 6]) -> Result<f64, Failure> {
     let abnormal = |m: &str| Failure::Abnormal(m.to_string());
     let settled = after_steps(trace, 5).ok_or(abnormal("fewer than five steps"))?;
     let lifts = metrics::lift_offs(trace);
@@ -71,16 +74,18 @@ fn recovers(trace: &Trace, normal: &[f64; 6]) -> Result<(), Failure> {
             .fold(0.0, f64::max)
     };
     let (direct, mirror) = (worst(normal), worst(&mirrored(normal)));
-    if direct.min(mirror) > 0.1 {
-        return Err(Failure::Pattern(format!(
-            "phase error {direct:.3} (mirror {mirror:.3}) after {settled:.2} s"
-        )));
+    let error = direct.min(mirror);
+    if error > 0.1 {
+        return Err(Failure::Pattern(
+            error,
+            format!("phase error {direct:.3} (mirror {mirror:.3}) after {settled:.2} s"),
+        ));
     }
-    Ok(())
+    Ok(error)
 }
 
 /// Every start at one speed: (start, seed, outcome).
-fn outcomes(speed: f64) -> Vec<(StartPosture, u64, Result<(), Failure>)> {
+fn outcomes(speed: f64) -> Vec<(StartPosture, u64, Result<f64, Failure>)> {
     outcomes_from(walk(speed, 40.0), 0)
 }
 
@@ -88,7 +93,7 @@ fn outcomes(speed: f64) -> Vec<(StartPosture, u64, Result<(), Failure>)> {
 fn outcomes_from(
     base: carausius_sim::Scenario,
     first_seed: u64,
-) -> Vec<(StartPosture, u64, Result<(), Failure>)> {
+) -> Vec<(StartPosture, u64, Result<f64, Failure>)> {
     let speed = base.speed;
     let normal = signature(&record(&base), 15.0);
     let seeds = |n: u64| first_seed..first_seed + n;
@@ -109,43 +114,54 @@ fn outcomes_from(
         .collect()
 }
 
+/// Every 5 mm/s of the range at which the insect walks (from 5 mm/s).
 fn speeds() -> impl Iterator<Item = f64> {
-    (2..)
+    (1..)
         .map(|k| 5.0 * k as f64)
         .take_while(|v| *v <= SPEED_RANGE.1)
 }
 
 /// Lowest speed from which the step pattern itself is unique: below it, with the legs'
-/// variability, the rules hold the coordination normal (the test above) but let the two
-/// sides settle at more than one phase to each other, and at 10 mm/s the hind legs slip a
-/// step against the front legs now and then. Measured (seeds 0–49 random, 0–9
-/// contralateral-equal, 60 starts per speed, the default pattern within 0.1):
-/// 10 mm/s 0, 15: 28, 20: 47, 25: 52, 30: 54, 35: 57, 40–45: 59, 50: 49, 55: 37, 60: 50,
-/// 65: 56, 70–80: 59, 85–100: 60 of 60. A known deviation from the paper's Fig. 4b claim at
-/// slow speeds.
+/// variability, the rules hold the coordination normal (the test above: no ipsilateral
+/// neighbours swinging together) and the two sides alternate, but the hind legs slip a step
+/// against the front legs now and then, so that no pattern repeats within 0.1 from cycle to
+/// cycle, not even the default start's own (its worst cycle 0.47 against its own mean phases
+/// at 10 mm/s). A known deviation from the paper's Fig. 4b claim at slow walking (that figure
+/// is a slow walk).
 ///
-/// Why (measured with `tune_on_other_seeds` on seeds 4000+, which no check here uses): below
-/// 20 mm/s the default start itself holds no pattern. Against its own mean phases from 15 s
-/// on, its worst cycle is 0.48 at 10 mm/s and 0.50 at 15 mm/s, and with six noise seeds the
-/// front legs' contralateral phase (R1 against L1) ends anywhere from 0.10 to 0.87: the
-/// contralateral phase is neutral there, not an attractor. At 20 mm/s it still ends at 0.19
-/// to 0.87; at 25–40 mm/s at 0.20–0.32 (the default run's worst cycle 0.07–0.08); at 50–60
-/// mm/s at about 1/3 or its mirror 2/3; from 70 mm/s at 0.5. The likely reason: at slow
-/// walking each side is its own oscillator, the middle leg lifting by rule 3 from the front
-/// leg and its touchdown releasing the front leg by rule 2, a loop that the weaker
-/// contralateral paths cannot pull. In support: with ipsilateral rule 2 off, the contralateral phase at 15 mm/s ends at 0.46–0.60 for the
-/// same seeds, as in the animal. But no change of the contralateral gains and onsets, nor of
-/// ipsilateral rule 2's gain, window or onset, raised the count at every slow speed at once
-/// (21 random settings around the defaults and 15 chosen by hand: none beat them on 10, 15,
-/// 20, 50 and 55 mm/s together; rule 2 ipsilateral off with rule 3c at 0.55 L gives 31 of 60
-/// at 10 mm/s and 29 at 15, but 22 at 20 mm/s). At 55–80 mm/s the default run's own cycles scatter by
-/// 0.11–0.12 around its mean, so part of the shortfall there is the legs' variability, not
-/// another pattern. Without variability the slow gait has two stable contralateral phases:
-/// at 20 mm/s the default start settles with R1 at 0.17 against L1 (worst cycle 0.000),
-/// while half of ten random starts settle with R1 at 0.47–0.52, the animal's alternation,
-/// which this check counts as a failure; at 10 mm/s even the noise-free default run repeats
-/// no pattern (worst cycle 0.46 against its own mean).
-const UNIQUE_PATTERN_FROM: f64 = 65.0;
+/// Measured on the tuning seeds 4000–4059 (`tune_on_other_seeds`; 60 starts per speed, back
+/// to the default pattern within 0.1), before and after contralateral rule 2's delay was made
+/// to grow at slow walking (`Coordination::rule2_contra_lag`, chosen on these seeds):
+///
+/// | mm/s | 5 | 10 | 15 | 20 | 25 | 30 | 35 | 40 | 45 | 50 | 55 | 60 | 65–70 | 75–85 | 90 | 95–100 |
+/// |---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|
+/// | before | 0 | 1 | 27 | 48 | 53 | 56 | 60 | 59 | 57 | 49 | 41 | 50 | 57 | 57, 56, 56 | 54 | 58 |
+/// | after | 0 | 0 | 44 | 60 | 59 | 59 | 60 | 60 | 59 | 60 | 60 | 60 | 60 | 59 | 58 | 59, 58 |
+///
+/// Why the slow band fails: each side runs as its own oscillator through rules 2 and 3 (the
+/// front leg lifts on its middle leg's touchdown by rule 2, the middle leg by rule 3 from the
+/// front leg), which shortens the front and middle legs' steps to about 11 mm at 10 mm/s. The
+/// hind leg, with a 16 mm step of its own, keeps up only by rule 3 from the middle leg, whose
+/// drive at that point of the middle leg's stance is barely enough: now and then it is not,
+/// and the hind leg runs on to full extension and lifts a step late. With the fixed delay,
+/// contralateral rule 2 also made a second contralateral pattern (R1 at 0.17–0.2 of L1's
+/// cycle) beside the animal's alternation at 15–30 mm/s; that one is gone. Earlier settings
+/// of the contralateral gains and onsets, of ipsilateral rule 2 and of rule 3's slow onset
+/// (36 settings on seeds 4000 and up) made some speed worse and were not kept, and so did,
+/// after this change, rule 3's slow onset at 0.2, 0.3, 0.5 and 0.6 (the two later ones: more
+/// starts back at 10 mm/s, 9 and 21 of 60, but ipsilateral neighbours swinging together after
+/// up to 6), ipsilateral rule 3 at 1.5 and 1.8 L, ipsilateral rule 2 at 0.1 and 0.2 L, and
+/// contralateral rule 3 at 0.5 and 0.7 L (15 mm/s: 49 and 50 of 60, support lost after more).
+///
+/// A known fault at the top of the range, not seen on the test's seeds: over the seeds
+/// 4000–4059 and 5000–5149 at 70, 80, 90 and 100 mm/s (840 runs), 6 stall, from two starts
+/// (contralateral-equal 4000, random 5098, at 80–100 mm/s): four legs lift in the first
+/// step, the body sinks, and a middle leg is then caught in the air (its thPEP, pushed
+/// forward by rule 3 from its front leg standing at full extension, lies within L/6 of its
+/// thAEP, so it lifts again before it reaches the ground), while the front leg is held by
+/// rule 1 from that "swinging" middle leg. Letting only a leg on the ground lift off cured
+/// these two and stalled another (random 5053 at 100 mm/s); not kept.
+const UNIQUE_PATTERN_FROM: f64 = 20.0;
 
 #[test]
 fn random_and_contralateral_equal_starts_recover_at_every_5_mm_per_s() {
@@ -155,15 +171,16 @@ fn random_and_contralateral_equal_starts_recover_at_every_5_mm_per_s() {
         let all = outcomes(v);
         let bad = all.iter().filter(|o| o.2.is_err()).count();
         eprintln!(
-            "{v:5} mm/s: {} of {} starts back to the default pattern",
+            "{v:5} mm/s: {} of {} starts back to the default pattern; worst phase error {:.3}",
             all.len() - bad,
-            all.len()
+            all.len(),
+            worst_phase_error(&all)
         );
         for (start, seed, r) in all {
             let at = format!("{v} mm/s, {start:?} start, seed {seed}");
             match r {
                 Err(Failure::Abnormal(e)) => abnormal.push(format!("{at}: {e}")),
-                Err(Failure::Pattern(e)) if v >= UNIQUE_PATTERN_FROM => {
+                Err(Failure::Pattern(_, e)) if v >= UNIQUE_PATTERN_FROM => {
                     pattern.push(format!("{at}: {e}"))
                 }
                 _ => {}
@@ -171,7 +188,7 @@ fn random_and_contralateral_equal_starts_recover_at_every_5_mm_per_s() {
         }
     }
     // Static support is lost now and then even so, at slow walking: counted and bounded (at
-    // most one start in a hundred; measured: 2 of 1140, at 10 and 15 mm/s).
+    // most one start in a hundred; measured: 1 of 1,200).
     let (unsupported, other): (Vec<_>, Vec<_>) = abnormal
         .into_iter()
         .partition(|e| e.contains("support lost"));
@@ -183,7 +200,7 @@ fn random_and_contralateral_equal_starts_recover_at_every_5_mm_per_s() {
         "{}",
         unsupported.join("\n")
     );
-    // Above UNIQUE_PATTERN_FROM at most one start in twenty keeps another pattern.
+    // From UNIQUE_PATTERN_FROM on at most one start in twenty keeps another pattern.
     let n = speeds().filter(|v| *v >= UNIQUE_PATTERN_FROM).count() as u64;
     assert!(
         pattern.len() as u64 * 20 <= n * (RANDOM_STARTS + EQUAL_STARTS),
@@ -195,7 +212,8 @@ fn random_and_contralateral_equal_starts_recover_at_every_5_mm_per_s() {
 /// A tuning aid, not a check: the same counts on seeds from 4000 on, which no test uses, with
 /// the scenario patched by the JSON object in `CARAUSIUS_TUNE` (e.g.
 /// `{"coordination":{"rule3_contra":{"enabled":true,"gain":0.5}}}`) at the speeds listed in
-/// `CARAUSIUS_TUNE_SPEEDS` (default 10,15,20,50,55). Run with
+/// `CARAUSIUS_TUNE_SPEEDS` (default 10,15,20,50,55), from seed `CARAUSIUS_TUNE_FIRST_SEED`
+/// (4000 and up; default 4000). `CARAUSIUS_TUNE_FAILURES` lists each failed start. Run with
 /// `cargo test --release -p carausius-tests --test arbitrary_start -- --ignored --nocapture`.
 #[test]
 #[ignore]
@@ -248,17 +266,43 @@ fn tune_on_other_seeds() {
                 eprintln!("seed {seed}: {}", sig(&s));
             }
         }
-        let all = outcomes_from(base, 4000);
+        let first: u64 = std::env::var("CARAUSIUS_TUNE_FIRST_SEED").map_or(4000, |s| {
+            let first = s.parse().expect("a seed");
+            assert!(first >= 4000, "the tuning seeds start at 4000");
+            first
+        });
+        let all = outcomes_from(base, first);
         let ok = all.iter().filter(|o| o.2.is_ok()).count();
         let bad = all
             .iter()
             .filter(|o| matches!(o.2, Err(Failure::Abnormal(_))))
             .count();
-        eprintln!("{v:5} mm/s: {ok} of {} back, {bad} abnormal", all.len());
+        eprintln!(
+            "{v:5} mm/s: {ok} of {} back, {bad} abnormal, worst phase error {:.3}",
+            all.len(),
+            worst_phase_error(&all)
+        );
+        if std::env::var("CARAUSIUS_TUNE_FAILURES").is_ok() {
+            for (start, seed, r) in &all {
+                if let Err(e) = r {
+                    eprintln!("  {start:?} {seed}: {e:?}");
+                }
+            }
+        }
         good += ok;
         abnormal += bad;
     }
     eprintln!("total: {good} back, {abnormal} abnormal");
+}
+
+/// The largest phase error of the starts whose coordination was normal.
+fn worst_phase_error(all: &[(StartPosture, u64, Result<f64, Failure>)]) -> f64 {
+    all.iter()
+        .filter_map(|o| match &o.2 {
+            Ok(e) | Err(Failure::Pattern(e, _)) => Some(*e),
+            Err(Failure::Abnormal(_)) => None,
+        })
+        .fold(0.0, f64::max)
 }
 
 fn merge(a: &mut serde_json::Value, b: &serde_json::Value) {
