@@ -87,7 +87,7 @@ impl Session {
     /// shaded.
     pub fn timeline_svg(&self) -> String {
         let kept = self.history().samples_since(self.sim().t - HISTORY);
-        let t = self.sim().t;
+        let t = self.shown_time();
         timeline(
             kept,
             &self.settings().step,

@@ -17,6 +17,7 @@ mod clock;
 pub mod compare;
 pub mod describe;
 pub mod explain;
+pub mod history;
 mod jobs;
 pub mod lesson;
 pub mod notes;
@@ -46,6 +47,9 @@ pub const SAMPLE: f64 = 0.01;
 const METRICS_EVERY: f64 = 0.5;
 /// How many footprints the trails show.
 pub const FOOTPRINTS: usize = 72;
+/// Snapshots the history holds at most: one every [`history::SNAPSHOT_EVERY`] s of the
+/// [`HISTORY`] and its tenth more, and one before.
+pub(crate) const HISTORY_SNAPSHOTS: usize = (1.1 * HISTORY / history::SNAPSHOT_EVERY) as usize + 2;
 
 /// What a user does. Values out of range are clamped, with a note in [`Session::status`].
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -119,6 +123,16 @@ pub enum Command {
     },
     /// Starts a speed sweep of the experiment, or stops the one running.
     ToggleSweep,
+    /// Shows the moment `t` s of the history kept (paused): the 3D view and every plot show
+    /// the run as it was then. Clamped to the history, with a note.
+    Scrub {
+        t: f64,
+    },
+    /// Goes on from the moment shown: the run restored to it, the interventions after it
+    /// dropped from the timeline (so the link replays the new run exactly), playing.
+    GoOn,
+    /// Back to the live run's end, as it was, playing or paused as before scrubbing.
+    Live,
 }
 
 /// How the page shows the insect: the page's camera follows these.
@@ -168,6 +182,10 @@ pub struct Session {
     applied: usize,
     /// Simulated time owed to the clock, less than one time step.
     owed: f64,
+    /// Snapshots of the run over its history, to show any moment of it.
+    snapshots: history::Snapshots,
+    /// The moment of the past on screen, while scrubbing.
+    scrub: Option<history::Scrub>,
 }
 
 impl Default for Session {
@@ -183,6 +201,8 @@ impl Session {
             .expect("the default scenario is valid");
         Session {
             fingerprint: FingerprintJob::new(recorder.sim().scenario()),
+            snapshots: history::Snapshots::new(recorder.sim()),
+            scrub: None,
             recorder,
             clock: Clock::default(),
             view: ViewState::default(),
@@ -210,6 +230,21 @@ impl Session {
     /// Does what a user asked.
     pub fn apply(&mut self, command: Command) {
         self.status.clear();
+        if self.scrub.is_some() {
+            match command {
+                // A change to the walk while viewing the past is made at the moment shown.
+                Command::SetSpeed { .. }
+                | Command::SetRule { .. }
+                | Command::SetGain { .. }
+                | Command::Hold { .. } => self.go_on(),
+                Command::Step => {
+                    let t = self.shown_time() + SAMPLE;
+                    return self.scrub_to(t);
+                }
+                Command::Play | Command::TogglePlay => return self.live(true),
+                _ => {}
+            }
+        }
         match command {
             Command::SetSpeed { speed } => {
                 let speed = self.checked(&controls::SPEED, speed);
@@ -307,6 +342,19 @@ impl Session {
                     self.sweep = Some(SweepJob::new(self.sim().scenario()));
                 }
             }
+            Command::Scrub { t } => self.scrub_to(t),
+            Command::GoOn => {
+                if self.scrub.is_some() {
+                    self.go_on();
+                    self.clock.playing = true;
+                }
+            }
+            Command::Live => {
+                let playing = self.scrub.as_ref().map(|s| s.was_playing);
+                if let Some(playing) = playing {
+                    self.live(playing);
+                }
+            }
         }
     }
 
@@ -352,6 +400,10 @@ impl Session {
         });
         if !notes.is_empty() {
             self.status = notes.join("; ");
+        }
+        self.snapshots = history::Snapshots::new(recorder.sim());
+        if let Some(s) = self.scrub.take() {
+            self.clock.playing = s.was_playing;
         }
         self.recorder = recorder;
         self.warnings.clear();
@@ -410,8 +462,13 @@ impl Session {
         let chunk = (libm_round(METRICS_EVERY / self.sim().settings().dt)).max(1);
         let mut left = steps;
         while left > 0 {
-            let n = left.min(chunk);
+            // ... and never past a snapshot due.
+            let n = left
+                .min(chunk)
+                .min(self.snapshots.steps_to_next(self.sim()));
             self.recorder.advance(n);
+            let kept_from = self.history().samples.first().map_or(0.0, |s| s.t);
+            self.snapshots.take(self.recorder.sim(), kept_from);
             left -= n;
             self.since_metrics += n as f64 * self.sim().settings().dt;
             if self.since_metrics >= METRICS_EVERY {
@@ -430,7 +487,7 @@ impl Session {
         let window = self.window();
         let from = window.samples.first().map_or(0.0, |s| s.t) + 1.0;
         self.metrics = Some(GaitMetrics::compute(&window, from));
-        self.metrics_t = self.sim().t;
+        self.metrics_t = self.shown_time();
     }
 
     /// Finishes the fingerprint now (tests, the CLI's equal).
@@ -467,19 +524,30 @@ impl Session {
         self.recorder.trace()
     }
 
-    /// The last [`WINDOW`] seconds.
+    /// The [`WINDOW`] seconds ending at the time shown (see [`Session::shown_time`]).
     pub fn window(&self) -> Trace {
-        self.history().since(self.sim().t - WINDOW)
+        let h = self.history();
+        Trace {
+            dt: h.dt,
+            sample_interval: h.sample_interval,
+            samples: self.window_samples().to_vec(),
+            events: self.window_events().to_vec(),
+        }
     }
 
-    /// The samples of the last [`WINDOW`] seconds.
+    /// The samples of the [`WINDOW`] seconds ending at the time shown.
     pub fn window_samples(&self) -> &[Sample] {
-        self.history().samples_since(self.sim().t - WINDOW)
+        let t = self.shown_time();
+        let s = self.history().samples_since(t - WINDOW);
+        &s[..s.partition_point(|s| s.t <= t)]
     }
 
-    /// The events of the last [`WINDOW`] seconds.
+    /// The events of the [`WINDOW`] seconds ending at the time shown (those of the steps up
+    /// to it: an event carries the time its step started from).
     pub fn window_events(&self) -> &[StepEvent] {
-        self.history().events_since(self.sim().t - WINDOW)
+        let t = self.shown_time();
+        let e = self.history().events_since(t - WINDOW);
+        &e[..e.partition_point(|e| e.t < t)]
     }
 
     /// The last [`HISTORY`] seconds as CSV (see [`Trace::to_csv`]).
@@ -487,11 +555,12 @@ impl Session {
         samples_csv(self.history().samples_since(self.sim().t - HISTORY))
     }
 
-    /// The last [`FOOTPRINTS`] touchdowns kept, oldest first: (leg, world position).
+    /// The last [`FOOTPRINTS`] touchdowns kept up to the time shown, oldest first: (leg, world
+    /// position).
     pub fn footprints(&self) -> Vec<(LegId, glam::Vec3)> {
-        let mut prints: Vec<_> = self
-            .history()
-            .events
+        let t = self.shown_time();
+        let events = &self.history().events;
+        let mut prints: Vec<_> = events[..events.partition_point(|e| e.t < t)]
             .iter()
             .rev()
             .filter(|e| e.kind == EventKind::TouchDown)
@@ -569,7 +638,16 @@ impl Session {
 
     /// The clock line under the view.
     pub fn clock_text(&self) -> String {
-        format!("t = {:.2} s · {:.0} mm/s", self.sim().t, self.sim().speed())
+        let shown = self.shown();
+        match self.scrubbing() {
+            false => format!("t = {:.2} s · {:.0} mm/s", shown.t, shown.speed()),
+            true => format!(
+                "t = {:.2} s of {:.2} s · {:.0} mm/s · viewing the past",
+                shown.t,
+                self.sim().t,
+                shown.speed()
+            ),
+        }
     }
 
     /// Every third sample of the window: 33 points a second is smooth at plot size and cuts

@@ -360,6 +360,24 @@ impl Simulation {
         e
     }
 
+    /// The interventions of the experiment's timeline still to come (not yet applied).
+    pub fn future(&self) -> &[Intervention] {
+        &self.experiment.timeline[self.next_event..]
+    }
+
+    /// Replaces the interventions still to come by `future` (in time order; any due before
+    /// the current step are left out, as they could no longer act at their time). The
+    /// interventions already applied stay. So a copy of this run taken earlier catches up
+    /// with the changes made to it since, or a run goes on without those it had planned:
+    /// either way it is the run of its new timeline, bit for bit.
+    pub fn set_future(&mut self, future: impl IntoIterator<Item = Intervention>) {
+        let (dt, now) = (self.scenario.dt, self.step_index);
+        self.experiment.timeline.truncate(self.next_event);
+        self.experiment
+            .timeline
+            .extend(future.into_iter().filter(|e| e.step_index(dt) >= now));
+    }
+
     /// Applies the interventions due before the next step.
     fn apply_due(&mut self) {
         let dt = self.scenario.dt;

@@ -329,6 +329,22 @@ impl Recorder {
         &self.sim
     }
 
+    /// Goes back to `sim`, a state of this run at or before its current time (a copy taken
+    /// earlier and stepped on, see [`Simulation::set_future`]): the samples after it and the
+    /// events of the steps after it are dropped, and the recording goes on from there.
+    pub fn rewind(&mut self, sim: Simulation) {
+        let t = sim.t;
+        let trace = &mut self.trace;
+        trace
+            .samples
+            .truncate(trace.samples.partition_point(|s| s.t <= t));
+        // An event carries the time its step started from.
+        trace
+            .events
+            .truncate(trace.events.partition_point(|e| e.t < t));
+        self.sim = sim;
+    }
+
     /// What is recorded so far (for a windowed recording, its window).
     pub fn trace(&self) -> &Trace {
         &self.trace
