@@ -143,6 +143,17 @@ pub fn timeline(
             bottom - top,
             r##"fill="#cfe3f7" class="history-window""##,
         );
+        // The cursor: the moment the other plots end at.
+        svg.line(
+            time.at(w1),
+            top - 4.0,
+            time.at(w1),
+            bottom,
+            &format!(
+                r##"stroke="#08306b" stroke-width="2" class="history-cursor" data-t="{:.3}""##,
+                window.1
+            ),
+        );
     }
     let stride = (samples.len() / 800).max(1);
     for (row, leg) in ROWS.iter().enumerate() {
@@ -308,6 +319,7 @@ mod tests {
         let out = timeline(&trace.samples, &s.step, &m, (60.0, 66.0), &fig);
         assert_eq!(out.matches("class=\"history-trace\"").count(), 6);
         assert_eq!(out.matches("class=\"history-window\"").count(), 1);
+        assert!(out.contains(r#"class="history-cursor" data-t="66.000""#));
         assert_eq!(out.matches("class=\"mark\"").count(), m.len());
         assert!(out.len() < 200_000, "{} bytes", out.len());
         assert!(!out.contains("NaN"));

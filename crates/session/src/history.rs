@@ -14,11 +14,17 @@ use std::collections::VecDeque;
 
 use carausius_sim::Simulation;
 
-use crate::{HISTORY, HISTORY_SNAPSHOTS, Session};
+use crate::{Command, HISTORY, HISTORY_SNAPSHOTS, Session};
 
 /// Simulated time between two snapshots, s: a moment is at most this far from a snapshot, so
 /// showing it costs at most this much simulation (about a millisecond).
 pub const SNAPSHOT_EVERY: f64 = 1.0;
+
+/// Seconds an arrow key moves the moment shown on the timeline, and with Shift.
+pub const KEY_STEP: f64 = 0.1;
+pub const KEY_STEP_SHIFT: f64 = 1.0;
+/// Seconds Page Up and Page Down move it.
+pub const KEY_PAGE: f64 = 5.0;
 
 /// Snapshots of the run, oldest first, every [`SNAPSHOT_EVERY`] s of the history kept.
 #[derive(Clone, Debug)]
@@ -154,6 +160,40 @@ impl Session {
     /// Snapshots held now (at most [`HISTORY_SNAPSHOTS`]).
     pub fn snapshots(&self) -> usize {
         self.snapshots.len()
+    }
+
+    /// The command of a key pressed on the timeline (a slider over the history): the arrow
+    /// keys move the moment shown by [`KEY_STEP`] s (with Shift by [`KEY_STEP_SHIFT`] s), Page
+    /// Up and Down by [`KEY_PAGE`] s, Home and End go to the oldest moment kept and to the live
+    /// end. None for any other key.
+    pub fn scrub_key(&self, key: &str, shift: bool) -> Option<Command> {
+        let (first, last) = self.history_range();
+        let by = if shift { KEY_STEP_SHIFT } else { KEY_STEP };
+        let t = self.shown_time();
+        let t = match key {
+            "ArrowLeft" | "ArrowDown" => t - by,
+            "ArrowRight" | "ArrowUp" => t + by,
+            "PageDown" => t - KEY_PAGE,
+            "PageUp" => t + KEY_PAGE,
+            "Home" => first,
+            "End" => last,
+            _ => return None,
+        };
+        Some(Command::Scrub {
+            t: t.clamp(first, last),
+        })
+    }
+
+    /// The timeline as a slider, in words: the moment shown, and whether it is the live one.
+    pub fn history_text(&self) -> String {
+        let (first, last) = self.history_range();
+        match &self.scrub {
+            Some(s) => format!(
+                "t = {:.2} s, viewing the past ({first:.0} to {last:.2} s kept)",
+                s.sim.t
+            ),
+            None => format!("t = {last:.2} s, live ({first:.0} to {last:.2} s kept)"),
+        }
     }
 
     /// Shows the moment `t` (to the nearest sample, within the history kept), paused.

@@ -279,3 +279,32 @@ fn the_history_stays_bounded_over_ten_minutes() {
     assert!(*hi as f64 <= *lo as f64 * 1.05, "{bytes:?}");
     assert!(*hi < 16 << 20, "{bytes:?}");
 }
+
+#[test]
+fn keys_on_the_timeline_move_the_moment_shown() {
+    let mut s = Session::new();
+    s.fast_forward(80.0);
+    let (first, last) = s.history_range();
+    let key = |s: &mut Session, k: &str, shift: bool| {
+        let c = s.scrub_key(k, shift).expect("a key of the slider");
+        s.apply(c);
+        s.shown_time()
+    };
+    assert!(s.history_text().contains("live"));
+    assert!((key(&mut s, "ArrowLeft", false) - (last - 0.1)).abs() < 1e-9);
+    assert!((key(&mut s, "ArrowLeft", true) - (last - 1.1)).abs() < 1e-9);
+    assert!((key(&mut s, "PageDown", false) - (last - 6.1)).abs() < 1e-9);
+    assert!((key(&mut s, "ArrowRight", false) - (last - 6.0)).abs() < 1e-9);
+    assert_eq!(key(&mut s, "Home", false), first);
+    assert_eq!(key(&mut s, "ArrowLeft", false), first);
+    assert_eq!(key(&mut s, "End", false), last);
+    assert_eq!(key(&mut s, "PageUp", false), last);
+    assert!(s.history_text().contains("viewing the past"));
+    assert!(s.scrub_key("x", false).is_none());
+    // The timeline's cursor is at the moment shown.
+    s.apply(Command::Scrub { t: 50.0 });
+    assert!(
+        s.timeline_svg()
+            .contains(r#"class="history-cursor" data-t="50.000""#)
+    );
+}

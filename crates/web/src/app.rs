@@ -69,6 +69,10 @@ pub struct Page {
     /// Main-thread milliseconds spent, summed over frames: simulating (with the background
     /// jobs), drawing in 3D, showing the rest, and the number of frames.
     pub frame_parts: [f64; 4],
+    /// The moment a drag on the timeline last pointed at, scrubbed to on the next frame (so
+    /// that a fast drag costs one scrub a frame).
+    pub pending_scrub: Option<f64>,
+    shown_scrubbing: Option<bool>,
 }
 
 fn now_ms() -> f64 {
@@ -107,6 +111,8 @@ impl Page {
             explain_drawing: true,
             first_insect_frame: None,
             frame_parts: [0.0; 4],
+            pending_scrub: None,
+            shown_scrubbing: None,
         };
         page.show();
         page
@@ -125,12 +131,26 @@ impl Page {
             self.warnings_dismissed = false;
         } else if !matches!(
             c,
-            Command::Play | Command::Pause | Command::TogglePlay | Command::Step
+            Command::Play
+                | Command::Pause
+                | Command::TogglePlay
+                | Command::Step
+                | Command::Scrub { .. }
+                | Command::GoOn
+                | Command::Live
         ) && !self.session.warnings().is_empty()
         {
             self.dismiss_warnings();
         }
-        let redraw = matches!(c, Command::Step | Command::SelectLeg { .. });
+        let scrubbing = self.session.scrubbing();
+        let redraw = matches!(
+            c,
+            Command::Step
+                | Command::SelectLeg { .. }
+                | Command::Scrub { .. }
+                | Command::GoOn
+                | Command::Live
+        );
         // The camera may have been turned by hand since: these set it again.
         if matches!(
             c,
@@ -143,7 +163,7 @@ impl Page {
             Some(b) => compare::apply(&mut self.session, b, self.class.side, c),
             None => self.session.apply(c),
         }
-        if redraw || restarts != self.session.restarts() {
+        if redraw || restarts != self.session.restarts() || scrubbing != self.session.scrubbing() {
             self.draw_plots();
         }
         self.show();
@@ -165,6 +185,9 @@ impl Page {
     /// One animation frame at `now` (ms).
     pub fn frame(&mut self, now: f64) {
         let t0 = now_ms();
+        if let Some(t) = self.pending_scrub.take() {
+            self.command(Command::Scrub { t });
+        }
         if let Some(last) = self.last_frame {
             let real = (now - last) / 1000.0;
             match self.class.b.as_mut() {
@@ -226,6 +249,10 @@ impl Page {
         if self.shown_playing != Some(s.clock().playing) {
             self.shown_playing = Some(s.clock().playing);
             set_text(d, "play", if s.clock().playing { "Pause" } else { "Play" });
+        }
+        if self.shown_scrubbing != Some(s.scrubbing()) {
+            self.shown_scrubbing = Some(s.scrubbing());
+            show(d, "history-bar", s.scrubbing());
         }
         if self.shown_status != s.status() {
             self.shown_status = s.status().to_string();
@@ -332,7 +359,7 @@ impl Page {
             rule_arrows: self.explain_drawing,
         };
         if let Some(view) = self.view.as_mut() {
-            let mut scene = carausius_render::scene(s.sim(), &options);
+            let mut scene = carausius_render::scene(s.shown(), &options);
             if !self.insect_shown {
                 scene.parts.clear();
             }
@@ -371,7 +398,20 @@ impl Page {
             1 => set_plot(&self.doc, "tarsus-path", &s.tarsus_svg()),
             2 => set_plot(&self.doc, "joint-angles", &s.angles_svg()),
             3 => set_plot(&self.doc, "margin", &s.margin_svg()),
-            _ => set_plot(&self.doc, "timeline", &s.timeline_svg()),
+            _ => {
+                set_plot(&self.doc, "timeline", &s.timeline_svg());
+                if let Some(e) = self.doc.get_element_by_id("timeline") {
+                    let (first, last) = s.history_range();
+                    for (name, value) in [
+                        ("aria-valuemin", format!("{first:.2}")),
+                        ("aria-valuemax", format!("{last:.2}")),
+                        ("aria-valuenow", format!("{:.2}", s.shown_time())),
+                        ("aria-valuetext", s.history_text()),
+                    ] {
+                        let _ = e.set_attribute(name, &value);
+                    }
+                }
+            }
         }
         set_text(&self.doc, "clock", &s.clock_text());
     }
@@ -390,7 +430,7 @@ impl Page {
                 14.0,
             )
         };
-        let a = pick(self.session.sim(), glam::Vec3::ZERO).map(|l| (Side::A, l));
+        let a = pick(self.session.shown(), glam::Vec3::ZERO).map(|l| (Side::A, l));
         let b = self
             .class
             .b
@@ -411,7 +451,7 @@ impl Page {
     /// Where the middle of `leg`'s tibia is drawn, CSS pixels on the canvas.
     pub fn leg_position(&self, leg: LegId) -> Option<glam::Vec2> {
         let view = self.view.as_ref()?;
-        let j = carausius_render::scene::leg_joints(self.session.sim())[leg.index()];
+        let j = carausius_render::scene::leg_joints(self.session.shown())[leg.index()];
         view.camera.project((j[2] + j[3]) * 0.5, view.css_size())
     }
 
@@ -420,7 +460,7 @@ impl Page {
         let view = self.view.as_ref()?;
         let p = self
             .session
-            .sim()
+            .shown()
             .frame()
             .to_world(glam::DVec3::new(-15.0, 0.0, 0.0));
         view.camera.project(p.as_vec3(), view.css_size())

@@ -153,6 +153,82 @@ fn wire_explain(app: &Shared, doc: &web_sys::Document) -> Result<(), JsValue> {
     Ok(())
 }
 
+/// The timeline as a slider over the history: a click or a drag scrubs to the moment under
+/// the pointer, the keys of [`carausius_session::Session::scrub_key`] move it; the buttons
+/// beside it go on from there or back to live.
+fn wire_history(app: &Shared, doc: &web_sys::Document) -> Result<(), JsValue> {
+    on(app, "go-on", "click", |p| p.command(Command::GoOn));
+    on(app, "back-to-live", "click", |p| p.command(Command::Live));
+    let Some(timeline) = doc.get_element_by_id("timeline") else {
+        return Ok(());
+    };
+    let dragging = Rc::new(std::cell::Cell::new(false));
+    let listen = |name: &str, f: Box<dyn Fn(PointerEvent)>| -> Result<(), JsValue> {
+        let c = Closure::<dyn Fn(PointerEvent)>::new(f);
+        timeline.add_event_listener_with_callback(name, c.as_ref().unchecked_ref())?;
+        c.forget();
+        Ok(())
+    };
+    // The moment under the pointer, in the drawing's own pixels.
+    let moment = {
+        let timeline = timeline.clone();
+        move |p: &Page, e: &PointerEvent| {
+            let svg = timeline.query_selector("svg").ok().flatten()?;
+            let r = svg.get_bounding_client_rect();
+            let w = carausius_session::explain::TIMELINE.0;
+            let x = (e.client_x() as f64 - r.left()) * w / r.width().max(1.0);
+            p.session.timeline_time(x)
+        }
+    };
+    let moment = Rc::new(moment);
+    {
+        let (app, dragging, moment, target) = (
+            app.clone(),
+            dragging.clone(),
+            moment.clone(),
+            timeline.clone(),
+        );
+        listen(
+            "pointerdown",
+            Box::new(move |e: PointerEvent| {
+                let _ = target.set_pointer_capture(e.pointer_id());
+                dragging.set(true);
+                let mut a = app.borrow_mut();
+                a.pending_scrub = moment(&a, &e).or(a.pending_scrub);
+            }),
+        )?;
+    }
+    {
+        let (app, dragging, moment) = (app.clone(), dragging.clone(), moment.clone());
+        listen(
+            "pointermove",
+            Box::new(move |e: PointerEvent| {
+                if dragging.get() {
+                    let mut a = app.borrow_mut();
+                    a.pending_scrub = moment(&a, &e).or(a.pending_scrub);
+                }
+            }),
+        )?;
+    }
+    for name in ["pointerup", "pointercancel"] {
+        let dragging = dragging.clone();
+        listen(name, Box::new(move |_| dragging.set(false)))?;
+    }
+    let app = app.clone();
+    let keys = Closure::<dyn Fn(web_sys::KeyboardEvent)>::new(move |e: web_sys::KeyboardEvent| {
+        let mut a = app.borrow_mut();
+        if let Some(c) = a.session.scrub_key(&e.key(), e.shift_key()) {
+            e.prevent_default();
+            e.stop_propagation();
+            a.pending_scrub = None;
+            a.command(c);
+        }
+    });
+    timeline.add_event_listener_with_callback("keydown", keys.as_ref().unchecked_ref())?;
+    keys.forget();
+    Ok(())
+}
+
 fn wire_keys(app: &Shared, doc: &web_sys::Document) -> Result<(), JsValue> {
     let app = app.clone();
     let keys = Closure::<dyn Fn(web_sys::KeyboardEvent)>::new(move |e: web_sys::KeyboardEvent| {
@@ -368,6 +444,7 @@ pub fn start() -> Result<(), JsValue> {
     wire_controls(&app);
     wire_keys(&app, &doc)?;
     wire_explain(&app, &doc)?;
+    wire_history(&app, &doc)?;
     let query = window.location().search().unwrap_or_default();
     let hash = window.location().hash().unwrap_or_default();
     let has_experiment = !hash.trim_start_matches('#').is_empty();
@@ -479,6 +556,12 @@ pub fn carausius_state() -> JsValue {
             support_edges: usize,
             /// The last explanation shown for a click on the step pattern.
             explained: Option<&'a str>,
+            /// The moment on screen (the live time `t` unless scrubbing), and the history
+            /// one can scrub through.
+            shown_t: f64,
+            scrubbing: bool,
+            history: (f64, f64),
+            history_bytes: usize,
         }
         let state = State {
             t: a.session.sim().t,
@@ -499,6 +582,10 @@ pub fn carausius_state() -> JsValue {
             rule_arrows: a.drawn.0,
             support_edges: a.drawn.1,
             explained: a.explained.as_deref(),
+            shown_t: a.session.shown_time(),
+            scrubbing: a.session.scrubbing(),
+            history: a.session.history_range(),
+            history_bytes: a.session.history_bytes(),
         };
         let json = serde_wasm_bindgen::Serializer::json_compatible();
         serde::Serialize::serialize(&state, &json).unwrap_or(JsValue::NULL)
