@@ -455,6 +455,13 @@ impl Page {
         view.camera.project((j[2] + j[3]) * 0.5, view.css_size())
     }
 
+    /// Where `leg`'s tarsus is drawn, CSS pixels on the canvas.
+    pub fn tarsus_position(&self, leg: LegId) -> Option<glam::Vec2> {
+        let view = self.view.as_ref()?;
+        let j = carausius_render::scene::leg_joints(self.session.shown())[leg.index()];
+        view.camera.project(j[3], view.css_size())
+    }
+
     /// Where the middle of the body is drawn, CSS pixels on the canvas.
     pub fn body_position(&self) -> Option<glam::Vec2> {
         let view = self.view.as_ref()?;

@@ -614,12 +614,15 @@ pub fn carausius_run_to(t: f64) {
 }
 
 /// Where something is drawn on the canvas, CSS pixels `[x, y]`, or null: `"body"` for the
-/// middle of the body, a leg name (`"R2"`) for the middle of that leg's tibia.
+/// middle of the body, a leg name (`"R2"`) for the middle of that leg's tibia, and with
+/// `.tarsus` (`"R2.tarsus"`) for its tarsus.
 #[wasm_bindgen]
 pub fn carausius_screen_position(what: &str) -> JsValue {
     with_app(|a| {
         let p = if what == "body" {
             a.body_position()
+        } else if let Some(leg) = what.strip_suffix(".tarsus") {
+            LegId::parse(leg).and_then(|l| a.tarsus_position(l))
         } else {
             LegId::parse(what).and_then(|l| a.leg_position(l))
         }?;

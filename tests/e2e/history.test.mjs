@@ -1,0 +1,200 @@
+// End-to-end tests of going back through the history, in Debian's Chromium on WebGPU and on
+// WebGL2: hold a leg, walk on, scrub back into the hold on the timeline (a click, a drag and
+// the keys), and the held leg is flat in the step pattern and in place in the 3D view while
+// another leg moves; then go on from there, and back to live.
+//
+//   (cd tests/e2e && node --test history.test.mjs)        after scripts/build-page.sh
+
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import path from 'node:path';
+import { chromium } from 'playwright-core';
+import { dist, serve } from './serve.mjs';
+
+let server, base;
+before(async () => {
+  assert.ok(fs.existsSync(path.join(dist, 'index.html')), 'dist/ is built (scripts/build-page.sh)');
+  server = await serve();
+  base = `http://127.0.0.1:${server.address().port}/`;
+});
+after(() => server?.close());
+
+async function open(backend) {
+  const browser = await chromium.launch({
+    executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
+    headless: true,
+    args: [
+      '--no-sandbox', '--disable-background-networking', '--disable-component-update',
+      '--disable-sync', '--no-first-run', '--disable-quic',
+      ...(backend === 'webgpu'
+        ? ['--enable-unsafe-webgpu', '--use-angle=vulkan', '--enable-features=Vulkan', '--use-vulkan=swiftshader', '--enable-unsafe-swiftshader']
+        : []),
+    ],
+  });
+  const page = await browser.newPage({ viewport: { width: 1280, height: 1000 } });
+  const errors = [];
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  page.on('pageerror', (e) => errors.push(e.message));
+  await page.goto(base + (backend === 'webgl' ? '?renderer=webgl' : ''));
+  await page.waitForFunction(() => {
+    const r = document.getElementById('renderer')?.textContent ?? '';
+    return !r.includes('starting') && !document.getElementById('loading');
+  }, null, { timeout: 30000 });
+  const state = () => page.evaluate(() => window.wasmBindings.carausius_state());
+  const at = (what) => page.evaluate((w) => window.wasmBindings.carausius_screen_position(w), what);
+  const forward = (s) => page.evaluate((x) => window.wasmBindings.carausius_fast_forward(x), s);
+  return { browser, page, errors, state, at, forward };
+}
+
+/// The points (x, y) of an SVG path.
+const points = (d) => d.split(/[ML]/).filter(Boolean).map((p) => p.split(',').map(Number));
+
+/// Waits for a few animation frames (the page scrubs and draws on the next one).
+const frames = (page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => requestAnimationFrame(r)))));
+
+for (const backend of ['webgpu', 'webgl']) {
+  test(`${backend}: scrubbing to a hold shows the held leg flat in the step pattern and in place in 3D; go on; back to live`, async () => {
+    const { browser, page, errors, state, at, forward } = await open(backend);
+    try {
+      assert.equal((await state()).renderer, backend === 'webgpu' ? 'WebGPU' : 'WebGL2');
+      // After 8 s (so that the step pattern's 6 s lie within the run), hold R2 for 2 s by clicking
+      // it in the side view (paused, so that the click finds it).
+      await page.keyboard.press(' ');
+      await forward(8);
+      await page.click('#view-side');
+      await page.fill('#hold-duration', '2');
+      await frames(page);
+      const [lx, ly] = await at('R2');
+      const view = await page.locator('#view').boundingBox();
+      await page.mouse.click(view.x + lx, view.y + ly);
+      await frames(page);
+      let s = await state();
+      assert.ok(s.held.includes('R2'), `held: ${s.held}`);
+      const hold = Number((await page.textContent('#status')).match(/at t = ([\d.]+) s/)[1]);
+      // Walk on, past the hold.
+      await forward(6);
+      await frames(page);
+      const live = (await state()).t;
+      assert.equal((await state()).scrubbing, false);
+      assert.equal(await page.locator('#history-bar').isVisible(), false, 'no history buttons while live');
+
+      // The timeline's time axis, from two of its marks: the hold and the cursor at the live end.
+      const timeline = page.locator('#timeline svg');
+      const markX = Number(await page.getAttribute('#timeline svg line.mark[data-kind="hold"]', 'x1'));
+      const cursor = page.locator('#timeline svg line.history-cursor');
+      const liveX = Number(await cursor.getAttribute('x1'));
+      assert.equal(Number(await cursor.getAttribute('data-t')).toFixed(2), live.toFixed(2), 'the cursor at the live end');
+      const box = await timeline.boundingBox();
+      const scale = box.width / 720;
+      const xOf = (t) => (markX + (t - hold) * (liveX - markX) / (live - hold)) * scale;
+      const y = box.height / 2;
+
+      // A click inside the hold: paused there, the plots end at that moment.
+      const t1 = hold + 0.8, t2 = hold + 1.6;
+      await timeline.click({ position: { x: xOf(t1), y } });
+      await frames(page);
+      s = await state();
+      assert.equal(s.scrubbing, true);
+      assert.equal(s.playing, false);
+      assert.ok(Math.abs(s.shown_t - t1) < 0.03, `shown ${s.shown_t}, clicked ${t1}`);
+      assert.equal(s.t, live, 'the live run left alone');
+      assert.match(await page.textContent('#status'), /^Viewing t = \d+\.\d\d s \(paused\)$/);
+      assert.equal(await page.locator('#history-bar').isVisible(), true, 'Go on / Back to live shown');
+      assert.equal(Number(await page.getAttribute('#timeline', 'aria-valuenow')).toFixed(2), s.shown_t.toFixed(2));
+      assert.match(await page.getAttribute('#timeline', 'aria-valuetext'), /viewing the past/);
+      assert.equal(Number(await cursor.getAttribute('data-t')).toFixed(2), s.shown_t.toFixed(2), 'the cursor at the moment shown');
+      const shownA = s.shown_t;
+      const r2a = await at('R2.tarsus'), l1a = await at('L1.tarsus');
+
+      // The step pattern ends at the moment shown; across the hold the R2 row is flat (no swing)
+      // while the others step.
+      const trace = async (leg) => points(await page.getAttribute(`#step-pattern svg path.leg-trace[data-leg="${leg}"]`, 'd'));
+      const inHold = (pts) => {
+        const [x0, x1] = [pts[0][0], pts[pts.length - 1][0]];
+        const tOf = (x) => shownA - 6 + (x - x0) / (x1 - x0) * 6;
+        return pts.filter(([x]) => tOf(x) > hold + 0.1 && tOf(x) < shownA - 0.05).map(([, y]) => y);
+      };
+      const r2 = inHold(await trace('R2'));
+      assert.ok(r2.length >= 15, `R2 points in the hold: ${r2.length}`);
+      assert.ok(Math.max(...r2) - Math.min(...r2) < 0.2, `R2 flat in the hold: ${Math.min(...r2)}…${Math.max(...r2)}`);
+      for (const leg of ['L1', 'R1', 'L3']) {
+        const ys = inHold(await trace(leg));
+        assert.ok(Math.max(...ys) - Math.min(...ys) > 5, `${leg} steps meanwhile`);
+      }
+
+      // A drag further into the hold: R2's tarsus in place on screen, L1's moved.
+      await timeline.scrollIntoViewIfNeeded();
+      const drag = await timeline.boundingBox();
+      await page.mouse.move(drag.x + xOf(t1), drag.y + y);
+      await page.mouse.down();
+      for (let k = 1; k <= 5; k++) {
+        await page.mouse.move(drag.x + xOf(t1 + (t2 - t1) * k / 5), drag.y + y);
+        await frames(page);
+      }
+      await page.mouse.up();
+      await frames(page);
+      s = await state();
+      assert.ok(Math.abs(s.shown_t - t2) < 0.03, `dragged to ${s.shown_t}, meant ${t2}`);
+      const r2b = await at('R2.tarsus'), l1b = await at('L1.tarsus');
+      const dist = (a, b) => Math.hypot(a[0] - b[0], a[1] - b[1]);
+      console.log(`${backend}: over ${(t2 - t1).toFixed(1)} s of the hold, R2's tarsus moved ${dist(r2a, r2b).toFixed(2)} px on screen and L1's ${dist(l1a, l1b).toFixed(2)} px`);
+      // The camera follows the body, and the held tarsus is carried with it; only the body's
+      // height and tilt change a little as the other legs lift and land (at most a few tenths
+      // of a mm, where a stepping leg's tarsus moves tens of mm).
+      assert.ok(dist(l1a, l1b) > 30, `L1 moves: ${l1a} → ${l1b}`);
+      assert.ok(dist(r2a, r2b) < 0.05 * dist(l1a, l1b), `R2 in place: ${r2a} → ${r2b}`);
+
+      // The keys of the slider.
+      await page.focus('#timeline');
+      await page.keyboard.press('ArrowLeft');
+      s = await state();
+      assert.ok(Math.abs(s.shown_t - (t2 - 0.1)) < 0.03, `ArrowLeft: ${s.shown_t}`);
+      await page.keyboard.press('Shift+ArrowRight');
+      s = await state();
+      assert.ok(Math.abs(s.shown_t - (t2 + 0.9)) < 0.03, `Shift+ArrowRight: ${s.shown_t}`);
+      await page.keyboard.press('Home');
+      s = await state();
+      assert.equal(s.shown_t, s.history[0], 'Home: the oldest moment kept');
+
+      // What a scrub costs on the main thread (a replay from the nearest snapshot and every
+      // plot redrawn): from 0.9 s, 20 times 5 s up or down, each 0.9 s of simulation from the
+      // nearest snapshot (at most 1 s).
+      const scrubMs = await page.evaluate(() => {
+        const el = document.getElementById('timeline');
+        for (let k = 0; k < 9; k++) el.dispatchEvent(new KeyboardEvent('keydown', { key: 'ArrowRight', bubbles: true }));
+        const t0 = performance.now();
+        for (let k = 0; k < 20; k++) el.dispatchEvent(new KeyboardEvent('keydown', { key: k % 2 ? 'PageDown' : 'PageUp', bubbles: true }));
+        return (performance.now() - t0) / 20;
+      });
+      console.log(`${backend}: one scrub (replay and every plot) ${scrubMs.toFixed(2)} ms; history ${((await state()).history_bytes / 2 ** 20).toFixed(2)} MB`);
+
+      // Back to live: the live run's end as it was, paused as before scrubbing.
+      await page.click('#back-to-live');
+      await frames(page);
+      s = await state();
+      assert.equal(s.scrubbing, false);
+      assert.equal(s.t, live);
+      assert.equal(s.shown_t, live);
+      assert.equal(s.playing, false);
+      assert.equal(await page.locator('#history-bar').isVisible(), false);
+
+      // Into the hold again, and go on from there: the run from that moment, playing, its link
+      // without the interventions after it.
+      await timeline.click({ position: { x: xOf(t1), y } });
+      await frames(page);
+      const from = (await state()).shown_t;
+      await page.click('#go-on');
+      await frames(page);
+      s = await state();
+      assert.equal(s.scrubbing, false);
+      assert.equal(s.playing, true);
+      assert.ok(s.t >= from && s.t < from + 1, `going on from ${from}: ${s.t}`);
+      assert.ok(s.held.includes('R2'), 'the hold made before that moment stays');
+      assert.match(await page.textContent('#status'), /going on from t = /);
+      await page.waitForTimeout(500);
+      assert.ok((await state()).t > s.t, 'walking on');
+      assert.deepEqual(errors, [], 'no console errors');
+    } finally { await browser.close(); }
+  });
+}
