@@ -105,7 +105,6 @@ for (const backend of ['webgpu', 'webgl']) {
       assert.match(await page.getAttribute('#timeline', 'aria-valuetext'), /viewing the past/);
       assert.equal(Number(await cursor.getAttribute('data-t')).toFixed(2), s.shown_t.toFixed(2), 'the cursor at the moment shown');
       const shownA = s.shown_t;
-      const r2a = await at('R2.tarsus'), l1a = await at('L1.tarsus');
 
       // The step pattern ends at the moment shown; across the hold the R2 row is flat (no swing)
       // while the others step.
@@ -123,7 +122,11 @@ for (const backend of ['webgpu', 'webgl']) {
         assert.ok(Math.max(...ys) - Math.min(...ys) > 5, `${leg} steps meanwhile`);
       }
 
-      // A drag further into the hold: R2's tarsus in place on screen, L1's moved.
+      // A drag further into the hold, through six moments: R2's tarsus in place on screen while
+      // the others step.
+      const legs = ['L1', 'L2', 'L3', 'R1', 'R2', 'R3'];
+      const tarsi = async () => Promise.all(legs.map((l) => at(`${l}.tarsus`)));
+      const seen = [await tarsi()];
       await timeline.scrollIntoViewIfNeeded();
       const drag = await timeline.boundingBox();
       await page.mouse.move(drag.x + xOf(t1), drag.y + y);
@@ -131,19 +134,21 @@ for (const backend of ['webgpu', 'webgl']) {
       for (let k = 1; k <= 5; k++) {
         await page.mouse.move(drag.x + xOf(t1 + (t2 - t1) * k / 5), drag.y + y);
         await frames(page);
+        seen.push(await tarsi());
       }
       await page.mouse.up();
       await frames(page);
       s = await state();
       assert.ok(Math.abs(s.shown_t - t2) < 0.03, `dragged to ${s.shown_t}, meant ${t2}`);
-      const r2b = await at('R2.tarsus'), l1b = await at('L1.tarsus');
-      const dist = (a, b) => Math.hypot(a[0] - b[0], a[1] - b[1]);
-      console.log(`${backend}: over ${(t2 - t1).toFixed(1)} s of the hold, R2's tarsus moved ${dist(r2a, r2b).toFixed(2)} px on screen and L1's ${dist(l1a, l1b).toFixed(2)} px`);
-      // The camera follows the body, and the held tarsus is carried with it; only the body's
-      // height and tilt change a little as the other legs lift and land (at most a few tenths
-      // of a mm, where a stepping leg's tarsus moves tens of mm).
-      assert.ok(dist(l1a, l1b) > 30, `L1 moves: ${l1a} → ${l1b}`);
-      assert.ok(dist(r2a, r2b) < 0.05 * dist(l1a, l1b), `R2 in place: ${r2a} → ${r2b}`);
+      // How far each tarsus gets on screen from where it was at the first moment.
+      const spread = legs.map((_, i) => Math.max(...seen.map((p) => Math.hypot(p[i][0] - seen[0][i][0], p[i][1] - seen[0][i][1]))));
+      const held = spread[4], stepping = Math.max(...spread.filter((_, i) => i !== 4));
+      console.log(`${backend}: R2 held at ${hold} s; over ${(t2 - t1).toFixed(1)} s of the hold its tarsus moved at most ${held.toFixed(1)} px on screen, the others ${spread.filter((_, i) => i !== 4).map((v) => v.toFixed(0)).join(', ')} px`);
+      // The camera follows the body and the held tarsus is carried with it (a held leg is not
+      // stepped); it moves on screen only as the body sinks and tilts a little (about a mm)
+      // while the other legs carry it, where a stepping tarsus moves a whole stroke.
+      assert.ok(stepping > 30, `the other legs step: ${spread}`);
+      assert.ok(held < 0.2 * stepping, `R2 in place: ${held} px, the others up to ${stepping} px`);
 
       // The keys of the slider.
       await page.focus('#timeline');

@@ -116,6 +116,9 @@ fn shared(c: &Command) -> bool {
             | Command::SetFollow { .. }
             | Command::ShowContacts { .. }
             | Command::ShowFootprints { .. }
+            | Command::Scrub { .. }
+            | Command::GoOn
+            | Command::Live
     )
 }
 

@@ -87,6 +87,21 @@ fn the_moment_shown_is_the_runs_state_then_bit_for_bit() {
             .map(|i| (i * 17 % 40) as f64 * 0.5 + 0.013)
             .collect();
         moments.extend([0.0, s.sim().t]);
+        // The run's state at each of those moments, from one fresh replay of its experiment.
+        let mut steps: Vec<u64> = moments
+            .iter()
+            .map(|t| ((t / SAMPLE).round() * SAMPLE / dt).round() as u64)
+            .map(|k| k.min(s.sim().step_index()))
+            .collect();
+        steps.sort();
+        let mut then = std::collections::BTreeMap::new();
+        let mut sim = Simulation::new(s.scenario()).unwrap();
+        for k in steps {
+            while sim.step_index() < k {
+                sim.step();
+            }
+            then.insert(k, bits(&sim));
+        }
         for t in moments {
             s.apply(Command::Scrub { t });
             assert!(s.scrubbing());
@@ -98,11 +113,7 @@ fn the_moment_shown_is_the_runs_state_then_bit_for_bit() {
                 "{t}: {}",
                 shown.t
             );
-            assert_eq!(
-                bits(shown),
-                bits(&replayed(&s, shown.step_index())),
-                "t = {t}"
-            );
+            assert_eq!(bits(shown), then[&shown.step_index()], "t = {t}");
             // The plots' window ends at the sample recorded live at that moment.
             let recorded = s.window_samples().last().unwrap();
             assert_eq!(*recorded, Sample::of(shown), "t = {t}");
@@ -307,4 +318,28 @@ fn keys_on_the_timeline_move_the_moment_shown() {
         s.timeline_svg()
             .contains(r#"class="history-cursor" data-t="50.000""#)
     );
+}
+
+#[test]
+fn both_insects_of_a_comparison_go_back_and_on_together() {
+    use carausius_session::compare::{self, Side};
+    let mut a = Session::new();
+    let mut b = compare::begin(&mut a);
+    compare::apply(
+        &mut a,
+        &mut b,
+        Side::B,
+        Command::SetRule { path: 0, on: false },
+    );
+    while a.sim().t < 10.0 {
+        compare::advance(&mut a, &mut b, FRAME);
+    }
+    compare::apply(&mut a, &mut b, Side::A, Command::Scrub { t: 4.0 });
+    assert!(a.scrubbing() && b.scrubbing());
+    assert_eq!((a.shown_time(), b.shown_time()), (4.0, 4.0));
+    compare::apply(&mut a, &mut b, Side::A, Command::GoOn);
+    assert_eq!((a.sim().t, b.sim().t), (4.0, 4.0));
+    assert!(a.clock().playing && b.clock().playing);
+    // B keeps its own experiment's change, made before that moment.
+    assert!(b.link().contains("off=1"), "{}", b.link());
 }

@@ -135,7 +135,7 @@ fn page_base() -> String {
 /// Adds insect B to the scene of A, beside it.
 pub fn add_b(scene: &mut Scene, b: &Session, options: &SceneOptions) {
     let shift = Mat4::from_translation(B_SHIFT);
-    let other = carausius_render::scene(b.sim(), options);
+    let other = carausius_render::scene(b.shown(), options);
     scene.parts.extend(other.parts.into_iter().map(|mut p| {
         p.model = shift * p.model;
         p
