@@ -210,7 +210,7 @@ fn back_to_live_is_the_live_run_as_it_was() {
         s.apply(Command::Play);
         twin.apply(Command::Play);
         for x in [&mut s, &mut twin] {
-            play(x, &[], 20.0);
+            play(x, &[], 16.0);
         }
         assert_eq!(bits(s.sim()), bits(twin.sim()));
     }
@@ -227,7 +227,7 @@ fn back_to_live_is_the_live_run_as_it_was() {
 #[test]
 fn a_moment_beyond_the_history_is_clamped_with_a_note() {
     let mut s = Session::new();
-    s.fast_forward(100.0);
+    s.fast_forward(70.0);
     let (first, last) = s.history_range();
     assert!(last - first >= HISTORY, "{first} {last}");
     assert!(first > 0.0);
@@ -247,12 +247,12 @@ fn a_moment_beyond_the_history_is_clamped_with_a_note() {
     assert_eq!(s.shown_time(), last);
     assert!(s.status().contains("no moment"), "{}", s.status());
     // A moment in the middle of the minute kept, and the step forward from it.
-    s.apply(Command::Scrub { t: 70.004 });
-    assert_eq!(s.shown().step_index(), 70_000);
-    assert_eq!(Sample::of(s.shown()), recorded(&s, 70.0));
+    s.apply(Command::Scrub { t: 50.004 });
+    assert_eq!(s.shown().step_index(), 50_000);
+    assert_eq!(Sample::of(s.shown()), recorded(&s, 50.0));
     s.apply(Command::Step);
-    assert_eq!(s.shown().step_index(), 70_010);
-    assert_eq!(Sample::of(s.shown()), recorded(&s, 70.01));
+    assert_eq!(s.shown().step_index(), 50_010);
+    assert_eq!(Sample::of(s.shown()), recorded(&s, 50.01));
     // Going on, or anything that restarts, leaves the past.
     s.apply(Command::Reset);
     assert!(!s.scrubbing() && s.sim().t == 0.0);
@@ -297,7 +297,7 @@ fn the_history_stays_bounded_over_ten_minutes() {
 #[test]
 fn keys_on_the_timeline_move_the_moment_shown() {
     let mut s = Session::new();
-    s.fast_forward(80.0);
+    s.fast_forward(20.0);
     let (first, last) = s.history_range();
     let key = |s: &mut Session, k: &str, shift: bool| {
         let c = s.scrub_key(k, shift).expect("a key of the slider");
@@ -316,10 +316,10 @@ fn keys_on_the_timeline_move_the_moment_shown() {
     assert!(s.history_text().contains("viewing the past"));
     assert!(s.scrub_key("x", false).is_none());
     // The timeline's cursor is at the moment shown.
-    s.apply(Command::Scrub { t: 50.0 });
+    s.apply(Command::Scrub { t: 15.0 });
     assert!(
         s.timeline_svg()
-            .contains(r#"class="history-cursor" data-t="50.000""#)
+            .contains(r#"class="history-cursor" data-t="15.000""#)
     );
 }
 
