@@ -11,6 +11,11 @@
 //! terrain restart the walk from the settings in force. So [`Session::link`] always describes
 //! the run on screen, and a session opened from it replays that run bit for bit.
 //!
+//! The run kept (at least the last [`HISTORY`] seconds) can be gone back through
+//! ([`history`]): [`Command::Scrub`] shows a past moment, bit for bit as it was, and every view
+//! of the session ([`Session::shown`], the plots' window) follows it until [`Command::GoOn`] or
+//! [`Command::Live`].
+//!
 //! No web, no clock of its own: the same session runs under `cargo test` and in the browser.
 
 mod clock;

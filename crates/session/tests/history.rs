@@ -67,8 +67,8 @@ fn sessions() -> Vec<Session> {
 
 #[test]
 fn the_moment_shown_is_the_runs_state_then_bit_for_bit() {
-    // In the wasm debug build (a hundred times slower) the first two experiments.
-    let n = if cfg!(target_arch = "wasm32") { 2 } else { 4 };
+    // In the wasm debug build (a hundred times slower) the first experiment only.
+    let n = if cfg!(target_arch = "wasm32") { 1 } else { 4 };
     for mut s in sessions().into_iter().take(n) {
         play(&mut s, &script(), 20.0);
         let live = bits(s.sim());
