@@ -1,5 +1,5 @@
 //! Going back through the run: the session keeps the samples of at least the last
-//! [`HISTORY`](crate::HISTORY) seconds (the recorder's window) and, to pose the insect at any
+//! [`HISTORY`] seconds (the recorder's window) and, to pose the insect at any
 //! moment of them, a snapshot of the whole simulation every [`SNAPSHOT_EVERY`] seconds. The
 //! model is deterministic, so the state at a past moment is the nearest snapshot before it
 //! stepped on to that moment, with the interventions made since: the same bits as the live run
@@ -157,7 +157,7 @@ impl Session {
             + self.snapshots.bytes()
     }
 
-    /// Snapshots held now (at most [`HISTORY_SNAPSHOTS`]).
+    /// Snapshots held now (one a simulated second of the history, and one before it).
     pub fn snapshots(&self) -> usize {
         self.snapshots.len()
     }
