@@ -172,3 +172,48 @@ fn interventions_read_and_write_their_text_form() {
         assert!(bad.parse::<Intervention>().is_err(), "{bad}");
     }
 }
+
+/// A copy of a run taken earlier catches up with the changes made since (`set_future`), and a
+/// recorder rewound to it goes on as the run of the truncated timeline.
+#[test]
+fn an_earlier_copy_with_the_later_changes_is_the_run_and_a_rewound_recorder_goes_on_from_it() {
+    let base = Scenario::default();
+    let early = live(&base, &changes()[..1], 3.0).sim().clone();
+    let r = live(&base, &changes(), 14.0);
+    let k = r.sim().step_index();
+    // Caught up: the same state, bit for bit.
+    let mut copy = early.clone();
+    copy.set_future(r.sim().scenario().timeline[early.interventions_applied()..].to_vec());
+    while copy.step_index() < k {
+        copy.step();
+    }
+    assert_eq!(format!("{copy:?}"), format!("{:?}", r.sim()));
+    // Not caught up: another run.
+    let mut stale = early.clone();
+    while stale.step_index() < k {
+        stale.step();
+    }
+    assert_ne!(format!("{stale:?}"), format!("{:?}", r.sim()));
+    // Rewound to 7 s, without the changes after it: the run of that timeline.
+    let mut at7 = early;
+    at7.set_future(r.sim().scenario().timeline[at7.interventions_applied()..].to_vec());
+    while at7.step_index() < 7000 {
+        at7.step();
+    }
+    let kept: Vec<Intervention> = at7
+        .future()
+        .iter()
+        .copied()
+        .filter(|i| i.t <= 7.0)
+        .collect();
+    at7.set_future(kept);
+    let mut rewound = r.clone();
+    rewound.rewind(at7);
+    assert!(rewound.trace().samples.last().unwrap().t <= 7.0);
+    rewound.advance(5000);
+    let truncated = rewound.sim().scenario().clone();
+    assert!(truncated.timeline.iter().all(|i| i.t <= 7.0));
+    assert!(truncated.timeline.len() < r.sim().scenario().timeline.len());
+    let fresh = replay(&truncated, 12.0);
+    assert_eq!(rewound.trace().digest(), fresh.digest());
+}
