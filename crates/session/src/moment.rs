@@ -1,8 +1,9 @@
 //! A preset's key moment played: the walk goes at the user's rate up to the moment the caption
 //! names ([`KeyMoment`]), slowed to [`SLOW`] through it, and pauses at its end with a line
 //! saying what to look at and that play goes on. The event is then in the step pattern's window
-//! (and marked on the timeline). Any change to the experiment, a press of play, or a jump past
-//! the moment (a fast-forward) ends it, and the user's rate comes back.
+//! (and marked on the timeline). Any change to the experiment, a press of play, a scrub back
+//! through the history, or a jump past the moment (a fast-forward) ends it, and the user's rate
+//! comes back.
 
 use carausius_sim::presets::KeyMoment;
 

@@ -27,7 +27,7 @@
 use glam::DVec3;
 
 use crate::body::{self, Frame, Pose, Support};
-use crate::coordination::{Neighbours, Signal};
+use crate::coordination::{AtSpeed, Neighbours, Signal};
 use crate::geometry::{JointAngles, LegId, LegKinematics, all_legs};
 use crate::rng::{self, SplitMix64};
 use crate::scenario::{Change, Hold, Intervention, Scenario, ScenarioError, StartPosture};
@@ -360,6 +360,24 @@ impl Simulation {
         e
     }
 
+    /// The interventions of the experiment's timeline still to come (not yet applied).
+    pub fn future(&self) -> &[Intervention] {
+        &self.experiment.timeline[self.next_event..]
+    }
+
+    /// Replaces the interventions still to come by `future` (in time order; any due before
+    /// the current step are left out, as they could no longer act at their time). The
+    /// interventions already applied stay. So a copy of this run taken earlier catches up
+    /// with the changes made to it since, or a run goes on without those it had planned:
+    /// either way it is the run of its new timeline, bit for bit.
+    pub fn set_future(&mut self, future: impl IntoIterator<Item = Intervention>) {
+        let (dt, now) = (self.scenario.dt, self.step_index);
+        self.experiment.timeline.truncate(self.next_event);
+        self.experiment
+            .timeline
+            .extend(future.into_iter().filter(|e| e.step_index(dt) >= now));
+    }
+
     /// Applies the interventions due before the next step.
     fn apply_due(&mut self) {
         let dt = self.scenario.dt;
@@ -544,7 +562,7 @@ impl Simulation {
         self.n_events = 0;
         let dt = self.scenario.dt;
         let v = self.speed();
-        let onset = self.scenario.coordination.rule3_onset(v);
+        let at = self.scenario.coordination.at_speed(v);
         let mut signals = [Signal::default(); 6];
         for (i, s) in signals.iter_mut().enumerate() {
             *s = self.signal(i);
@@ -554,7 +572,7 @@ impl Simulation {
             let held = self.is_held(i, self.t);
             self.legs[i].held = held;
             if !held {
-                self.step_leg(i, v, &signals, onset);
+                self.step_leg(i, v, &signals, &at);
             }
             signals[i] = self.signal(i);
         }
@@ -601,7 +619,7 @@ impl Simulation {
 
     /// Stage 1 for one leg: thresholds from the neighbours, state switches, filters, movement
     /// in the body frame and the reach strategies.
-    fn step_leg(&mut self, i: usize, v: f64, signals: &[Signal; 6], onset: f64) {
+    fn step_leg(&mut self, i: usize, v: f64, signals: &[Signal; 6], at: &AtSpeed) {
         let leg_id = LegId::from_index(i);
         let plan = *self.scenario.step.plan(leg_id.segment());
         // This leg's own plan for this step: its fixed offset and this step's scatter.
@@ -613,7 +631,7 @@ impl Simulation {
         let (aep, pep, shifts) =
             self.scenario
                 .coordination
-                .thresholds(i, &own, &self.neighbours, signals, onset);
+                .thresholds(i, &own, &self.neighbours, signals, at);
         let swing_speed = self.scenario.step.swing_speed;
         let (gain_x, gain_z) = (self.gain_x, self.gain_z);
         let dt = self.scenario.dt;
