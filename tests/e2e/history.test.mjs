@@ -58,10 +58,13 @@ for (const backend of ['webgpu', 'webgl']) {
     const { browser, page, errors, state, at, forward } = await open(backend);
     try {
       assert.equal((await state()).renderer, backend === 'webgpu' ? 'WebGPU' : 'WebGL2');
-      // After 8 s (so that the step pattern's 6 s lie within the run), hold R2 for 2 s by clicking
-      // it in the side view (paused, so that the click finds it).
-      await page.keyboard.press(' ');
-      await forward(8);
+      // At 8 s (so that the step pattern's 6 s lie within the run), hold R2 for 2 s by clicking
+      // it in the side view (paused, so that the click finds it). Paused first and run to that
+      // time, so that the hold comes at the same step whatever the page's start-up took: a hold
+      // a quarter of a second later has the body lose support and sink while R2 is held, which
+      // moves its tarsus on screen (`carausius run --at 8.25:h=R2:2 --summary`).
+      if ((await state()).playing) await page.click('#play');
+      await page.evaluate(() => window.wasmBindings.carausius_run_to(8));
       await page.click('#view-side');
       await page.fill('#hold-duration', '2');
       await frames(page);
