@@ -323,6 +323,49 @@ pub struct LegKinematics {
     /// cos of the γ limits: γ ≥ γ_min ⇔ cos γ ≤ cos_gamma_min.
     cos_gamma_min: f64,
     cos_gamma_max: f64,
+    /// Distance of the tarsus from the coxa's end at the γ limits (folded, extended), mm.
+    nearest: f64,
+    farthest: f64,
+}
+
+/// What [`LegKinematics::reach_clearance`] leaves for rounding, mm: far more than the error of
+/// its arithmetic (about 10⁻¹⁴ mm), far less than a time step's movement.
+pub const REACH_SLACK: f64 = 1e-6;
+
+/// A ball of tarsus positions known to lie within a leg's reach, so that the reach test of a
+/// position inside it needs no arithmetic beyond a distance: the test runs for every leg in
+/// every time step, and a leg moves a fraction of a millimetre per step, mostly well inside
+/// its reach. The answer is the one [`LegKinematics::within_reach`] gives, bit for bit.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ReachBall {
+    centre: DVec3,
+    radius_sq: f64,
+}
+
+impl ReachBall {
+    /// No position known yet.
+    pub const EMPTY: ReachBall = ReachBall {
+        centre: DVec3::ZERO,
+        radius_sq: -1.0,
+    };
+
+    /// [`LegKinematics::within_reach`], from the ball where it answers, else computed (and
+    /// the ball moved to `p`).
+    pub fn within_reach(&mut self, kin: &LegKinematics, p: DVec3) -> bool {
+        if (p - self.centre).length_squared() < self.radius_sq {
+            return true;
+        }
+        match kin.reach_clearance(p) {
+            Some(d) => {
+                *self = ReachBall {
+                    centre: p,
+                    radius_sq: d * d,
+                };
+                true
+            }
+            None => false,
+        }
+    }
 }
 
 impl LegKinematics {
@@ -338,6 +381,9 @@ impl LegKinematics {
             f0 = -f0;
         }
         let limits = geometry.limits[leg.segment() as usize];
+        let (f, t) = (m.femur, m.tibia);
+        let reach =
+            |gamma: f64| libm::sqrt((f * f + t * t + 2.0 * f * t * libm::cos(gamma)).max(0.0));
         let plane = |a: f64| {
             let p = a - m.zero_offset;
             (libm::cos(p), libm::sin(p))
@@ -356,6 +402,8 @@ impl LegKinematics {
             alpha_hi: plane(limits.alpha[1]),
             cos_gamma_min: libm::cos(limits.gamma[0]),
             cos_gamma_max: libm::cos(limits.gamma[1]),
+            nearest: reach(limits.gamma[1]),
+            farthest: reach(limits.gamma[0]),
         }
     }
 
@@ -455,6 +503,31 @@ impl LegKinematics {
         cos_gamma <= self.cos_gamma_min && cos_gamma >= self.cos_gamma_max
     }
 
+    /// The reach test of [`Self::within_reach`] with a clearance: `Some(d)` when `p` is within
+    /// reach and so is every point closer to it than `d` (mm); `None` when `p` is out of reach.
+    ///
+    /// Each condition of the test is a function of `p` that changes no faster than `p` moves
+    /// (its gradient has length at most 1): the distance from the α axis; the two cross products
+    /// of the α limits, which are components of the tarsus's offset from the axis along unit
+    /// vectors; and the distance from the tarsus to the circle the coxa's end turns on, whose
+    /// square fixes cos γ. So the smallest of their margins is a distance the tarsus can move
+    /// without leaving the reach, less [`REACH_SLACK`] for rounding.
+    pub fn reach_clearance(&self, p: DVec3) -> Option<f64> {
+        if !self.within_reach(p) {
+            return None;
+        }
+        let (cu, cf, h, rho) = self.plane_coordinates(p);
+        let cross = |a: (f64, f64), b: (f64, f64)| a.0 * b.1 - a.1 * b.0;
+        let r = rho - self.coxa;
+        let d = libm::sqrt(r * r + h * h);
+        let margin = (rho - 1e-9)
+            .min(cross(self.alpha_lo, (cu, cf)))
+            .min(cross((cu, cf), self.alpha_hi))
+            .min(d - self.nearest)
+            .min(self.farthest - d);
+        Some((margin - REACH_SLACK).max(0.0))
+    }
+
     /// True when the angles lie inside all three joint limits.
     pub fn within_limits(&self, q: JointAngles) -> bool {
         let l = &self.limits;
@@ -494,6 +567,48 @@ mod tests {
             assert_eq!(k.inverse(far), Err(Unreachable::TooFar));
             assert!(!k.within_reach(far));
         }
+    }
+
+    #[test]
+    fn the_reach_ball_answers_as_the_reach_test() {
+        // Random walks through each leg's workspace and beyond, with steps from a micrometre
+        // to several millimetres, crossing the reach's boundary many times.
+        let g = Geometry::default();
+        let mut rng = crate::rng::SplitMix64::new(12);
+        let (mut inside, mut outside, mut cached) = (0, 0, 0);
+        for k in all_legs(&g) {
+            let mut ball = ReachBall::EMPTY;
+            let side = k.origin.y.signum();
+            let mut p = k.origin + DVec3::new(0.0, 12.0 * side, -9.0);
+            for n in 0..40_000 {
+                let step = [1e-3, 0.05, 0.3, 3.0][n % 4];
+                let dir = DVec3::new(
+                    rng.range(-1.0, 1.0),
+                    rng.range(-1.0, 1.0),
+                    rng.range(-1.0, 1.0),
+                );
+                p += dir * step;
+                // Drawn back towards the workspace when it strays far.
+                if (p - k.origin).length() > 40.0 {
+                    p = k.origin
+                        + DVec3::new(rng.range(-25.0, 25.0), 12.0 * side, rng.range(-15.0, 5.0));
+                }
+                let before = ball;
+                let answer = ball.within_reach(&k, p);
+                assert_eq!(answer, k.within_reach(p), "{p:?}");
+                cached += (ball == before && answer) as usize;
+                if answer {
+                    inside += 1;
+                } else {
+                    outside += 1;
+                }
+            }
+        }
+        assert!(
+            inside > 10_000 && outside > 10_000,
+            "{inside} in, {outside} out"
+        );
+        assert!(cached > 10_000, "the ball answered {cached} times");
     }
 
     #[test]

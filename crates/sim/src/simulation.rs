@@ -28,7 +28,7 @@ use glam::DVec3;
 
 use crate::body::{self, Frame, Pose, Support};
 use crate::coordination::{Neighbours, Signal};
-use crate::geometry::{JointAngles, LegId, LegKinematics, all_legs};
+use crate::geometry::{JointAngles, LegId, LegKinematics, ReachBall, all_legs};
 use crate::rng::{self, SplitMix64};
 use crate::scenario::{Change, Hold, Intervention, Scenario, ScenarioError, StartPosture};
 use crate::step_generator::{Filters, StepPlan, Stroke};
@@ -126,12 +126,16 @@ pub struct Simulation {
     /// The next intervention of the experiment's timeline to apply.
     next_event: usize,
     kinematics: [LegKinematics; 6],
+    /// Where each leg's tarsus is known to be within reach (a cache of the reach test).
+    reach: [ReachBall; 6],
     neighbours: Neighbours,
     gain_x: f64,
     gain_z: f64,
     /// Low-pass gain of the body's settling into its balance.
     gain_body: f64,
     step_index: u64,
+    /// The run's length in time steps ([`Scenario::steps`]; interventions never change it).
+    steps: u64,
     pub t: f64,
     pub pose: Pose,
     pub legs: [LegState; 6],
@@ -261,7 +265,9 @@ impl Simulation {
             gain_body: 1.0,
             neighbours: Neighbours::new(&s.coordination.graph),
             kinematics,
+            reach: [ReachBall::EMPTY; 6],
             step_index: 0,
+            steps: s.steps(),
             t: 0.0,
             pose: Pose {
                 x: 0.0,
@@ -407,7 +413,7 @@ impl Simulation {
 
     /// True once the scenario's duration is simulated.
     pub fn finished(&self) -> bool {
-        self.step_index >= self.scenario.steps()
+        self.step_index >= self.steps
     }
 
     /// Events of the last step.
@@ -664,7 +670,7 @@ impl Simulation {
                 next.z = next.z.min(leg.pos.z - SEARCH_SPEED * dt);
             }
         }
-        if !kin.within_reach(next) {
+        if !self.reach[i].within_reach(&kin, next) {
             if leg.contact {
                 // Full extension in stance: start the return stroke if no neighbour is in its
                 // return stroke; otherwise drag along the ground until it may.
@@ -834,16 +840,28 @@ impl Simulation {
 /// a little with z when the body is tilted, so the search repeats; a last correction keeps the
 /// tarsus from ending a hair below the surface.
 fn place_on_ground(terrain: &Terrain, frame: &Frame, leg: &mut LegState) {
-    for _ in 0..3 {
-        let w = frame.to_world(leg.pos);
-        let z = frame.body_z_at(leg.pos.x, leg.pos.y, terrain.height(w.x, w.y));
-        let settled = z == leg.pos.z;
-        leg.pos.z = z;
-        if settled {
+    // Up to three rounds. A round whose ground height is the last round's gives the same z
+    // (`body_z_at` depends only on x, y and that height), so the search has settled without
+    // evaluating it again; the world position of the last round is then the tarsus's.
+    let mut world = frame.to_world(leg.pos);
+    let mut ground = terrain.height(world.x, world.y);
+    for round in 0..3 {
+        let z = frame.body_z_at(leg.pos.x, leg.pos.y, ground);
+        if z == leg.pos.z {
             break;
         }
+        leg.pos.z = z;
+        world = frame.to_world(leg.pos);
+        if round == 2 {
+            break;
+        }
+        let next = terrain.height(world.x, world.y);
+        if next == ground {
+            break;
+        }
+        ground = next;
     }
-    leg.world = frame.to_world(leg.pos);
+    leg.world = world;
     // Raising the tarsus in the body frame moves it a little sideways when the body is tilted,
     // onto ground of another height: repeat, overshooting, until it is not below.
     for _ in 0..12 {

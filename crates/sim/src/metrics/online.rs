@@ -158,6 +158,11 @@ impl GaitAccumulator {
         let mut buf = std::mem::take(&mut self.buf);
         buf.clear();
         buf.extend(events);
+        if buf.is_empty() {
+            // Most steps have no events; nothing changed since the last pruning.
+            self.buf = buf;
+            return;
+        }
         let is_lift =
             |e: &StepEvent| matches!(e.kind, EventKind::LiftOff | EventKind::ExtendedLiftOff);
         // The reference leg's lift-off opens a new cycle before the other legs' lift-offs of the
