@@ -191,7 +191,11 @@ fn run(a: RunArgs) -> Result<(), Failure> {
     let mut kept = a.svg_dir.as_ref().map(|_| Vec::new());
     let mut kept_events: Option<Vec<StepEvent>> = a.svg_dir.as_ref().map(|_| Vec::new());
     let mut take = |sim: &Simulation, metrics: &mut GaitAccumulator| -> Result<(), Failure> {
-        let sample = Sample::of(sim);
+        let sample = if csv.is_some() || kept.is_some() {
+            Sample::of(sim)
+        } else {
+            Sample::without_angles(sim)
+        };
         metrics.sample(&sample);
         if let Some(csv) = &mut csv {
             csv.row(&sample)?;

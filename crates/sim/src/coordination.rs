@@ -303,7 +303,14 @@ impl Coordination {
     ) -> (f64, f64, [f64; 7]) {
         let l = plan.length();
         let mut shifts = [0.0; 7];
-        let each = |mask: u8| (0..6).filter(move |i| mask & (1 << i) != 0);
+        // The legs of a bit mask, lowest first.
+        let each = |mut mask: u8| {
+            std::iter::from_fn(move || {
+                let i = mask.trailing_zeros() as usize;
+                mask &= mask.wrapping_sub(1);
+                (i < 8).then_some(i)
+            })
+        };
 
         for s in each(neighbours.caudal[receiver]) {
             let sig = &signals[s];

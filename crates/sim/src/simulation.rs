@@ -627,7 +627,7 @@ impl Simulation {
             let mask = self.neighbours.all(i);
             (0..6).any(|j| mask & (1 << j) != 0 && signals[j].swinging)
         };
-        let kin = self.kinematics[i];
+        let kin = &self.kinematics[i];
         let mut leg = self.legs[i];
         // Events of this leg in this step, with the tarsus position at the moment they happen.
         let mut events: [Option<(EventKind, f64, DVec3)>; 3] = [None; 3];
@@ -670,7 +670,7 @@ impl Simulation {
                 next.z = next.z.min(leg.pos.z - SEARCH_SPEED * dt);
             }
         }
-        if !self.reach[i].within_reach(&kin, next) {
+        if !self.reach[i].within_reach(kin, next) {
             if leg.contact {
                 // Full extension in stance: start the return stroke if no neighbour is in its
                 // return stroke; otherwise drag along the ground until it may.

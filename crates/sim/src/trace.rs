@@ -2,7 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::geometry::LegId;
+use crate::geometry::{JointAngles, LegId};
 use crate::scenario::{Change, Intervention, Scenario};
 use crate::simulation::{EventKind, Simulation, StartError, StepEvent};
 
@@ -49,9 +49,23 @@ pub struct Sample {
 impl Sample {
     /// The insect as it is now.
     pub fn of(sim: &Simulation) -> Sample {
+        Sample::taken(sim, true)
+    }
+
+    /// The insect as it is now without its joint angles (left at zero): their inverse
+    /// kinematics are most of a sample's cost, and the gait metrics do not read them.
+    pub fn without_angles(sim: &Simulation) -> Sample {
+        Sample::taken(sim, false)
+    }
+
+    fn taken(sim: &Simulation, angles: bool) -> Sample {
         let legs = LegId::ALL.map(|id| {
             let l = &sim.legs[id.index()];
-            let q = sim.joint_angles(id);
+            let q = if angles {
+                sim.joint_angles(id)
+            } else {
+                JointAngles::default()
+            };
             LegSample {
                 state: l.stroke.value() as i8,
                 contact: l.contact,
