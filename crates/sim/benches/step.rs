@@ -1,41 +1,57 @@
-//! One time step of the whole insect (six legs, all rules on), natively. The allocation
-//! profiler reports allocations per step: there should be none.
+//! One time step of the whole insect (six legs, all rules on), natively and in WebAssembly.
+//! Natively the allocation profiler reports allocations per step: there should be none.
 //!
-//! `cargo bench -p carausius-sim --bench step`
+//! `cargo bench -p carausius-sim --bench step` (divan), and the same walk at 40 mm/s in
+//! WebAssembly in node: `cargo bench -p carausius-sim --bench step --target
+//! wasm32-unknown-unknown` (wasm-bindgen-test's benchmark runner). `scripts/bench-step.sh`
+//! runs both and prints them side by side.
 
 #[cfg(not(target_arch = "wasm32"))]
 fn main() {
     native::main();
 }
 
-/// The benchmark harness runs natively only.
+/// wasm-bindgen-test's runner calls the benchmark of [`wasm`].
 #[cfg(target_arch = "wasm32")]
 fn main() {}
 
+/// A simulation already walking at `speed`, so the step measured is a typical one.
+fn walking(speed: f64, terrain: carausius_sim::Terrain) -> carausius_sim::Simulation {
+    let s = carausius_sim::Scenario {
+        speed,
+        duration: 3600.0,
+        terrain,
+        ..carausius_sim::Scenario::default()
+    };
+    let mut sim = carausius_sim::Simulation::new(&s).unwrap();
+    for _ in 0..5000 {
+        sim.step();
+    }
+    sim
+}
+
+#[cfg(target_arch = "wasm32")]
+mod wasm {
+    use carausius_sim::Terrain;
+    use wasm_bindgen_test::{Criterion, wasm_bindgen_bench};
+
+    #[wasm_bindgen_bench]
+    fn step_flat_40(c: &mut Criterion) {
+        let mut sim = super::walking(40.0, Terrain::Flat);
+        c.bench_function("step_flat 40", |b| b.iter(|| sim.step()));
+    }
+}
+
 #[cfg(not(target_arch = "wasm32"))]
 mod native {
-    use carausius_sim::{Scenario, Simulation, Terrain};
+    use super::walking;
+    use carausius_sim::Terrain;
 
     #[global_allocator]
     static ALLOC: divan::AllocProfiler = divan::AllocProfiler::system();
 
     pub fn main() {
         divan::main();
-    }
-
-    /// A simulation already walking at `speed`, so the step measured is a typical one.
-    fn walking(speed: f64, terrain: Terrain) -> Simulation {
-        let s = Scenario {
-            speed,
-            duration: 3600.0,
-            terrain,
-            ..Scenario::default()
-        };
-        let mut sim = Simulation::new(&s).unwrap();
-        for _ in 0..5000 {
-            sim.step();
-        }
-        sim
     }
 
     #[divan::bench(args = [10.0, 40.0, 100.0])]
