@@ -10,6 +10,8 @@
 # pins stable Rust 1.95.0 (rust-toolchain.toml) and CI must not depend on downloading a second
 # toolchain, so the pinned compiler is told to accept them with RUSTC_BOOTSTRAP=1: the same
 # compiler that builds the model, nothing fetched.
+# Build: `-O`, optimised without debug assertions (cargo-fuzz's default keeps them, and they
+# cost about a sixth of the run); integer overflow still panics (fuzz/Cargo.toml).
 # Sanitizer: none. The decoder is safe Rust (`unsafe_code` is forbidden in the workspace), so
 # AddressSanitizer would find nothing a panic does not, at several times the cost per input.
 set -euo pipefail
@@ -20,11 +22,11 @@ export RUSTC_BOOTSTRAP=1
 work=target/corpus-link_decode
 mkdir -p "$work"
 cp corpus/link_decode/link-* "$work"/
-cargo fuzz build -s none link_decode
+cargo fuzz build -O -s none link_decode
 start=$(date +%s)
 # The fuzzer's own status decides (a crash fails the run); the filter only shortens its output.
 set +e
-cargo fuzz run -s none link_decode "$work" -- \
+cargo fuzz run -O -s none link_decode "$work" -- \
   -runs="$runs" -max_total_time=1200 -print_final_stats=1 >"$work.log" 2>&1
 status=$?
 set -e
