@@ -13,6 +13,9 @@ echo "$divan"
 # Median of the flat walk at 40 mm/s, the step the page's bench takes.
 native_step=$(grep -E "├─ 40 " <<<"$divan" | head -1 | awk -F'│' '{print $4}' | xargs)
 
+echo "== the time step natively and in WebAssembly (node), one run"
+scripts/bench-step.sh
+
 echo "== sweep: 1,000 runs × 30 s on $(nproc) cores"
 cargo build -q --release -p carausius-cli
 /usr/bin/time -f "wall %e s, max resident %M KB" target/release/carausius sweep \
