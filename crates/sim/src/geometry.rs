@@ -328,6 +328,9 @@ pub struct LegKinematics {
     farthest: f64,
 }
 
+/// Distance from the α axis below which a tarsus counts as on it (α undefined), mm.
+const ON_AXIS: f64 = 1e-9;
+
 /// What [`LegKinematics::reach_clearance`] leaves for rounding, mm: far more than the error of
 /// its arithmetic (about 10⁻¹⁴ mm), far less than a time step's movement.
 pub const REACH_SLACK: f64 = 1e-6;
@@ -423,7 +426,7 @@ impl LegKinematics {
     /// why none exist. The knee points up (γ ≥ 0), as in the insect.
     pub fn inverse(&self, p: DVec3) -> Result<JointAngles, Unreachable> {
         let (cu, cf, h, rho) = self.plane_coordinates(p);
-        if rho < 1e-9 {
+        if rho < ON_AXIS {
             return Err(Unreachable::OnAxis);
         }
         let r = rho - self.coxa;
@@ -441,7 +444,7 @@ impl LegKinematics {
     /// it. Equal to [`Self::inverse`] where that succeeds.
     pub fn inverse_nearest(&self, p: DVec3) -> JointAngles {
         let (cu, cf, h, rho) = self.plane_coordinates(p);
-        let (cu, cf) = if rho < 1e-9 { (1.0, 0.0) } else { (cu, cf) };
+        let (cu, cf) = if rho < ON_AXIS { (1.0, 0.0) } else { (cu, cf) };
         let r = rho - self.coxa;
         let cos_gamma = self.cos_gamma(r, h).clamp(-1.0, 1.0);
         self.angles(cu, cf, h, r, cos_gamma)
@@ -492,7 +495,7 @@ impl LegKinematics {
     /// products, γ by its cosine.
     pub fn within_reach(&self, p: DVec3) -> bool {
         let (cu, cf, h, rho) = self.plane_coordinates(p);
-        if rho < 1e-9 {
+        if rho < ON_AXIS {
             return false;
         }
         let cross = |a: (f64, f64), b: (f64, f64)| a.0 * b.1 - a.1 * b.0;
@@ -520,7 +523,7 @@ impl LegKinematics {
         let cross = |a: (f64, f64), b: (f64, f64)| a.0 * b.1 - a.1 * b.0;
         let r = rho - self.coxa;
         let d = libm::sqrt(r * r + h * h);
-        let margin = (rho - 1e-9)
+        let margin = (rho - ON_AXIS)
             .min(cross(self.alpha_lo, (cu, cf)))
             .min(cross((cu, cf), self.alpha_hi))
             .min(d - self.nearest)
