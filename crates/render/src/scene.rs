@@ -184,7 +184,8 @@ pub fn leg_joints(sim: &Simulation) -> [[Vec3; 4]; 6] {
 
 /// Each leg's joints (world mm) with its tarsus along its step: from its plan's PEP to its AEP,
 /// a millimetre beyond each (where the turning points fall), in quarters, on the ground of its
-/// stance legs and at swing height above it; the leg's tarsus plane is where it is now.
+/// stance legs and a millimetre over swing height above it (where the body's height varies);
+/// the leg's tarsus plane is where it is now.
 pub fn step_reach(sim: &Simulation) -> Vec<Vec3> {
     let frame = sim.frame();
     let step = &sim.settings().step;
@@ -200,7 +201,7 @@ pub fn step_reach(sim: &Simulation) -> Vec<Vec3> {
         let k = &sim.kinematics()[leg.index()];
         let (back, front) = (plan.pep - 1.0, plan.aep + 1.0);
         for f in [0.0, 0.25, 0.5, 0.75, 1.0] {
-            for z in [ground, ground + step.swing_height] {
+            for z in [ground, ground + step.swing_height + 1.0] {
                 let x = back + f * (front - back);
                 let p = k.pose(k.inverse_nearest(DVec3::new(x, y, z)));
                 out.extend([p.coxa_end, p.knee, p.tarsus].map(|x| v(frame.to_world(x))));

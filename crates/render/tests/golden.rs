@@ -64,15 +64,24 @@ fn render() -> (Vec<u8>, Camera, Simulation) {
 fn the_insect_is_drawn_where_it_stands_and_matches_the_golden_image() {
     let (pixels, camera, sim) = render();
     let px = |p: Vec2| support::pixel(&pixels, (W, H), p);
-    // The body's middle is drawn in the body's colour, a corner shows background or ground.
+    // The body's middle is drawn in the body's colour: within a few pixels of where it projects
+    // (a leg or a rule arrow in front of it may cover the one pixel there); a corner shows
+    // background or ground.
     let body = support::body_in_image(&camera, &sim, (W, H));
-    let [r, g, b] = px(body);
+    let greenish = |[r, g, b]: [i32; 3]| g > r && g > b && (g - b) > 20;
+    let nearest = (-8i32..=8)
+        .flat_map(|dy| (-8i32..=8).map(move |dx| Vec2::new(dx as f32, dy as f32)))
+        .filter(|d| greenish(px(body + *d)))
+        .map(|d| d.length())
+        .fold(f32::INFINITY, f32::min);
     assert!(
-        g > r && g > b && (g - b) > 20,
-        "greenish body at {body}: {r} {g} {b}"
+        nearest <= 6.0,
+        "the body's colour within 6 px of its middle at {body}: nearest {nearest} px"
     );
-    let corner = px(Vec2::new(2.0, 2.0));
-    assert_ne!([r, g, b], corner);
+    assert!(
+        !greenish(px(Vec2::new(2.0, 2.0))),
+        "a corner is not the body"
+    );
 
     let reference = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/golden/insect.png");
     let Some(expected) = png_read(&reference) else {
