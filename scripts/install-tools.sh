@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Installs, once, every tool the tests and the demo need, checking the version already there.
 #   scripts/install-tools.sh test   everything the tests need: the wasm32 target, wasm-bindgen's
-#                                   CLI, trunk and binaryen's wasm-opt (to build the page),
-#                                   Debian's chromium, chromium-driver and lavapipe, the
-#                                   end-to-end tests' npm packages, and cargo-fuzz (the link
+#                                   CLI, trunk, binaryen's wasm-opt and terser (to build the
+#                                   page), Debian's chromium, chromium-driver and lavapipe, the
+#                                   end-to-end tests' npm packages, wasm-pack (the wasm tests in
+#                                   node and headless Chromium) and cargo-fuzz (the link
 #                                   decoder's fuzzer, scripts/fuzz.sh)
 #   scripts/install-tools.sh serve  what building and serving the page needs
 set -euo pipefail
@@ -13,6 +14,8 @@ what=${1:-test}
 WASM_BINDGEN_VERSION=0.2.130
 TRUNK_VERSION=0.21.14
 BINARYEN_VERSION=132
+TERSER_VERSION=5.51.4
+WASM_PACK_VERSION=0.15.1
 CARGO_FUZZ_VERSION=0.13.2
 
 say() { printf '[install-tools] %s\n' "$*"; }
@@ -33,6 +36,13 @@ have_version() { # command, expected version substring
 if ! have_version wasm-bindgen-test-runner "$WASM_BINDGEN_VERSION"; then
   say "installing wasm-bindgen-cli $WASM_BINDGEN_VERSION (about 6 minutes)"
   cargo_install wasm-bindgen-cli "$WASM_BINDGEN_VERSION"
+fi
+
+# wasm-pack runs the wasm tests (scripts/test.sh); it finds the wasm-bindgen-test-runner above and
+# Debian's chromedriver on PATH, so it downloads nothing.
+if [ "$what" = test ] && ! have_version wasm-pack "$WASM_PACK_VERSION"; then
+  say "installing wasm-pack $WASM_PACK_VERSION (about 10 minutes)"
+  cargo_install wasm-pack "$WASM_PACK_VERSION"
 fi
 
 if [ "$what" = test ] && ! cargo fuzz --version 2>/dev/null | grep -q "$CARGO_FUZZ_VERSION"; then
@@ -66,6 +76,13 @@ if ! [ -x .tools/node_modules/.bin/wasm-opt ] || ! .tools/node_modules/.bin/wasm
   say "installing binaryen $BINARYEN_VERSION (wasm-opt) into .tools/"
   mkdir -p .tools
   npm install --no-audit --no-fund --prefix .tools "binaryen@$BINARYEN_VERSION"
+fi
+
+# terser, into .tools/: scripts/build-page.sh minifies the page's JavaScript with it.
+if ! [ -x .tools/node_modules/.bin/terser ] || ! .tools/node_modules/.bin/terser --version | grep -q "terser $TERSER_VERSION"; then
+  say "installing terser $TERSER_VERSION into .tools/"
+  mkdir -p .tools
+  npm install --no-audit --no-fund --save-exact --prefix .tools "terser@$TERSER_VERSION"
 fi
 
 # Again whenever the lock file is newer than what npm last installed.

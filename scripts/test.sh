@@ -23,14 +23,16 @@ cargo clippy -p carausius-sim -p carausius-plot -p carausius-session -p carausiu
 step "tests, native (the paper's results, properties, CLI, renderer golden image)"
 cargo test --workspace --release --locked
 
-step "tests, wasm32 in node and in headless Chromium (the simulation crate's tests in WebAssembly; digests and run fingerprints equal to native; tests/browser.rs in Chromium)"
+step "tests, wasm32 through wasm-pack, in node and in headless Chromium (the simulation crate's tests in WebAssembly; digests and run fingerprints equal to native; tests/browser.rs in Chromium)"
 CARAUSIUS_NATIVE_FINGERPRINTS="$(cargo run -q --release --locked -p carausius-cli -- fingerprints --random 8)"
 export CARAUSIUS_NATIVE_FINGERPRINTS
-cargo test -p carausius-sim --target wasm32-unknown-unknown --locked
-cargo test -p carausius-session --target wasm32-unknown-unknown --locked
+# One build per crate, then each suite where it is configured to run: node, or Chromium
+# (`--mode no-install`: the tools installed above, nothing downloaded).
+wasm-pack test --mode no-install --node --headless --chrome --chromedriver "$CHROMEDRIVER" crates/sim --locked
+wasm-pack test --mode no-install --node crates/session --locked
 
-step "tests, wasm32 in headless Chromium (the renderer on WebGPU and WebGL2)"
-cargo test -p carausius-render --target wasm32-unknown-unknown --locked --test browser
+step "tests, wasm32 in headless Chromium through wasm-pack (the renderer on WebGPU and WebGL2)"
+wasm-pack test --mode no-install --headless --chrome --chromedriver "$CHROMEDRIVER" crates/render --locked --test browser
 
 step "fuzz the link decoder: 10^6 inputs from the corpus of real links (build about 2 min, run 1 to 2 min)"
 scripts/fuzz.sh 1000000
