@@ -243,9 +243,8 @@ for (const backend of ['webgpu', 'webgl']) {
       f.visit_files = code;
       assert.ok(code.some((p) => p.endsWith('.wasm')), `the visit loads a bundle: ${code}`);
       // WebGPU: the bundle without the WebGL2 translation, 300 KB; WebGL2: no larger than the
-      // single bundle of both backends was, 949 KB. Both were set before the classroom features
-      // (compare mode, lessons, embed, touch and accessibility), which were given 30 KB more.
-      const limitKb = (backend === 'webgpu' ? 300 : 949) + 30;
+      // single bundle of both backends was, 949 KB (issue 12), the classroom features included.
+      const limitKb = backend === 'webgpu' ? 300 : 949;
       assert.ok(gz <= limitKb * 1024, `${backend} visit downloads ${f.visit_wasm_js_gzip_kb} KB gzipped (limit ${limitKb} KB)`);
       await page.waitForTimeout(4000);
       const s = await state();

@@ -68,7 +68,7 @@ impl Why {
             .filter(|(_, v)| v.abs() > ACTING_SHIFT)
             .map(|((key, _), v)| (*key, v))
             .collect();
-        out.sort_by(|a, b| b.1.abs().total_cmp(&a.1.abs()));
+        carausius_sim::order::sort_by(&mut out, |a, b| b.1.abs().total_cmp(&a.1.abs()));
         out
     }
 }

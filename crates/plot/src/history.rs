@@ -112,7 +112,7 @@ pub fn marks(samples: &[Sample], events: &[StepEvent], scenario: &Scenario) -> V
         let leg = (kind == MarkKind::TerrainContact).then_some(e.leg);
         out.push(Mark { t: e.t, kind, leg });
     }
-    out.sort_by(|a, b| a.t.total_cmp(&b.t));
+    carausius_sim::order::sort_by(&mut out, |a, b| a.t.total_cmp(&b.t));
     out
 }
 

@@ -557,7 +557,7 @@ pub fn sweep(points: &[SweepPoint], fig: &Figure) -> String {
             };
             for (value, filled) in series {
                 let mut sorted = mine.clone();
-                sorted.sort_by(|a, b| a.speed.total_cmp(&b.speed));
+                carausius_sim::order::sort_by(&mut sorted, |a, b| a.speed.total_cmp(&b.speed));
                 svg.polyline(
                     sorted.iter().map(|p| (x.at(p.speed), y.at(value(p)))),
                     &format!(r#"stroke="{colour}" stroke-width="1""#),

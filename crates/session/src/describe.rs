@@ -15,7 +15,7 @@ pub fn lift_order(m: &GaitMetrics) -> Vec<String> {
         .filter(|l| l.steps > 0 && l.phase.is_finite())
         .map(|l| (l.phase.rem_euclid(1.0), l.leg.name()))
         .collect();
-    legs.sort_by(|p, q| p.0.total_cmp(&q.0));
+    carausius_sim::order::sort_by(&mut legs, |p, q| p.0.total_cmp(&q.0));
     let mut groups: Vec<(f64, Vec<&str>)> = Vec::new();
     for (phase, leg) in legs {
         match groups.last_mut() {

@@ -79,7 +79,7 @@ impl Session {
                 out.push(mark);
             }
         }
-        out.sort_by(|a, b| a.t.total_cmp(&b.t));
+        carausius_sim::order::sort_by(&mut out, |a, b| a.t.total_cmp(&b.t));
         out
     }
 

@@ -457,7 +457,7 @@ pub(crate) fn with_app<T>(f: impl FnOnce(&mut Page) -> T) -> Option<T> {
 pub fn carausius_state() -> JsValue {
     with_app(|a| {
         let mut frames: Vec<f64> = a.frame_ms.iter().copied().collect();
-        frames.sort_by(f64::total_cmp);
+        carausius_sim::order::sort_by(&mut frames, f64::total_cmp);
         let p95 = frames.get(frames.len() * 95 / 100).copied().unwrap_or(0.0);
         #[derive(serde::Serialize)]
         struct State<'a> {
