@@ -363,7 +363,7 @@ pub fn decode(link: &str) -> Decoded {
         }
         s = Scenario::deserialize(&json).unwrap_or_default();
     }
-    s.timeline.sort_by(|a, b| a.t.total_cmp(&b.t));
+    crate::order::sort_by(&mut s.timeline, |a, b| a.t.total_cmp(&b.t));
     warnings.extend(s.clamp());
     if let Err(e) = s.validate() {
         warnings.push(format!("{e}: opened the default walk"));

@@ -278,7 +278,7 @@ fn swing_counts(swings: &[Vec<Swing>; 6], from: f64, to: f64) -> ([f64; 7], usiz
             edges.push((b, -1));
         }
     }
-    edges.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
+    crate::order::sort_by(&mut edges, |x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
     let mut hist = [0.0; 7];
     let (mut count, mut last, mut max) = (0i32, from, 0usize);
     for (t, d) in edges {
