@@ -1,7 +1,8 @@
 //! A stable sort that every caller shares: the standard library's stable sort is compiled once
 //! per element type and comparison, about 2 KB of the page's download each time; this one sorts
 //! positions through a single compiled copy and then moves the elements into that order. For the
-//! short lists of figures and descriptions (events, marks, plot points), not for the time step.
+//! short lists of the page, the figures and the link (a timeline, a window's stance edges, marks,
+//! plot points), not for the time step.
 
 use std::cmp::Ordering;
 
