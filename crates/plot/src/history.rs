@@ -21,15 +21,18 @@ pub enum MarkKind {
     TerrainContact,
     /// The centre of mass left the support polygon.
     SupportLost,
+    /// The start or the end of a preset's key moment (the event its caption names).
+    KeyMoment,
 }
 
 impl MarkKind {
-    pub const ALL: [MarkKind; 5] = [
+    pub const ALL: [MarkKind; 6] = [
         MarkKind::Hold,
         MarkKind::RuleChange,
         MarkKind::SpeedChange,
         MarkKind::TerrainContact,
         MarkKind::SupportLost,
+        MarkKind::KeyMoment,
     ];
 
     /// Its name in the timeline's key and in the `data-kind` of its marks.
@@ -40,6 +43,7 @@ impl MarkKind {
             MarkKind::SpeedChange => "speed change",
             MarkKind::TerrainContact => "terrain contact",
             MarkKind::SupportLost => "support lost",
+            MarkKind::KeyMoment => "key moment",
         }
     }
 
@@ -50,6 +54,7 @@ impl MarkKind {
             MarkKind::SpeedChange => "#1b9e77",
             MarkKind::TerrainContact => "#8c6d31",
             MarkKind::SupportLost => "#d7191c",
+            MarkKind::KeyMoment => "#2b83ba",
         }
     }
 }
@@ -142,6 +147,17 @@ pub fn timeline(
             (time.at(w1) - time.at(w0)).max(2.0),
             bottom - top,
             r##"fill="#cfe3f7" class="history-window""##,
+        );
+        // The cursor: the moment the other plots end at.
+        svg.line(
+            time.at(w1),
+            top - 4.0,
+            time.at(w1),
+            bottom,
+            &format!(
+                r##"stroke="#08306b" stroke-width="2" class="history-cursor" data-t="{:.3}""##,
+                window.1
+            ),
         );
     }
     let stride = (samples.len() / 800).max(1);
@@ -308,6 +324,7 @@ mod tests {
         let out = timeline(&trace.samples, &s.step, &m, (60.0, 66.0), &fig);
         assert_eq!(out.matches("class=\"history-trace\"").count(), 6);
         assert_eq!(out.matches("class=\"history-window\"").count(), 1);
+        assert!(out.contains(r#"class="history-cursor" data-t="66.000""#));
         assert_eq!(out.matches("class=\"mark\"").count(), m.len());
         assert!(out.len() < 200_000, "{} bytes", out.len());
         assert!(!out.contains("NaN"));

@@ -2,7 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::geometry::LegId;
+use crate::geometry::{JointAngles, LegId};
 use crate::scenario::{Change, Intervention, Scenario};
 use crate::simulation::{EventKind, Simulation, StartError, StepEvent};
 
@@ -49,9 +49,23 @@ pub struct Sample {
 impl Sample {
     /// The insect as it is now.
     pub fn of(sim: &Simulation) -> Sample {
+        Sample::taken(sim, true)
+    }
+
+    /// The insect as it is now without its joint angles (left at zero): their inverse
+    /// kinematics are most of a sample's cost, and the gait metrics do not read them.
+    pub fn without_angles(sim: &Simulation) -> Sample {
+        Sample::taken(sim, false)
+    }
+
+    fn taken(sim: &Simulation, angles: bool) -> Sample {
         let legs = LegId::ALL.map(|id| {
             let l = &sim.legs[id.index()];
-            let q = sim.joint_angles(id);
+            let q = if angles {
+                sim.joint_angles(id)
+            } else {
+                JointAngles::default()
+            };
             LegSample {
                 state: l.stroke.value() as i8,
                 contact: l.contact,
@@ -327,6 +341,22 @@ impl Recorder {
 
     pub fn sim(&self) -> &Simulation {
         &self.sim
+    }
+
+    /// Goes back to `sim`, a state of this run at or before its current time (a copy taken
+    /// earlier and stepped on, see [`Simulation::set_future`]): the samples after it and the
+    /// events of the steps after it are dropped, and the recording goes on from there.
+    pub fn rewind(&mut self, sim: Simulation) {
+        let t = sim.t;
+        let trace = &mut self.trace;
+        trace
+            .samples
+            .truncate(trace.samples.partition_point(|s| s.t <= t));
+        // An event carries the time its step started from.
+        trace
+            .events
+            .truncate(trace.events.partition_point(|e| e.t < t));
+        self.sim = sim;
     }
 
     /// What is recorded so far (for a windowed recording, its window).

@@ -135,12 +135,16 @@ fn page_base() -> String {
 /// Adds insect B to the scene of A, beside it.
 pub fn add_b(scene: &mut Scene, b: &Session, options: &SceneOptions) {
     let shift = Mat4::from_translation(B_SHIFT);
-    let other = carausius_render::scene(b.sim(), options);
+    let other = carausius_render::scene(b.shown(), options);
     scene.parts.extend(other.parts.into_iter().map(|mut p| {
         p.model = shift * p.model;
         p
     }));
     scene.focus = (scene.focus + other.focus + B_SHIFT) * 0.5;
+    // The view frames both.
+    scene
+        .outline
+        .extend(other.outline.into_iter().map(|p| p + B_SHIFT));
 }
 
 /// The share panel: the link and the code that embeds this experiment in another page.
