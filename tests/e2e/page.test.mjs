@@ -573,6 +573,9 @@ for (const backend of ['webgpu', 'webgl']) {
     try {
       await page.waitForTimeout(1000);
       await page.keyboard.press(' ');
+      // One pose for every run: the walk at 2 s (the share varies by a few per cent with the
+      // pose, and the pose here would otherwise depend on how fast the page started).
+      await page.evaluate(() => window.wasmBindings.carausius_run_to(2));
       await page.waitForTimeout(200);
       const insect = decodePng(await page.locator('#view').screenshot());
       fs.writeFileSync(path.join(artifacts, `first-view-${backend}.png`), await page.locator('#view').screenshot());
