@@ -293,7 +293,7 @@ test('the full page passes axe', async () => {
   try {
     await page.waitForTimeout(1200);
     const text = await page.textContent('#step-pattern-text');
-    assert.match(text, /^(wave|tetrapod|tripod|irregular) gait; .* lift in turn; \d legs in swing at most/);
+    assert.match(text, /^(wave|tetrapod|tripod|irregular) gait; .* lift in turn; \d legs? in swing at most/);
     assert.equal(await page.getAttribute('#step-pattern', 'role'), 'img');
     await axe(page, 'the full page');
     assert.deepEqual(errors, []);

@@ -43,16 +43,47 @@ pub fn lift_order(m: &GaitMetrics) -> Vec<String> {
     names
 }
 
-/// "wave gait; L3, L2, L1 R3, … lift in turn; 2 legs in swing at most; TCS 0.12".
+/// "wave gait; L3, L2, L1 R3, … lift in turn; 2 legs in swing at most; TCS 0.12"; before the
+/// first complete steps no gait is named ("no complete steps yet; 1 leg in swing at most").
 pub fn step_pattern(m: &GaitMetrics) -> String {
     let order = lift_order(m);
-    let lifting = if order.is_empty() {
-        "no complete steps yet".to_string()
-    } else {
-        format!("{} lift in turn", order.join(", then "))
+    let swing = match m.max_legs_in_swing {
+        1 => "1 leg in swing at most".to_string(),
+        n => format!("{n} legs in swing at most"),
     };
+    if order.is_empty() {
+        return format!("no complete steps yet; {swing}");
+    }
     format!(
-        "{} gait; {lifting}; {} legs in swing at most; tripod coordination strength {:.2}",
-        m.gait, m.max_legs_in_swing, m.tcs
+        "{} gait; {} lift in turn; {swing}; tripod coordination strength {:.2}",
+        m.gait,
+        order.join(", then "),
+        m.tcs
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use carausius_sim::{GaitMetrics, Scenario, Trace};
+
+    fn metrics_after(duration: f64) -> GaitMetrics {
+        let s = Scenario {
+            duration,
+            ..Scenario::default()
+        };
+        GaitMetrics::compute(&Trace::record(&s, 0.01).unwrap(), 0.0)
+    }
+
+    /// Before the first complete steps no gait is named; after them it is, with its lift order.
+    #[test]
+    fn no_gait_is_named_before_the_first_complete_steps() {
+        let early = super::step_pattern(&metrics_after(0.05));
+        assert!(early.starts_with("no complete steps yet; "), "{early}");
+        assert!(!early.contains("gait"), "{early}");
+        let later = super::step_pattern(&metrics_after(8.0));
+        assert!(
+            later.contains(" gait; ") && later.contains("lift in turn"),
+            "{later}"
+        );
+    }
 }
