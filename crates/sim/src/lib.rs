@@ -30,6 +30,7 @@ pub mod scenario;
 pub mod simulation;
 pub mod step_generator;
 pub mod sweep;
+mod tagged;
 pub mod terrain;
 pub mod trace;
 

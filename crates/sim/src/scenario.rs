@@ -24,7 +24,12 @@ pub struct SpeedPoint {
 
 /// How the legs stand at t = 0. All legs start in their power stroke, on the ground.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, Default)]
-#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+#[serde(
+    tag = "kind",
+    rename_all = "snake_case",
+    deny_unknown_fields,
+    try_from = "StartPostureJson"
+)]
 pub enum StartPosture {
     /// A normal posture: the legs spread over their steps as in an ongoing slow walk.
     #[default]
@@ -36,6 +41,47 @@ pub enum StartPosture {
     /// The hard case of Fig. 4b: contralateral neighbours at the same x, each pair at a seeded
     /// random place within its step.
     ContralateralEqual,
+}
+
+/// The form [`StartPosture`] is read from (see [`crate::tagged`]).
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct StartPostureJson {
+    kind: StartPostureKind,
+    x: Option<[f64; 6]>,
+}
+
+#[derive(Deserialize)]
+#[serde(rename_all = "snake_case")]
+enum StartPostureKind {
+    Default,
+    Explicit,
+    Random,
+    ContralateralEqual,
+}
+
+impl TryFrom<StartPostureJson> for StartPosture {
+    type Error = String;
+
+    fn try_from(j: StartPostureJson) -> Result<StartPosture, String> {
+        use crate::tagged::{need, only};
+        let given = [("x", j.x.is_some())];
+        let (kind, posture) = match j.kind {
+            StartPostureKind::Default => ("default", StartPosture::Default),
+            StartPostureKind::Random => ("random", StartPosture::Random),
+            StartPostureKind::ContralateralEqual => {
+                ("contralateral_equal", StartPosture::ContralateralEqual)
+            }
+            StartPostureKind::Explicit => {
+                only("explicit", &["x"], &given)?;
+                return Ok(StartPosture::Explicit {
+                    x: need("explicit", "x", j.x)?,
+                });
+            }
+        };
+        only(kind, &[], &given)?;
+        Ok(posture)
+    }
 }
 
 /// Hold one leg: its movement is interrupted for `duration` s from time `start`, so its tarsus
@@ -129,7 +175,12 @@ impl std::str::FromStr for StartPosture {
 /// now on, the others as they are), `g2=0.5` (a rule path's gain), `h=R2:0.5` (hold a leg for
 /// 0.5 s from now).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+#[serde(
+    tag = "kind",
+    rename_all = "snake_case",
+    deny_unknown_fields,
+    try_from = "ChangeJson"
+)]
 pub enum Change {
     /// Walking speed from now on, mm/s (a speed schedule ends here).
     Speed { speed: f64 },
@@ -141,6 +192,79 @@ pub enum Change {
     Gain { path: usize, gain: f64 },
     /// Hold a leg for `duration` s from now (as [`Hold`]).
     Hold { leg: LegId, duration: f64 },
+}
+
+/// The form [`Change`] is read from (see [`crate::tagged`]).
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct ChangeJson {
+    kind: ChangeKind,
+    speed: Option<f64>,
+    paths: Option<[bool; 7]>,
+    path: Option<usize>,
+    gain: Option<f64>,
+    leg: Option<LegId>,
+    duration: Option<f64>,
+}
+
+#[derive(Deserialize)]
+#[serde(rename_all = "snake_case")]
+enum ChangeKind {
+    Speed,
+    Off,
+    On,
+    Gain,
+    Hold,
+}
+
+impl TryFrom<ChangeJson> for Change {
+    type Error = String;
+
+    fn try_from(j: ChangeJson) -> Result<Change, String> {
+        use crate::tagged::{need, only};
+        let given = [
+            ("speed", j.speed.is_some()),
+            ("paths", j.paths.is_some()),
+            ("path", j.path.is_some()),
+            ("gain", j.gain.is_some()),
+            ("leg", j.leg.is_some()),
+            ("duration", j.duration.is_some()),
+        ];
+        Ok(match j.kind {
+            ChangeKind::Speed => {
+                only("speed", &["speed"], &given)?;
+                Change::Speed {
+                    speed: need("speed", "speed", j.speed)?,
+                }
+            }
+            ChangeKind::Off => {
+                only("off", &["paths"], &given)?;
+                Change::Off {
+                    paths: need("off", "paths", j.paths)?,
+                }
+            }
+            ChangeKind::On => {
+                only("on", &["paths"], &given)?;
+                Change::On {
+                    paths: need("on", "paths", j.paths)?,
+                }
+            }
+            ChangeKind::Gain => {
+                only("gain", &["path", "gain"], &given)?;
+                Change::Gain {
+                    path: need("gain", "path", j.path)?,
+                    gain: need("gain", "gain", j.gain)?,
+                }
+            }
+            ChangeKind::Hold => {
+                only("hold", &["leg", "duration"], &given)?;
+                Change::Hold {
+                    leg: need("hold", "leg", j.leg)?,
+                    duration: need("hold", "duration", j.duration)?,
+                }
+            }
+        })
+    }
 }
 
 impl std::fmt::Display for Change {
@@ -700,6 +824,86 @@ mod tests {
     use super::*;
     #[cfg(target_arch = "wasm32")]
     use wasm_bindgen_test::wasm_bindgen_test as test;
+
+    /// Each value's JSON reads back as itself, and each `(json, words)` is refused with an
+    /// error containing `words`.
+    fn reads_back<T>(all: &[T], refused: &[(&str, &str)])
+    where
+        T: Serialize + for<'de> Deserialize<'de> + PartialEq + std::fmt::Debug,
+    {
+        for v in all {
+            let json = serde_json::to_string(v).unwrap();
+            assert_eq!(&serde_json::from_str::<T>(&json).unwrap(), v, "{json}");
+        }
+        for (bad, says) in refused {
+            let e = serde_json::from_str::<T>(bad).unwrap_err().to_string();
+            assert!(e.contains(says), "{bad}: {e}");
+        }
+    }
+
+    #[test]
+    fn every_start_posture_round_trips_and_takes_only_its_fields() {
+        let x = [1.0, -2.0, 3.5, 4.0, 0.0, -6.25];
+        reads_back(
+            &[
+                StartPosture::Default,
+                StartPosture::Explicit { x },
+                StartPosture::Random,
+                StartPosture::ContralateralEqual,
+            ],
+            &[
+                (r#"{"kind":"random","x":[1,2,3,4,5,6]}"#, "no field `x`"),
+                (r#"{"kind":"explicit"}"#, "missing field `x`"),
+                (r#"{"kind":"explicit","x":[1,2,3]}"#, "invalid length 3"),
+                (r#"{"kind":"default","seed":1}"#, "unknown field `seed`"),
+                (r#"{"kind":"tripod"}"#, "unknown variant `tripod`"),
+            ],
+        );
+        assert_eq!(
+            serde_json::to_string(&StartPosture::ContralateralEqual).unwrap(),
+            r#"{"kind":"contralateral_equal"}"#
+        );
+    }
+
+    #[test]
+    fn every_change_round_trips_and_takes_only_its_fields() {
+        let mut paths = [false; 7];
+        paths[2] = true;
+        reads_back(
+            &[
+                Change::Speed { speed: 80.0 },
+                Change::Off { paths },
+                Change::On { paths },
+                Change::Gain { path: 3, gain: 0.5 },
+                Change::Hold {
+                    leg: LegId::R2,
+                    duration: 0.6,
+                },
+            ],
+            &[
+                (r#"{"kind":"speed","speed":80,"gain":1}"#, "no field `gain`"),
+                (
+                    r#"{"kind":"gain","path":1,"gain":1,"leg":"R2"}"#,
+                    "no field `leg`",
+                ),
+                (
+                    r#"{"kind":"hold","leg":"R2","speed":3,"duration":1}"#,
+                    "no field `speed`",
+                ),
+                (
+                    r#"{"kind":"off","paths":[true,false,false,false,false,false,false],"path":1}"#,
+                    "no field `path`",
+                ),
+                (r#"{"kind":"hold","leg":"R2"}"#, "missing field `duration`"),
+                (r#"{"kind":"on"}"#, "missing field `paths`"),
+                (
+                    r#"{"kind":"speed","speed":80,"rate":2}"#,
+                    "unknown field `rate`",
+                ),
+                (r#"{"kind":"jump"}"#, "unknown variant `jump`"),
+            ],
+        );
+    }
 
     #[test]
     fn default_is_valid_and_round_trips_through_json() {

@@ -10,7 +10,12 @@ use crate::rng::mix;
 
 /// The kind of ground, with its parameters.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize, Default)]
-#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+#[serde(
+    tag = "kind",
+    rename_all = "snake_case",
+    deny_unknown_fields,
+    try_from = "TerrainJson"
+)]
 pub enum Terrain {
     /// The horizontal plane z = 0.
     #[default]
@@ -32,6 +37,79 @@ pub enum Terrain {
 
 fn default_wavelength() -> f64 {
     12.0
+}
+
+/// The form [`Terrain`] is read from (see [`crate::tagged`]).
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct TerrainJson {
+    kind: TerrainKind,
+    x0: Option<f64>,
+    length: Option<f64>,
+    height: Option<f64>,
+    depth: Option<f64>,
+    amplitude: Option<f64>,
+    wavelength: Option<f64>,
+    seed: Option<u64>,
+}
+
+#[derive(Deserialize)]
+#[serde(rename_all = "snake_case")]
+enum TerrainKind {
+    Flat,
+    Obstacle,
+    Hole,
+    Rough,
+}
+
+impl TryFrom<TerrainJson> for Terrain {
+    type Error = String;
+
+    fn try_from(j: TerrainJson) -> Result<Terrain, String> {
+        use crate::tagged::{need, only};
+        let given = [
+            ("x0", j.x0.is_some()),
+            ("length", j.length.is_some()),
+            ("height", j.height.is_some()),
+            ("depth", j.depth.is_some()),
+            ("amplitude", j.amplitude.is_some()),
+            ("wavelength", j.wavelength.is_some()),
+            ("seed", j.seed.is_some()),
+        ];
+        Ok(match j.kind {
+            TerrainKind::Flat => {
+                only("flat", &[], &given)?;
+                Terrain::Flat
+            }
+            TerrainKind::Obstacle => {
+                let k = "obstacle";
+                only(k, &["x0", "length", "height"], &given)?;
+                Terrain::Obstacle {
+                    x0: need(k, "x0", j.x0)?,
+                    length: need(k, "length", j.length)?,
+                    height: need(k, "height", j.height)?,
+                }
+            }
+            TerrainKind::Hole => {
+                let k = "hole";
+                only(k, &["x0", "length", "depth"], &given)?;
+                Terrain::Hole {
+                    x0: need(k, "x0", j.x0)?,
+                    length: need(k, "length", j.length)?,
+                    depth: need(k, "depth", j.depth)?,
+                }
+            }
+            TerrainKind::Rough => {
+                let k = "rough";
+                only(k, &["amplitude", "wavelength", "seed"], &given)?;
+                Terrain::Rough {
+                    amplitude: need(k, "amplitude", j.amplitude)?,
+                    wavelength: j.wavelength.unwrap_or_else(default_wavelength),
+                    seed: j.seed.unwrap_or_default(),
+                }
+            }
+        })
+    }
 }
 
 /// Limits that keep the terrain walkable by an insect of this size; `Scenario::validate`
@@ -170,6 +248,69 @@ mod tests {
     use super::*;
     #[cfg(target_arch = "wasm32")]
     use wasm_bindgen_test::wasm_bindgen_test as test;
+
+    #[test]
+    fn every_kind_round_trips_through_json_and_takes_only_its_fields() {
+        let all = [
+            Terrain::Flat,
+            Terrain::Obstacle {
+                x0: 10.0,
+                length: 20.0,
+                height: 4.0,
+            },
+            Terrain::Hole {
+                x0: 30.0,
+                length: 15.0,
+                depth: 8.0,
+            },
+            Terrain::Rough {
+                amplitude: 1.5,
+                wavelength: 9.0,
+                seed: 7,
+            },
+        ];
+        for t in &all {
+            let json = serde_json::to_string(t).unwrap();
+            assert_eq!(
+                &serde_json::from_str::<Terrain>(&json).unwrap(),
+                t,
+                "{json}"
+            );
+        }
+        let rough: Terrain = serde_json::from_str(r#"{"kind":"rough","amplitude":2}"#).unwrap();
+        assert_eq!(
+            rough,
+            Terrain::Rough {
+                amplitude: 2.0,
+                wavelength: 12.0,
+                seed: 0
+            }
+        );
+        for (bad, says) in [
+            (r#"{"kind":"flat","x0":1}"#, "no field `x0`"),
+            (
+                r#"{"kind":"hole","x0":1,"length":2,"height":3}"#,
+                "no field `height`",
+            ),
+            (
+                r#"{"kind":"obstacle","x0":1,"length":2,"depth":3}"#,
+                "no field `depth`",
+            ),
+            (r#"{"kind":"rough","amplitude":1,"x0":1}"#, "no field `x0`"),
+            (
+                r#"{"kind":"hole","x0":1,"length":2}"#,
+                "missing field `depth`",
+            ),
+            (r#"{"kind":"flat","slope":1}"#, "unknown field `slope`"),
+            (r#"{"kind":"ramp"}"#, "unknown variant `ramp`"),
+            (r#"{"x0":1}"#, "missing field `kind`"),
+        ] {
+            let e = serde_json::from_str::<Terrain>(bad)
+                .unwrap_err()
+                .to_string();
+            assert!(e.contains(says), "{bad}: {e}");
+        }
+    }
 
     #[test]
     fn obstacle_and_hole_have_their_shape() {
