@@ -9,8 +9,8 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
-import { chromium } from 'playwright-core';
 import { dist, serve } from './serve.mjs';
+import { open as openPage, points } from './browser.mjs';
 
 let server, base;
 before(async () => {
@@ -20,35 +20,8 @@ before(async () => {
 });
 after(() => server?.close());
 
-async function open(backend) {
-  const browser = await chromium.launch({
-    executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
-    headless: true,
-    args: [
-      '--no-sandbox', '--disable-background-networking', '--disable-component-update',
-      '--disable-sync', '--no-first-run', '--disable-quic',
-      ...(backend === 'webgpu'
-        ? ['--enable-unsafe-webgpu', '--use-angle=vulkan', '--enable-features=Vulkan', '--use-vulkan=swiftshader', '--enable-unsafe-swiftshader']
-        : []),
-    ],
-  });
-  const page = await browser.newPage({ viewport: { width: 1280, height: 1000 } });
-  const errors = [];
-  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
-  page.on('pageerror', (e) => errors.push(e.message));
-  await page.goto(base + (backend === 'webgl' ? '?renderer=webgl' : ''));
-  await page.waitForFunction(() => {
-    const r = document.getElementById('renderer')?.textContent ?? '';
-    return !r.includes('starting') && !document.getElementById('loading');
-  }, null, { timeout: 30000 });
-  const state = () => page.evaluate(() => window.wasmBindings.carausius_state());
-  const at = (what) => page.evaluate((w) => window.wasmBindings.carausius_screen_position(w), what);
-  const forward = (s) => page.evaluate((x) => window.wasmBindings.carausius_fast_forward(x), s);
-  return { browser, page, errors, state, at, forward };
-}
-
-/// The points (x, y) of an SVG path.
-const points = (d) => d.split(/[ML]/).filter(Boolean).map((p) => p.split(',').map(Number));
+/// The page served here, with WebGPU or WebGL2 (`browser.mjs`).
+const open = (backend, options) => openPage(base, backend, '', '', options);
 
 /// Waits for a few animation frames (the page scrubs and draws on the next one).
 const frames = (page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => requestAnimationFrame(r)))));

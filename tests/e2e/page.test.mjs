@@ -10,8 +10,8 @@ import fs from 'node:fs';
 import path from 'node:path';
 import zlib from 'node:zlib';
 import { fileURLToPath } from 'node:url';
-import { chromium } from 'playwright-core';
 import { dist, serve } from './serve.mjs';
+import { open as openPage } from './browser.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const artifacts = path.join(here, 'artifacts');
@@ -58,46 +58,14 @@ before(async () => {
   server = await serve();
   base = `http://127.0.0.1:${server.address().port}/`;
 });
+/// The page served here, with WebGPU or WebGL2 (`browser.mjs`).
+const open = (backend, query, hash, options) => openPage(base, backend, query, hash, options);
+
 after(() => {
   server?.close();
   fs.writeFileSync(path.join(artifacts, 'figures.json'), JSON.stringify(figures, null, 2));
   console.log('page figures:', JSON.stringify(figures));
 });
-
-/// Opens the page in a browser with WebGPU (`webgpu`) or without it (`webgl`, which also asks for
-/// WebGL2 with `?renderer=webgl` unless `force` is false).
-async function open(backend, query = '', hash = '', { args = [], init = null, viewport = { width: 1280, height: 1000 }, force = true } = {}) {
-  const browser = await chromium.launch({
-    executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
-    headless: true,
-    args: [
-      '--no-sandbox', '--disable-background-networking', '--disable-component-update',
-      '--disable-sync', '--no-first-run', '--disable-quic',
-      // WebGPU, and (with ANGLE on SwiftShader's Vulkan) a compositor that shows WebGPU
-      // canvases in screenshots; without these flags headless Chromium leaves them blank.
-      ...(backend === 'webgpu'
-        ? ['--enable-unsafe-webgpu', '--use-angle=vulkan', '--enable-features=Vulkan', '--use-vulkan=swiftshader', '--enable-unsafe-swiftshader']
-        : []),
-      ...args,
-    ],
-  });
-  const page = await browser.newPage({ viewport });
-  if (init) await page.addInitScript(init);
-  const errors = [], downloads = [];
-  page.on('request', (r) => downloads.push(new URL(r.url()).pathname));
-  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
-  page.on('pageerror', (e) => errors.push(e.message));
-  const q = [backend === 'webgl' && force ? 'renderer=webgl' : '', query].filter(Boolean).join('&');
-  await page.goto(base + (q ? `?${q}` : '') + hash);
-  await page.waitForFunction(() => {
-    const r = document.getElementById('renderer')?.textContent ?? '';
-    return !r.includes('starting') && !document.getElementById('loading');
-  }, null, { timeout: 30000 });
-  const state = () => page.evaluate(() => window.wasmBindings.carausius_state());
-  const at = (what) => page.evaluate((w) => window.wasmBindings.carausius_screen_position(w), what);
-  const forward = (s) => page.evaluate((x) => window.wasmBindings.carausius_fast_forward(x), s);
-  return { browser, page, errors, state, at, forward, downloads };
-}
 
 /// Waits until the page shows its run fingerprint (computed a few steps per frame).
 const hex = (p) => p.waitForFunction(() => /^[0-9a-f]{16}$/.test(document.getElementById('fingerprint').textContent), null, { timeout: 20000 });

@@ -9,8 +9,8 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { chromium } from 'playwright-core';
 import { dist, serve } from './serve.mjs';
+import { open as openPage, points } from './browser.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const artifacts = path.join(here, 'artifacts');
@@ -24,37 +24,8 @@ before(async () => {
 });
 after(() => server?.close());
 
-/// The page in Chromium with WebGPU (`webgpu`) or forced to WebGL2 (`webgl`), once its 3D view
-/// has started.
-async function open(backend, { viewport = { width: 1280, height: 1000 } } = {}) {
-  const browser = await chromium.launch({
-    executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
-    headless: true,
-    args: [
-      '--no-sandbox', '--disable-background-networking', '--disable-component-update',
-      '--disable-sync', '--no-first-run', '--disable-quic',
-      // As in page.test.mjs: WebGPU on SwiftShader, with canvases shown in screenshots.
-      ...(backend === 'webgpu'
-        ? ['--enable-unsafe-webgpu', '--use-angle=vulkan', '--enable-features=Vulkan', '--use-vulkan=swiftshader', '--enable-unsafe-swiftshader']
-        : []),
-    ],
-  });
-  const page = await browser.newPage({ viewport });
-  const errors = [];
-  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
-  page.on('pageerror', (e) => errors.push(e.message));
-  await page.goto(base + (backend === 'webgl' ? '?renderer=webgl' : ''));
-  await page.waitForFunction(() => {
-    const r = document.getElementById('renderer')?.textContent ?? '';
-    return !r.includes('starting') && !document.getElementById('loading');
-  }, null, { timeout: 30000 });
-  const state = () => page.evaluate(() => window.wasmBindings.carausius_state());
-  const forward = (s) => page.evaluate((x) => window.wasmBindings.carausius_fast_forward(x), s);
-  return { browser, page, errors, state, forward };
-}
-
-/// The points of an SVG path written as `M x,y L x,y …`.
-const points = (d) => d.split(/[ML]/).filter(Boolean).map((p) => p.split(',').map(Number));
+/// The page served here, with WebGPU or WebGL2 (`browser.mjs`).
+const open = (backend, options) => openPage(base, backend, '', '', options);
 
 /// The step pattern's trace of `leg`: its points, and its box on the screen.
 async function trace(page, leg) {

@@ -427,16 +427,23 @@ pub fn add_footprints(scene: &mut Scene, footprints: &[(LegId, Vec3)]) {
     }
 }
 
-/// The leg whose drawn segments pass nearest to the pixel `at` (within `radius` pixels), given
-/// a projection of world points to pixels.
+/// The leg drawn under the pixel `at`, given a projection of world points to pixels and the
+/// eye's position: of the legs whose drawn segments pass within `ON_LEG_PX` of the pixel, the
+/// one nearest the eye (where two legs cross on screen, the one in front); otherwise the leg
+/// passing nearest to the pixel, within `radius` pixels.
 pub fn pick_leg(
     joints: &[[Vec3; 4]; 6],
     project: impl Fn(Vec3) -> Option<glam::Vec2>,
+    eye: Vec3,
     at: glam::Vec2,
     radius: f32,
 ) -> Option<LegId> {
-    let mut best: Option<(f32, LegId)> = None;
+    /// Within this many pixels of its drawn axis, the pointer is on a leg's tube.
+    const ON_LEG_PX: f32 = 4.0;
+    // Each leg's nearest point on screen: (pixels away, distance from the eye).
+    let mut nearest: Vec<(f32, f32, LegId)> = Vec::with_capacity(6);
     for (leg, j) in LegId::ALL.iter().zip(joints) {
+        let mut best: Option<(f32, f32)> = None;
         for k in 1..3 {
             let (Some(a), Some(b)) = (project(j[k]), project(j[k + 1])) else {
                 continue;
@@ -444,12 +451,22 @@ pub fn pick_leg(
             let ab = b - a;
             let t = ((at - a).dot(ab) / ab.length_squared().max(1e-6)).clamp(0.0, 1.0);
             let d = (a + ab * t - at).length();
-            if d <= radius && best.is_none_or(|(bd, _)| d < bd) {
-                best = Some((d, *leg));
+            let depth = (j[k] + (j[k + 1] - j[k]) * t).distance(eye);
+            if best.is_none_or(|(bd, _)| d < bd) {
+                best = Some((d, depth));
             }
         }
+        if let Some((d, depth)) = best.filter(|(d, _)| *d <= radius) {
+            nearest.push((d, depth, *leg));
+        }
     }
-    best.map(|(_, leg)| leg)
+    let in_front = nearest
+        .iter()
+        .filter(|(d, _, _)| *d <= ON_LEG_PX)
+        .min_by(|a, b| a.1.total_cmp(&b.1));
+    in_front
+        .or_else(|| nearest.iter().min_by(|a, b| a.0.total_cmp(&b.0)))
+        .map(|(_, _, leg)| *leg)
 }
 
 #[cfg(test)]
@@ -696,13 +713,32 @@ mod tests {
         let project = |p: Vec3| Some(glam::Vec2::new(10.0 * p.x, -10.0 * p.y));
         let r3 = joints[LegId::R3.index()];
         let mid = (r3[2] + r3[3]) * 0.5;
+        let eye = Vec3::new(0.0, 0.0, 1000.0);
         assert_eq!(
-            pick_leg(&joints, project, project(mid).unwrap(), 8.0),
+            pick_leg(&joints, project, eye, project(mid).unwrap(), 8.0),
             Some(LegId::R3)
         );
         assert_eq!(
-            pick_leg(&joints, project, glam::Vec2::new(1e4, 1e4), 8.0),
+            pick_leg(&joints, project, eye, glam::Vec2::new(1e4, 1e4), 8.0),
             None
+        );
+    }
+
+    /// Where two legs cross on screen, a click there picks the one in front.
+    #[test]
+    fn where_two_legs_cross_the_one_in_front_is_picked() {
+        let sim = Simulation::new(&Scenario::default()).unwrap();
+        let mut joints = leg_joints(&sim);
+        // Seen from the side (the eye far out on the right, y < 0): pixel = 10 × (x, −z).
+        let project = |p: Vec3| Some(glam::Vec2::new(10.0 * p.x, -10.0 * p.z));
+        let eye = Vec3::new(0.0, -1000.0, 0.0);
+        // L2's tibia laid exactly behind R2's, a little nearer the pixel than R2's own axis.
+        let (r2, l2) = (LegId::R2.index(), LegId::L2.index());
+        joints[l2] = joints[r2].map(|p| p + Vec3::new(0.01, 40.0, 0.0));
+        let mid = (joints[r2][2] + joints[r2][3]) * 0.5 + Vec3::new(0.01, 0.0, 0.0);
+        assert_eq!(
+            pick_leg(&joints, project, eye, project(mid).unwrap(), 8.0),
+            Some(LegId::R2)
         );
     }
 }

@@ -448,6 +448,7 @@ impl Page {
             carausius_render::pick_leg(
                 &joints,
                 |p| view.camera.project(p, size),
+                view.camera.eye(),
                 glam::Vec2::new(x, y),
                 14.0,
             )
