@@ -415,32 +415,34 @@ for (const backend of ['webgpu', 'webgl']) {
   });
 }
 
-test('a click on a lift-off on the step pattern says why it happened then', async () => {
-  const { browser, page, errors, state, forward } = await open('webgpu');
-  try {
-    await page.keyboard.press(' ');
-    await forward(5);
-    await page.waitForTimeout(400);
-    const plot = page.locator('#step-pattern svg');
-    const box = await plot.boundingBox();
-    const scale = box.width / 720;
-    const band = (330 - 28 - 40) / 6;
-    const row = 4; // R2
-    const y = (28 + band * (row + 0.5)) * scale;
-    const texts = [];
-    for (let k = 0; k < 40; k++) {
-      const x = (56 + (720 - 72) * (k + 0.5) / 40) * scale;
-      await plot.click({ position: { x, y } });
-      texts.push(await page.textContent('#why'));
-    }
-    const lift = texts.find((t) => /^R2 lifted off at/.test(t));
-    assert.ok(lift, `an explained lift-off among: ${[...new Set(texts)].join(' | ')}`);
-    assert.match(lift, /thPEP -?−?\d+\.\d mm = unshifted/);
-    assert.ok(texts.some((t) => /^R2 touched down at .*thAEP/.test(t)), 'an explained touchdown');
-    assert.equal((await state()).explained, texts[texts.length - 1]);
-    assert.deepEqual(errors, []);
-  } finally { await browser.close(); }
-});
+for (const backend of ['webgpu', 'webgl']) {
+  test(`${backend}: a click on a lift-off on the step pattern says why it happened then`, async () => {
+    const { browser, page, errors, state, forward } = await open(backend);
+    try {
+      await page.keyboard.press(' ');
+      await forward(5);
+      await page.waitForTimeout(400);
+      const plot = page.locator('#step-pattern svg');
+      const box = await plot.boundingBox();
+      const scale = box.width / 720;
+      const band = (330 - 28 - 40) / 6;
+      const row = 4; // R2
+      const y = (28 + band * (row + 0.5)) * scale;
+      const texts = [];
+      for (let k = 0; k < 40; k++) {
+        const x = (56 + (720 - 72) * (k + 0.5) / 40) * scale;
+        await plot.click({ position: { x, y } });
+        texts.push(await page.textContent('#why'));
+      }
+      const lift = texts.find((t) => /^R2 lifted off at/.test(t));
+      assert.ok(lift, `an explained lift-off among: ${[...new Set(texts)].join(' | ')}`);
+      assert.match(lift, /thPEP -?−?\d+\.\d mm = unshifted/);
+      assert.ok(texts.some((t) => /^R2 touched down at .*thAEP/.test(t)), 'an explained touchdown');
+      assert.equal((await state()).explained, texts[texts.length - 1]);
+      assert.deepEqual(errors, []);
+    } finally { await browser.close(); }
+  });
+}
 
 test('Space and Enter press a focused button instead of toggling the walk', async () => {
   const { browser, page, errors, state } = await open('webgpu');
