@@ -8,20 +8,8 @@ use carausius_sim::{LegId, Sample, Simulation, presets};
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
-const FRAME: f64 = 1.0 / 60.0;
-
-/// Plays `session` frame by frame until simulated time `until`, giving each command when its
-/// time has come.
-fn play(session: &mut Session, script: &[(f64, Command)], until: f64) {
-    let mut next = 0;
-    while session.sim().t < until {
-        while next < script.len() && script[next].0 <= session.sim().t {
-            session.apply(script[next].1.clone());
-            next += 1;
-        }
-        session.advance(FRAME);
-    }
-}
+mod common;
+use common::{FRAME, play};
 
 /// Changes of every kind, spread over the run.
 fn script() -> Vec<(f64, Command)> {
