@@ -291,9 +291,14 @@ test('reduced motion starts paused; a dark scheme is dark and passes axe; the ca
 test('the full page passes axe', async () => {
   const { context, page, errors } = await open(base);
   try {
-    await page.waitForTimeout(1200);
+    // The text at a set moment of the walk (after the first complete steps), not after a wait
+    // whose length in simulated time depends on how fast the page runs.
+    await pause(page);
+    await page.evaluate(() => window.wasmBindings.carausius_run_to(6));
+    const pattern = /^(wave|tetrapod|tripod|irregular) gait; .* lift in turn; \d legs? in swing at most/;
+    await page.waitForFunction((re) => new RegExp(re).test(document.getElementById('step-pattern-text').textContent), pattern.source, { timeout: 10000 }).catch(() => {});
     const text = await page.textContent('#step-pattern-text');
-    assert.match(text, /^(wave|tetrapod|tripod|irregular) gait; .* lift in turn; \d legs? in swing at most/);
+    assert.match(text, pattern);
     assert.equal(await page.getAttribute('#step-pattern', 'role'), 'img');
     await axe(page, 'the full page');
     assert.deepEqual(errors, []);
