@@ -43,17 +43,23 @@ pub fn lift_order(m: &GaitMetrics) -> Vec<String> {
     names
 }
 
-/// "wave gait; L3, L2, L1 R3, … lift in turn; 2 legs in swing at most; TCS 0.12"; before the
-/// first complete steps no gait is named ("no complete steps yet; 1 leg in swing at most").
+/// Complete steps of every leg in the window before a gait is named: two steps of the reference
+/// leg make the first step cycle, against which the others' phases are measured (with fewer,
+/// every phase reads 0 and all six legs would seem to lift together).
+const STEPS_TO_NAME_A_GAIT: usize = 2;
+
+/// "wave gait; L3, L2, L1 R3, … lift in turn; 2 legs in swing at most; TCS 0.12"; before every
+/// leg has made its first complete steps no gait is named ("no complete steps yet; 1 leg in
+/// swing at most").
 pub fn step_pattern(m: &GaitMetrics) -> String {
-    let order = lift_order(m);
     let swing = match m.max_legs_in_swing {
         1 => "1 leg in swing at most".to_string(),
         n => format!("{n} legs in swing at most"),
     };
-    if order.is_empty() {
+    if m.legs.iter().any(|l| l.steps < STEPS_TO_NAME_A_GAIT) {
         return format!("no complete steps yet; {swing}");
     }
+    let order = lift_order(m);
     format!(
         "{} gait; {} lift in turn; {swing}; tripod coordination strength {:.2}",
         m.gait,
@@ -66,21 +72,30 @@ pub fn step_pattern(m: &GaitMetrics) -> String {
 mod tests {
     use carausius_sim::{GaitMetrics, Scenario, Trace};
 
-    fn metrics_after(duration: f64) -> GaitMetrics {
+    /// The metrics of the default walk at `duration`, over the window from `from` on.
+    fn metrics_after(duration: f64, from: f64) -> GaitMetrics {
         let s = Scenario {
             duration,
             ..Scenario::default()
         };
-        GaitMetrics::compute(&Trace::record(&s, 0.01).unwrap(), 0.0)
+        GaitMetrics::compute(&Trace::record(&s, 0.01).unwrap(), from)
     }
 
     /// Before the first complete steps no gait is named; after them it is, with its lift order.
     #[test]
     fn no_gait_is_named_before_the_first_complete_steps() {
-        let early = super::step_pattern(&metrics_after(0.05));
-        assert!(early.starts_with("no complete steps yet; "), "{early}");
-        assert!(!early.contains("gait"), "{early}");
-        let later = super::step_pattern(&metrics_after(8.0));
+        // At 0.05 s no step yet; at 1.78 s, in the page's window from 1 s on, a step of each
+        // leg but no step cycle of the reference leg (every phase would read 0, and all six
+        // legs seem to lift together).
+        for (t, from) in [(0.05, 0.0), (1.78, 1.0)] {
+            let early = super::step_pattern(&metrics_after(t, from));
+            assert!(
+                early.starts_with("no complete steps yet; "),
+                "{t} s: {early}"
+            );
+            assert!(!early.contains("gait"), "{t} s: {early}");
+        }
+        let later = super::step_pattern(&metrics_after(8.0, 1.0));
         assert!(
             later.contains(" gait; ") && later.contains("lift in turn"),
             "{later}"
