@@ -144,11 +144,19 @@ pub fn equilibrium(params: &BodyParams, supports: &[Support]) -> Option<(f64, f6
             return None;
         }
         let [h, pitch, roll] = balance(params, supports, &loaded)?;
-        let force = |s: &Support| params.rest_length + s.ground - h - pitch * s.x - roll * s.y;
-        let weakest = (0..n)
-            .filter(|&i| loaded[i])
-            .min_by(|&i, &j| force(&supports[i]).total_cmp(&force(&supports[j])))?;
-        if force(&supports[weakest]) >= 0.0 {
+        // The loaded leg with the least force (the first of equals).
+        let mut weakest: Option<(usize, f64)> = None;
+        for (i, s) in supports[..n].iter().enumerate() {
+            if !loaded[i] {
+                continue;
+            }
+            let force = params.rest_length + s.ground - h - pitch * s.x - roll * s.y;
+            if weakest.is_none_or(|(_, f)| force.total_cmp(&f).is_lt()) {
+                weakest = Some((i, force));
+            }
+        }
+        let (weakest, force) = weakest?;
+        if force >= 0.0 {
             return Some((h, pitch, roll));
         }
         loaded[weakest] = false;

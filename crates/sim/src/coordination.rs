@@ -343,29 +343,27 @@ impl Coordination {
     ) -> (f64, f64, [f64; 7]) {
         let l = plan.length();
         let mut shifts = [0.0; 7];
-        // The legs of a bit mask, lowest first.
-        let each = |mut mask: u8| {
-            std::iter::from_fn(move || {
-                let i = mask.trailing_zeros() as usize;
-                mask &= mask.wrapping_sub(1);
-                (i < 8).then_some(i)
-            })
-        };
-
-        for s in each(neighbours.caudal[receiver]) {
-            let sig = &signals[s];
+        // The senders of a bit mask, lowest first (a plain loop: this is the hot path).
+        let mut mask = neighbours.caudal[receiver];
+        while mask != 0 {
+            let sig = &signals[mask.trailing_zeros() as usize];
+            mask &= mask - 1;
             shifts[0] -= self.rule1.value() * l * self.rule1_inhibition(sig);
             shifts[2] += self.rule2_ipsi.value() * l * self.rule2_window(sig, self.rule2_delay);
         }
-        for s in each(neighbours.contra[receiver]) {
-            let sig = &signals[s];
+        let mut mask = neighbours.contra[receiver];
+        while mask != 0 {
+            let sig = &signals[mask.trailing_zeros() as usize];
+            mask &= mask - 1;
             shifts[1] -= self.rule1_contra.value() * l * self.rule1_inhibition(sig);
             shifts[3] +=
                 self.rule2_contra.value() * l * self.rule2_window(sig, at.rule2_contra_delay);
             shifts[5] += self.rule3_contra.value() * l * rule3_drive(sig, self.rule3_contra_onset);
         }
-        for s in each(neighbours.rostral[receiver]) {
-            let sig = &signals[s];
+        let mut mask = neighbours.rostral[receiver];
+        while mask != 0 {
+            let sig = &signals[mask.trailing_zeros() as usize];
+            mask &= mask - 1;
             shifts[4] += self.rule3_ipsi.value() * l * rule3_drive(sig, at.rule3_onset);
             // Rule 4, targeting: aim where the rostral leg stands, or last stood.
             shifts[6] = (self.rule4.value() * (sig.foothold - sig.pep)).clamp(-l / 4.0, l / 4.0);

@@ -570,17 +570,20 @@ impl Simulation {
         let v = self.speed();
         let at = self.scenario.coordination.at_speed(v);
         let mut signals = [Signal::default(); 6];
+        let mut swinging = 0u8;
         for (i, s) in signals.iter_mut().enumerate() {
             *s = self.signal(i);
+            swinging |= (s.swinging as u8) << i;
         }
         // 1. coordinate and step
         for i in 0..6 {
             let held = self.is_held(i, self.t);
             self.legs[i].held = held;
             if !held {
-                self.step_leg(i, v, &signals, &at);
+                self.step_leg(i, v, &signals, swinging, &at);
             }
             signals[i] = self.signal(i);
+            swinging = (swinging & !(1 << i)) | ((signals[i].swinging as u8) << i);
         }
         // 2. walk
         self.pose.x += v * dt;
@@ -625,7 +628,9 @@ impl Simulation {
 
     /// Stage 1 for one leg: thresholds from the neighbours, state switches, filters, movement
     /// in the body frame and the reach strategies.
-    fn step_leg(&mut self, i: usize, v: f64, signals: &[Signal; 6], at: &AtSpeed) {
+    /// `swinging`: the legs in their return stroke, a bit mask over `LegId::index` (as in
+    /// `signals`).
+    fn step_leg(&mut self, i: usize, v: f64, signals: &[Signal; 6], swinging: u8, at: &AtSpeed) {
         let leg_id = LegId::from_index(i);
         let plan = *self.scenario.step.plan(leg_id.segment());
         // This leg's own plan for this step: its fixed offset and this step's scatter.
@@ -641,19 +646,21 @@ impl Simulation {
         let swing_speed = self.scenario.step.swing_speed;
         let (gain_x, gain_z) = (self.gain_x, self.gain_z);
         let dt = self.scenario.dt;
-        let neighbour_swinging = {
-            let mask = self.neighbours.all(i);
-            (0..6).any(|j| mask & (1 << j) != 0 && signals[j].swinging)
-        };
+        let neighbour_swinging = self.neighbours.all(i) & swinging != 0;
         let kin = &self.kinematics[i];
-        let mut leg = self.legs[i];
-        // Events of this leg in this step, with the tarsus position at the moment they happen.
-        let mut events: [Option<(EventKind, f64, DVec3)>; 3] = [None; 3];
+        let leg = &mut self.legs[i];
+        // Events of this leg in this step, with the tarsus position at the moment they happen
+        // (at most three: a state switch and a turn, or a lift-off at full extension).
+        let mut events = [(EventKind::LiftOff, 0.0, DVec3::ZERO); 3];
+        let mut n_events = 0;
         let mut note = |kind, threshold, at| {
-            if let Some(slot) = events.iter_mut().find(|e| e.is_none()) {
-                *slot = Some((kind, threshold, at));
+            if n_events < events.len() {
+                events[n_events] = (kind, threshold, at);
+                n_events += 1;
             }
         };
+        // A new return stroke began in this step.
+        let mut lifted = false;
         leg.th_aep = aep;
         leg.th_pep = pep;
         self.shifts[i] = shifts;
@@ -663,9 +670,10 @@ impl Simulation {
         // State switches at the thresholds.
         match leg.stroke {
             Stroke::Power if leg.pos.x <= pep => {
-                let was_down = lift_off(&mut leg);
+                let was_down = lift_off(leg);
                 if was_down {
                     note(EventKind::LiftOff, pep, leg.pos);
+                    lifted = true;
                 }
             }
             Stroke::Return if leg.pos.x >= aep => {
@@ -695,8 +703,9 @@ impl Simulation {
                 if neighbour_swinging {
                     leg.dragging = true;
                 } else {
-                    lift_off(&mut leg);
+                    lift_off(leg);
                     note(EventKind::ExtendedLiftOff, leg.pos.x, leg.pos);
+                    lifted = true;
                 }
             } else if leg.stroke == Stroke::Return {
                 // Full extension in the return stroke: thAEP is set to where the leg is.
@@ -725,17 +734,12 @@ impl Simulation {
         if leg.contact {
             leg.foothold = leg.pos.x;
         }
-        let lifted = events
-            .iter()
-            .flatten()
-            .any(|e| matches!(e.0, EventKind::LiftOff | EventKind::ExtendedLiftOff));
         if lifted {
             // A new return stroke: where it will end scatters afresh.
             let sd = self.scenario.variability * self.scenario.step.aep_scatter;
             leg.aep_noise = sd * gauss(&mut self.noise[i]);
         }
-        self.legs[i] = leg;
-        for (kind, threshold, at) in events.into_iter().flatten() {
+        for &(kind, threshold, at) in &events[..n_events] {
             self.push(i, kind, at, threshold, vx, v);
         }
     }
@@ -863,6 +867,8 @@ fn place_on_ground(terrain: &Terrain, frame: &Frame, leg: &mut LegState) {
     // evaluating it again; the world position of the last round is then the tarsus's.
     let mut world = frame.to_world(leg.pos);
     let mut ground = terrain.height(world.x, world.y);
+    // The ground height under `world`, where known.
+    let mut under = Some(ground);
     for round in 0..3 {
         let z = frame.body_z_at(leg.pos.x, leg.pos.y, ground);
         if z == leg.pos.z {
@@ -871,9 +877,11 @@ fn place_on_ground(terrain: &Terrain, frame: &Frame, leg: &mut LegState) {
         leg.pos.z = z;
         world = frame.to_world(leg.pos);
         if round == 2 {
+            under = None;
             break;
         }
         let next = terrain.height(world.x, world.y);
+        under = Some(next);
         if next == ground {
             break;
         }
@@ -883,7 +891,10 @@ fn place_on_ground(terrain: &Terrain, frame: &Frame, leg: &mut LegState) {
     // Raising the tarsus in the body frame moves it a little sideways when the body is tilted,
     // onto ground of another height: repeat, overshooting, until it is not below.
     for _ in 0..12 {
-        let below = terrain.height(leg.world.x, leg.world.y) - leg.world.z;
+        let g = under
+            .take()
+            .unwrap_or_else(|| terrain.height(leg.world.x, leg.world.y));
+        let below = g - leg.world.z;
         if below <= 0.0 {
             break;
         }

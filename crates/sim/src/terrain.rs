@@ -120,6 +120,7 @@ pub const MAX_ROUGH_AMPLITUDE: f64 = 2.5;
 
 impl Terrain {
     /// Ground height at world (x, y).
+    #[inline]
     pub fn height(&self, x: f64, y: f64) -> f64 {
         match *self {
             Terrain::Flat => 0.0,
