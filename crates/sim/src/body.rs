@@ -139,8 +139,9 @@ pub fn equilibrium(params: &BodyParams, supports: &[Support]) -> Option<(f64, f6
     let mut loaded = [false; 6];
     let n = supports.len().min(6);
     loaded[..n].fill(true);
+    let mut n_loaded = n;
     loop {
-        if loaded.iter().filter(|l| **l).count() < 3 {
+        if n_loaded < 3 {
             return None;
         }
         let [h, pitch, roll] = balance(params, supports, &loaded)?;
@@ -160,6 +161,7 @@ pub fn equilibrium(params: &BodyParams, supports: &[Support]) -> Option<(f64, f6
             return Some((h, pitch, roll));
         }
         loaded[weakest] = false;
+        n_loaded -= 1;
     }
 }
 

@@ -651,11 +651,16 @@ impl Simulation {
         let leg = &mut self.legs[i];
         // Events of this leg in this step, with the tarsus position at the moment they happen
         // (at most three: a state switch and a turn, or a lift-off at full extension).
-        let mut events = [(EventKind::LiftOff, 0.0, DVec3::ZERO); 3];
+        // Kept in three plain arrays: a tuple array's padding made its set-up slow.
+        let mut kinds = [EventKind::LiftOff; 3];
+        let mut thresholds = [0.0; 3];
+        let mut places = [DVec3::ZERO; 3];
         let mut n_events = 0;
         let mut note = |kind, threshold, at| {
-            if n_events < events.len() {
-                events[n_events] = (kind, threshold, at);
+            if n_events < kinds.len() {
+                kinds[n_events] = kind;
+                thresholds[n_events] = threshold;
+                places[n_events] = at;
                 n_events += 1;
             }
         };
@@ -739,8 +744,8 @@ impl Simulation {
             let sd = self.scenario.variability * self.scenario.step.aep_scatter;
             leg.aep_noise = sd * gauss(&mut self.noise[i]);
         }
-        for &(kind, threshold, at) in &events[..n_events] {
-            self.push(i, kind, at, threshold, vx, v);
+        for k in 0..n_events {
+            self.push(i, kinds[k], places[k], thresholds[k], vx, v);
         }
     }
 
