@@ -16,21 +16,21 @@ native_step=$(grep -E "├─ 40 " <<<"$divan" | head -1 | awk -F'│' '{print $
 echo "== the time step natively and in WebAssembly (node), one run"
 scripts/bench-step.sh
 
-echo "== sweep: 1,000 runs × 30 s on $(nproc) cores"
-cargo build -q --release -p carausius-cli
-/usr/bin/time -f "wall %e s, max resident %M KB" target/release/carausius sweep \
+echo "== sweep: 1,000 runs × 30 s on $(nproc) cores (the CLI of the dist profile, as for long runs)"
+cargo build -q --profile dist -p carausius-cli
+/usr/bin/time -f "wall %e s, max resident %M KB" target/dist/carausius sweep \
   --speeds 10:100:100 --vary seed:0:10 --duration 30 --out target/sweep-1000.csv
-/usr/bin/time -f "wall %e s, max resident %M KB (100 runs, for linearity)" target/release/carausius sweep \
+/usr/bin/time -f "wall %e s, max resident %M KB (100 runs, for linearity)" target/dist/carausius sweep \
   --speeds 10:100:10 --vary seed:0:10 --duration 30 --out target/sweep-100.csv
 
 echo "== long runs, whole process: 600 s and 3600 s walked, without and with the full CSV (0.01 s)"
 for d in 600 3600; do
   /usr/bin/time -f "run ${d} s, no CSV: wall %e s, user %U s, max resident %M KB" \
-    target/release/carausius run --duration "$d" 2>&1 | tail -1
+    target/dist/carausius run --duration "$d" 2>&1 | tail -1
 done
 for d in 600 3600; do
   /usr/bin/time -f "run ${d} s, CSV: wall %e s, user %U s, max resident %M KB" \
-    target/release/carausius run --duration "$d" --csv target/run-"$d".csv --sample 0.01 2>&1 | tail -1
+    target/dist/carausius run --duration "$d" --csv target/run-"$d".csv --sample 0.01 2>&1 | tail -1
   rm -f target/run-"$d".csv
 done
 

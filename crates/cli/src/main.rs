@@ -24,7 +24,7 @@ use clap::{Parser, Subcommand};
 use carausius_plot::{Figure, PathFrame};
 use carausius_sim::metrics::GaitAccumulator;
 use carausius_sim::simulation::StepEvent;
-use carausius_sim::trace::{self, Sample};
+use carausius_sim::trace::{self, FingerprintDigest, Sample};
 use carausius_sim::{LegId, Scenario, Simulation, Trace};
 
 use args::{ScenarioArgs, UsageError};
@@ -172,11 +172,9 @@ fn fingerprints(random: u64) -> Result<(), Failure> {
 
 fn run(a: RunArgs) -> Result<(), Failure> {
     let scenario = a.scenario.build()?;
-    if a.fingerprint {
+    if a.fingerprint && a.csv.is_none() && a.svg_dir.is_none() && !a.summary {
         println!("{}", fingerprint(&scenario)?);
-        if a.csv.is_none() && a.svg_dir.is_none() && !a.summary {
-            return Ok(());
-        }
+        return Ok(());
     }
     let settle = a
         .settle
@@ -185,6 +183,8 @@ fn run(a: RunArgs) -> Result<(), Failure> {
     // The run is streamed: each sample goes to the CSV and the metrics as it is taken, and is
     // kept only for the figures.
     let mut sim = Simulation::new(&scenario).map_err(|e| UsageError::scenario(&e))?;
+    // The run fingerprint is digested from this same run.
+    let mut digest = FingerprintDigest::new(&sim);
     let mut csv = a.csv.as_deref().map(CsvOut::create).transpose()?;
     let every = trace::steps_per_sample(&scenario, a.sample);
     let mut metrics = GaitAccumulator::new(settle, every as f64 * scenario.dt);
@@ -208,6 +208,7 @@ fn run(a: RunArgs) -> Result<(), Failure> {
     take(&sim, &mut metrics)?;
     while !sim.finished() {
         sim.step();
+        digest.step(&sim);
         metrics.events(sim.events());
         if let Some(kept) = &mut kept_events {
             kept.extend(sim.events().cloned());
@@ -220,6 +221,18 @@ fn run(a: RunArgs) -> Result<(), Failure> {
         csv.finish()?;
     }
     let metrics = metrics.finish();
+    // A fingerprint that covers more than the run (10 s after an intervention near its end)
+    // runs on past it.
+    let fingerprint = loop {
+        if let Some(f) = digest.value(&sim) {
+            break format!("{f:016x}");
+        }
+        sim.step();
+        digest.step(&sim);
+    };
+    if a.fingerprint {
+        println!("{fingerprint}");
+    }
     if let (Some(dir), Some(samples), Some(events)) = (&a.svg_dir, &kept, &kept_events) {
         write_figures(dir, &scenario, samples, events)?;
     }
@@ -235,7 +248,7 @@ fn run(a: RunArgs) -> Result<(), Failure> {
             metrics.tcs,
             metrics.swing_duration,
             metrics.stance_duration,
-            fingerprint(&scenario)?
+            fingerprint
         );
     }
     Ok(())

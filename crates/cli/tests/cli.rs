@@ -270,3 +270,50 @@ fn either_side_of_a_comparison_link_runs() {
     let o = carausius(&["run", "--url", &both, "--side", "c"]);
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
 }
+
+/// The fingerprint `run` prints is digested from the run itself (no second run): it equals the
+/// fingerprint of the scenario computed on its own, with and without the other outputs, for a
+/// run longer than the fingerprint, one shorter than it, and one whose last intervention
+/// comes so late that the fingerprint covers time after the run's end.
+#[test]
+fn run_prints_the_fingerprint_of_its_own_run() {
+    let cases: [&[&str]; 4] = [
+        &["--duration", "30", "--speed", "55", "--seed", "3"],
+        &["--duration", "4", "--start", "random", "--seed", "9"],
+        &["--duration", "12", "--at", "9:s=70", "--hold", "R2:2:0.5"],
+        &[
+            "--duration",
+            "20",
+            "--terrain",
+            "rough:2",
+            "--at",
+            "3:off=1",
+        ],
+    ];
+    let fingerprints = |out: &str| -> Vec<String> {
+        out.split_whitespace()
+            .filter(|w| w.len() == 16 && w.chars().all(|c| c.is_ascii_hexdigit()))
+            .map(str::to_string)
+            .collect()
+    };
+    for case in cases {
+        // Only the fingerprint: one run of just the covered seconds.
+        let alone = carausius(&[&["run", "--fingerprint"], case].concat());
+        assert!(alone.status.success(), "{}", stderr(&alone));
+        let expected = String::from_utf8_lossy(&alone.stdout).trim().to_string();
+        assert_eq!(fingerprints(&expected), [expected.as_str()], "{case:?}");
+        // The whole run, with its summary: the same fingerprint, on stdout and in the summary
+        // line.
+        let with_summary = carausius(&[&["run", "--fingerprint", "--summary"], case].concat());
+        assert!(with_summary.status.success(), "{}", stderr(&with_summary));
+        let out = String::from_utf8_lossy(&with_summary.stdout);
+        assert_eq!(out.lines().next(), Some(expected.as_str()), "{case:?}");
+        let plain = carausius(&[&["run"], case].concat());
+        assert!(plain.status.success(), "{}", stderr(&plain));
+        assert_eq!(
+            fingerprints(&stderr(&plain)),
+            [expected.as_str()],
+            "{case:?}"
+        );
+    }
+}

@@ -202,55 +202,92 @@ pub fn samples_csv(samples: &[Sample]) -> String {
     out
 }
 
-/// The run fingerprint, computed step by step (so that a page can spread it over frames) and
-/// without keeping the trace: see [`Trace::fingerprint`].
+/// The run fingerprint of a run that someone else steps (the CLI's own run, so that it needs
+/// no second one): shown the simulation at its start and after each of its time steps, it
+/// digests what [`Trace::fingerprint`] digests.
 #[derive(Clone, Debug)]
-pub struct Fingerprinter {
-    sim: Simulation,
+pub struct FingerprintDigest {
     every: u64,
     end: u64,
     samples: Fnv,
     events: Fnv,
 }
 
-impl Fingerprinter {
-    pub fn new(scenario: &Scenario) -> Result<Fingerprinter, StartError> {
-        let sim = Simulation::new(scenario)?;
+impl FingerprintDigest {
+    /// Starts the digest of `sim`'s run, at its start.
+    pub fn new(sim: &Simulation) -> FingerprintDigest {
+        let scenario = sim.scenario();
         let mut samples = Fnv::new();
-        samples.sample(&Sample::of(&sim));
-        Ok(Fingerprinter {
+        samples.sample(&Sample::of(sim));
+        FingerprintDigest {
             every: (libm::round(FINGERPRINT_SAMPLE / scenario.dt) as u64).max(1),
             end: libm::round(scenario.fingerprint_time() / scenario.dt) as u64,
-            sim,
             samples,
             events: Fnv::new(),
-        })
+        }
     }
 
-    /// Takes up to `steps` time steps; the fingerprint once the run is covered.
-    pub fn advance(&mut self, steps: u64) -> Option<u64> {
-        let mut n = 0;
-        while n < steps && self.sim.step_index() < self.end {
-            self.sim.step();
-            for e in self.sim.events() {
-                self.events.event(e);
-            }
-            if self.sim.step_index().is_multiple_of(self.every) {
-                self.samples.sample(&Sample::of(&self.sim));
-            }
-            n += 1;
+    /// Takes in the time step `sim` has just taken (nothing once the run is covered).
+    pub fn step(&mut self, sim: &Simulation) {
+        let i = sim.step_index();
+        if i > self.end {
+            return;
         }
-        (self.sim.step_index() >= self.end).then(|| {
+        for e in sim.events() {
+            self.events.event(e);
+        }
+        if i.is_multiple_of(self.every) {
+            self.samples.sample(&Sample::of(sim));
+        }
+    }
+
+    /// Time steps the fingerprint covers.
+    pub fn steps(&self) -> u64 {
+        self.end
+    }
+
+    /// The fingerprint, once `sim` has taken [`Self::steps`] steps (and this digest saw them).
+    pub fn value(&self, sim: &Simulation) -> Option<u64> {
+        (sim.step_index() >= self.end).then(|| {
             let mut h = Fnv::new();
             h.u64(self.samples.0);
             h.u64(self.events.0);
             h.0
         })
     }
+}
+
+/// The run fingerprint, computed step by step (so that a page can spread it over frames) and
+/// without keeping the trace: see [`Trace::fingerprint`].
+#[derive(Clone, Debug)]
+pub struct Fingerprinter {
+    sim: Simulation,
+    digest: FingerprintDigest,
+}
+
+impl Fingerprinter {
+    pub fn new(scenario: &Scenario) -> Result<Fingerprinter, StartError> {
+        let sim = Simulation::new(scenario)?;
+        Ok(Fingerprinter {
+            digest: FingerprintDigest::new(&sim),
+            sim,
+        })
+    }
+
+    /// Takes up to `steps` time steps; the fingerprint once the run is covered.
+    pub fn advance(&mut self, steps: u64) -> Option<u64> {
+        let mut n = 0;
+        while n < steps && self.sim.step_index() < self.digest.steps() {
+            self.sim.step();
+            self.digest.step(&self.sim);
+            n += 1;
+        }
+        self.digest.value(&self.sim)
+    }
 
     /// The fraction done, 0 to 1.
     pub fn progress(&self) -> f64 {
-        self.sim.step_index() as f64 / self.end.max(1) as f64
+        self.sim.step_index() as f64 / self.digest.steps().max(1) as f64
     }
 }
 
