@@ -228,7 +228,7 @@ pub fn stability_margin(centre: (f64, f64), points: &[(f64, f64)]) -> f64 {
         }
         // Counter-clockwise hull: inside is to the left of each edge.
         let d = (ex * (centre.1 - a.1) - ey * (centre.0 - a.0)) / len;
-        margin = margin.min(d);
+        margin = crate::minmax::min(margin, d);
     }
     margin
 }

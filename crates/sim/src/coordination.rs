@@ -34,6 +34,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::geometry::LegId;
+use crate::minmax::{max, min};
 use crate::step_generator::StepPlan;
 
 /// One path of one rule: on/off and its gain.
@@ -318,7 +319,7 @@ impl Coordination {
 
     /// The start of contralateral rule 2's excitation at walking speed `v`, s.
     pub fn rule2_contra_delay(&self, v: f64) -> f64 {
-        let later = self.rule2_contra_lag * (1.0 / v.max(1e-3) - 1.0 / self.rule2_contra_from);
+        let later = self.rule2_contra_lag * (1.0 / max(v, 1e-3) - 1.0 / self.rule2_contra_from);
         self.rule2_delay + later.clamp(0.0, 1.0)
     }
 
@@ -370,7 +371,7 @@ impl Coordination {
         }
         let pep_shift: f64 = shifts[..6].iter().sum();
         let aep = plan.aep + shifts[6];
-        let pep = (plan.pep + pep_shift).min(aep - self.min_stance * l);
+        let pep = min(plan.pep + pep_shift, aep - self.min_stance * l);
         (aep, pep, shifts)
     }
 
@@ -403,7 +404,7 @@ fn rule3_drive(sig: &Signal, onset: f64) -> f64 {
     if sig.swinging {
         0.0
     } else {
-        ((sig.progress - onset) / (1.0 - onset).max(1e-9)).clamp(0.0, 1.0)
+        ((sig.progress - onset) / max(1.0 - onset, 1e-9)).clamp(0.0, 1.0)
     }
 }
 

@@ -523,12 +523,18 @@ impl LegKinematics {
         let cross = |a: (f64, f64), b: (f64, f64)| a.0 * b.1 - a.1 * b.0;
         let r = rho - self.coxa;
         let d = libm::sqrt(r * r + h * h);
-        let margin = (rho - ON_AXIS)
-            .min(cross(self.alpha_lo, (cu, cf)))
-            .min(cross((cu, cf), self.alpha_hi))
-            .min(d - self.nearest)
-            .min(self.farthest - d);
-        Some((margin - REACH_SLACK).max(0.0))
+        use crate::minmax::{max, min};
+        let margin = min(
+            min(
+                min(
+                    min(rho - ON_AXIS, cross(self.alpha_lo, (cu, cf))),
+                    cross((cu, cf), self.alpha_hi),
+                ),
+                d - self.nearest,
+            ),
+            self.farthest - d,
+        );
+        Some(max(margin - REACH_SLACK, 0.0))
     }
 
     /// True when the angles lie inside all three joint limits.

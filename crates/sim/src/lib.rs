@@ -23,6 +23,7 @@ pub mod coordination;
 pub mod geometry;
 pub mod link;
 pub mod metrics;
+pub mod minmax;
 pub mod order;
 pub mod presets;
 pub mod rng;

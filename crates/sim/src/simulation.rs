@@ -29,6 +29,7 @@ use glam::DVec3;
 use crate::body::{self, Frame, Pose, Support};
 use crate::coordination::{AtSpeed, Neighbours, Signal};
 use crate::geometry::{JointAngles, LegId, LegKinematics, ReachBall, all_legs};
+use crate::minmax::{max, min};
 use crate::rng::{self, SplitMix64};
 use crate::scenario::{Change, Hold, Intervention, Scenario, ScenarioError, StartPosture};
 use crate::step_generator::{Filters, StepPlan, Stroke};
@@ -698,7 +699,7 @@ impl Simulation {
                 // The descent has run its course without finding the ground (the body was
                 // lower at lift-off, or the ground fell away): the tarsus keeps searching
                 // downward until it touches.
-                next.z = next.z.min(leg.pos.z - SEARCH_SPEED * dt);
+                next.z = min(next.z, leg.pos.z - SEARCH_SPEED * dt);
             }
         }
         if !self.reach[i].within_reach(kin, next) {
@@ -834,18 +835,21 @@ impl Simulation {
         };
         // The body is a straight segment. Over ground that is flat in pieces its clearance is
         // least at an end of the body or above an edge of the ground; rough ground is sampled.
-        let mut deficit = (-clearance(front)).max(-clearance(back));
+        let mut deficit = max(-clearance(front), -clearance(back));
         let cos_pitch = frame.cos_pitch();
         for edge in terrain.edges().into_iter().flatten() {
             let x = (edge - self.pose.x) / cos_pitch;
             if x > back && x < front {
-                deficit = deficit.max(-clearance(x));
+                deficit = max(deficit, -clearance(x));
             }
         }
         if matches!(terrain, Terrain::Rough { .. }) {
             const N: usize = 48;
             for k in 1..N {
-                deficit = deficit.max(-clearance(front + (back - front) * (k as f64 / N as f64)));
+                deficit = max(
+                    deficit,
+                    -clearance(front + (back - front) * (k as f64 / N as f64)),
+                );
             }
         }
         if deficit > 0.0 {
