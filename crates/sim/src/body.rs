@@ -139,19 +139,29 @@ pub fn equilibrium(params: &BodyParams, supports: &[Support]) -> Option<(f64, f6
     let mut loaded = [false; 6];
     let n = supports.len().min(6);
     loaded[..n].fill(true);
+    let mut n_loaded = n;
     loop {
-        if loaded.iter().filter(|l| **l).count() < 3 {
+        if n_loaded < 3 {
             return None;
         }
         let [h, pitch, roll] = balance(params, supports, &loaded)?;
-        let force = |s: &Support| params.rest_length + s.ground - h - pitch * s.x - roll * s.y;
-        let weakest = (0..n)
-            .filter(|&i| loaded[i])
-            .min_by(|&i, &j| force(&supports[i]).total_cmp(&force(&supports[j])))?;
-        if force(&supports[weakest]) >= 0.0 {
+        // The loaded leg with the least force (the first of equals).
+        let mut weakest: Option<(usize, f64)> = None;
+        for (i, s) in supports[..n].iter().enumerate() {
+            if !loaded[i] {
+                continue;
+            }
+            let force = params.rest_length + s.ground - h - pitch * s.x - roll * s.y;
+            if weakest.is_none_or(|(_, f)| force.total_cmp(&f).is_lt()) {
+                weakest = Some((i, force));
+            }
+        }
+        let (weakest, force) = weakest?;
+        if force >= 0.0 {
             return Some((h, pitch, roll));
         }
         loaded[weakest] = false;
+        n_loaded -= 1;
     }
 }
 
@@ -218,7 +228,7 @@ pub fn stability_margin(centre: (f64, f64), points: &[(f64, f64)]) -> f64 {
         }
         // Counter-clockwise hull: inside is to the left of each edge.
         let d = (ex * (centre.1 - a.1) - ey * (centre.0 - a.0)) / len;
-        margin = margin.min(d);
+        margin = crate::minmax::min(margin, d);
     }
     margin
 }
