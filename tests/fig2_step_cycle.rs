@@ -158,6 +158,11 @@ fn over_a_hole_the_tarsus_descends_below_zero_until_it_finds_the_ground() {
     assert!(flat.iter().all(|(_, w)| w[2].abs() < 1e-6));
 }
 
+/// Fig. 2a: a front leg stepping onto an obstacle touches down sooner after its switch to the
+/// power stroke (thAEP) than on flat ground, since its descent meets the raised surface. The
+/// step that counts is each front leg's first onto the obstacle, made with the body still at
+/// its flat-ground height, against that leg's steps on flat ground before it; later steps on
+/// the obstacle are made with the body raised over it, and are flat-ground steps for the leg.
 #[test]
 fn on_an_obstacle_the_tarsus_touches_down_early_and_high() {
     let height = 3.0;
@@ -168,26 +173,27 @@ fn on_an_obstacle_the_tarsus_touches_down_early_and_high() {
         height,
     };
     let trace = record(&s);
-    // Time from the switch to the power stroke (thAEP) to touchdown, front legs.
-    let delays = |on: bool| {
-        let mut d = Vec::new();
-        for leg in [LegId::L1, LegId::R1] {
-            let switches: Vec<_> = trace.events_of(leg, EventKind::AepReached).collect();
-            for td in trace.events_of(leg, EventKind::TouchDown) {
-                let high = (td.world.z - height).abs() < 1e-6;
-                if high != on || td.t < 1.0 {
-                    continue;
-                }
-                if let Some(sw) = switches.iter().rfind(|a| a.t <= td.t) {
-                    d.push(td.t - sw.t);
-                }
+    let (mut on, mut off) = (Vec::new(), Vec::new());
+    for leg in [LegId::L1, LegId::R1] {
+        let switches: Vec<_> = trace.events_of(leg, EventKind::AepReached).collect();
+        // Time from the switch to the power stroke to each touchdown after the first second,
+        // and whether it was on the obstacle, up to the first one that was.
+        for td in trace.events_of(leg, EventKind::TouchDown) {
+            let Some(sw) = switches.iter().rfind(|a| a.t <= td.t) else {
+                continue;
+            };
+            if td.t < 1.0 {
+                continue;
             }
+            if (td.world.z - height).abs() < 1e-6 {
+                on.push(td.t - sw.t);
+                break;
+            }
+            off.push(td.t - sw.t);
         }
-        d
-    };
-    let (on, off) = (delays(true), delays(false));
+    }
     assert!(
-        on.len() >= 2 && off.len() >= 4,
+        on.len() == 2 && off.len() >= 2,
         "steps on {} off {}",
         on.len(),
         off.len()

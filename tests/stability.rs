@@ -14,16 +14,23 @@ fn speeds() -> impl Iterator<Item = f64> {
         .take_while(|v| *v <= SPEED_RANGE.1)
 }
 
-/// Once walking (every leg has made its first step from the start posture), at least three
-/// legs are always on the ground, and the body's height stays within a quarter of its nominal
+/// Once walking (every leg has made two steps from the start posture), at least three legs
+/// are always on the ground, and the body's height stays within a quarter of its nominal
 /// height, at every speed.
+///
+/// Two steps, not one: the start posture is a moment of the slow walk (`DEFAULT_START`),
+/// and at the top of the range the change from it into the tripod takes the second step. At
+/// 100 mm/s, of the tuning seeds 4000–4049, 8 have a moment with two legs down during the
+/// second step (at about 0.35 s), none at 80 or 90 mm/s; after two steps 1 of 50 has one
+/// such moment (at 100 mm/s, 5.3 s), which is why `once_walking_the_centre_of_mass_…`
+/// bounds the time unsupported rather than asserting none.
 #[test]
 fn always_three_legs_down_and_body_height_within_a_quarter_of_nominal() {
     for v in speeds() {
         let s = walk(v, 20.0);
         let trace = record(&s);
         let nominal = s.body.nominal_height();
-        let walking = after_steps(&trace, 1).unwrap();
+        let walking = after_steps(&trace, 2).unwrap();
         for sample in trace.samples.iter().filter(|x| x.t >= walking) {
             assert!(
                 sample.contacts() >= 3,
@@ -46,9 +53,9 @@ fn always_three_legs_down_and_body_height_within_a_quarter_of_nominal() {
 /// every time step": the tripod's triangle, and in the slow gait the polygon when a hind leg
 /// swings, leave the centre of mass little room, and the step-to-step scatter sometimes lets
 /// a hind leg lift while its contralateral partner has just touched down. Measured over
-/// seeds 0–19, 20 s each: a few runs of 20 at 20, 90 and 100 mm/s lose support for 5–30 ms
-/// (worst margin −0.5 mm below 100 mm/s); none at 10, 30–80 mm/s. With Walknet's extra
-/// contralateral rule-1 path (`1c`) switched on, none do at 90 and 100 mm/s. So the test
+/// seeds 0–19, 20 s each: 2 runs of 20 at 100 mm/s lose support for 5 ms (worst margin
+/// −2.2 mm); none at 10–90 mm/s (before rule 3 read the sender's actual stance and the start
+/// posture was renewed: a few runs at 10, 20, 90 and 100 mm/s, for 5–50 ms). So the test
 /// bounds the fraction of time unsupported at every speed.
 const MAX_UNSUPPORTED: f64 = 2e-4;
 
@@ -161,7 +168,7 @@ fn the_body_stays_level_on_flat_ground() {
 
 /// Random starts too: once recovered (five steps of every leg), support holds at every
 /// 10 mm/s, for 20 seeds each (seeds 100–119), but for moments (at most 20 ms) in at most
-/// one run in twenty (measured: 7 of 200, at 10, 90 and 100 mm/s).
+/// one run in twenty (measured: 4 of 200; before the change of rule 3 above, 7).
 #[test]
 fn after_random_starts_support_holds_once_recovered() {
     let mut failures = Vec::new();

@@ -17,7 +17,9 @@
 //!   according to the sender's position, graded as in Dean's model (Dean 1991b): once the
 //!   sender's power stroke has progressed past an onset point, the shift grows linearly with
 //!   the sender's further progress and reaches the rule's gain at the sender's thPEP; the
-//!   further back the sender, the earlier this leg lifts. Ipsilaterally the onset moves from
+//!   further back the sender, the earlier this leg lifts. Progress is measured over the power
+//!   stroke the sender is making, from its thAEP to its thPEP as the rules have shifted them
+//!   ([`stance_progress`]). Ipsilaterally the onset moves from
 //!   late in the sender's stance at slow walking to early at fast walking (Dean 1991c;
 //!   Walknet): the caudal leg then lifts about one return stroke before its rostral neighbour,
 //!   which is the back-to-front wave. Contralaterally the onset is mid-stance, which makes the
@@ -133,7 +135,8 @@ pub struct Signal {
     pub since_touchdown: f64,
     /// Tarsus x, body frame.
     pub x: f64,
-    /// Progress through its own power stroke, 0 at its unshifted thAEP, 1 at its thPEP.
+    /// Progress through its own power stroke, from 0 at its thAEP to 1 at its thPEP, both
+    /// as now in force (see [`stance_progress`]).
     pub progress: f64,
     /// Its unshifted thPEP.
     pub pep: f64,
@@ -161,7 +164,7 @@ pub struct Signal {
 ///   for 94 ms from 22 ms after the sender's touchdown (Walknet's pulse comes later, suiting
 ///   its slower walking). The contralateral pulse comes later at slower walking: its delay
 ///   grows by `rule2_contra_lag` = 8 mm over the walking speed, less its value at
-///   `fast_speed` (22 ms at 100 mm/s, 0.1 s at 50, 0.34 s at 20, 0.74 s at 10 mm/s), so that
+///   `rule2_contra_from` (22 ms at 100 mm/s, 0.1 s at 50, 0.34 s at 20, 0.74 s at 10 mm/s), so that
 ///   it falls at about the same point of the sender's stance at every speed, as Walknet's
 ///   0.27 s does at its slow walking. With the fixed delay the pulse came so soon after the
 ///   sender's touchdown at slow walking that it made the receiver lift right after the
@@ -171,9 +174,17 @@ pub struct Signal {
 ///   5–12 mm, and the delay as lag/v alone; 8 mm was best at 15–100 mm/s together);
 /// - rule 3, graded: up to +1.24 L ipsilateral at the sender's thPEP (Walknet +0.4 L as a
 ///   step; the ramp gives about half of its gain on average), up to +0.37 L contralateral
-///   (Walknet +0.3 L). Ipsilateral onset at 0.4 of the sender's stance at rest, falling
-///   linearly to 0.29 at 100 mm/s, so that the caudal leg lifts about one return stroke
-///   before its rostral neighbour at every speed. Contralateral onset at 0.14;
+///   (Walknet +0.3 L). Ipsilateral onset at 0.6 of the sender's stance at rest, falling
+///   linearly to 0.29 at 60 mm/s and staying there, so that the caudal leg lifts about one
+///   return stroke before its rostral neighbour at every speed. Contralateral onset at 0.14.
+///   Both ends of the ipsilateral onset were chosen after progress came to be measured over
+///   the sender's actual stance ([`stance_progress`]), on the recovery from arbitrary starts
+///   (seeds 4000–4059, 5000–5059 and 6000–6059, every 5 mm/s) and the support from the
+///   default start (seeds 4000–4019 and 5000–5019): slow onset tried 0.4–0.7 (0.6 and 0.65
+///   best; at 0.4 no start kept one step pattern at 5 mm/s), the speed where it reaches
+///   0.29 tried at 40, 50, 60, 70 and 100 mm/s (at 100, as before, ipsilateral neighbours
+///   swung together after some starts at 35–65 mm/s; 60 had the fewest abnormal starts,
+///   5 of 3,600);
 /// - rule 4: the receiver's thAEP moves by 0.27 of the sender's displacement from its thPEP,
 ///   limited to ±L/4.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -228,10 +239,10 @@ impl Default for Coordination {
             rule2_contra_from: 100.0,
             rule3_ipsi: RulePath::on(1.24),
             rule3_contra: RulePath::on(0.37),
-            rule3_onset_slow: 0.4,
+            rule3_onset_slow: 0.6,
             rule3_onset_fast: 0.29,
             rule3_contra_onset: 0.14,
-            fast_speed: 100.0,
+            fast_speed: 80.0,
             rule4: RulePath::on(0.27),
             min_stance: 1.0 / 6.0,
             graph: NeighbourGraph::default(),
@@ -396,6 +407,25 @@ impl Coordination {
         } else {
             0.0
         }
+    }
+}
+
+/// A leg's progress through its power stroke at tarsus x: 0 at its thAEP, 1 at its thPEP,
+/// both as now in force (shifted by the rules), clamped to [0, 1].
+///
+/// Rule 3 reads it, so that its drive reaches the rule's gain as the sender comes to the end
+/// of the power stroke it is actually making. Measured against the unshifted plan instead (as
+/// before), a sender whose steps the rules shorten never got far into its "progress": at slow
+/// walking the middle legs, lifted early by rule 3 from the front legs, stepped about 10 mm of
+/// their 16, so their rule 3 drive on the hind legs stayed weak; the hind legs ran on to their
+/// own thPEP and slipped a step against the others now and then, and no start (not even the
+/// default) kept one step pattern below 20 mm/s.
+pub fn stance_progress(x: f64, th_aep: f64, th_pep: f64) -> f64 {
+    let span = th_aep - th_pep;
+    if span > 0.0 {
+        ((th_aep - x) / span).clamp(0.0, 1.0)
+    } else {
+        1.0
     }
 }
 

@@ -193,9 +193,10 @@ impl From<ScenarioError> for StartError {
 
 /// Stance progress of each leg in the default start (0 at thAEP, 1 at thPEP; negative: ahead
 /// of thAEP, where rule 4 put the touchdown): the moment L1 is about to lift in the model's
-/// own noise-free walk at 20 mm/s, L2 and R3 having just touched down (read off a run of
-/// `Scenario { speed: 20.0, variability: 0.0, .. }` after 10 s).
-const DEFAULT_START: [f64; 6] = [0.72, -0.11, 0.0, 0.57, 0.64, -0.14];
+/// own noise-free walk at 20 mm/s, L2 having just touched down, L3 before it and R1 before
+/// that (read off a run of `Scenario { speed: 20.0, variability: 0.0, .. }` after 10 s; read
+/// again whenever the rules change the walk: started from it, the walk repeats it).
+const DEFAULT_START: [f64; 6] = [0.74, -0.11, 0.03, 0.28, 0.36, 0.49];
 
 impl Simulation {
     /// Sets up the scenario at t = 0: every leg in its power stroke on the ground at its start
@@ -530,7 +531,7 @@ impl Simulation {
             swinging: !leg.contact,
             since_touchdown: leg.since_touchdown,
             x: leg.pos.x,
-            progress: ((plan.aep - leg.pos.x) / plan.length()).clamp(0.0, 1.0),
+            progress: crate::coordination::stance_progress(leg.pos.x, leg.th_aep, leg.th_pep),
             pep: plan.pep,
             foothold: leg.foothold,
         }
