@@ -84,22 +84,18 @@ pub fn allowed((lo, hi): (f64, f64), unit: &str) -> String {
     }
 }
 
-/// Why walking speed stops at 100 mm/s, and what holds at its slow end, for messages.
+/// Why walking speed stops at 100 mm/s, for messages.
 pub const SPEED_LIMIT_REASON: &str = "faster, the power stroke becomes hardly longer than the \
     return stroke, so that fewer than three legs would carry the body at times and the gait \
-    breaks down; below 20 mm/s the coordination stays normal, but after a random start the \
-    hind legs slip a step against the front legs now and then, so that no one step pattern \
-    returns there";
+    breaks down";
 
 /// Walking speed of the body. The default is a slow walk, in the wave gait of Fig. 3. The top
 /// is where the model's gait stays normal and statically stable with the animal's step-to-step
 /// variability (see [`SPEED_LIMIT_REASON`] and the tests in `tests/speed_and_gait.rs`,
-/// `tests/stability.rs`); it is already a tripod there. At the bottom, below 20 mm/s, random
-/// starts keep normal coordination (no ipsilateral neighbours swinging together, the two sides
-/// alternating) but do not all come back to one step pattern: of 60 starts 0 at 5 and 10 mm/s and
-/// 46 at 15 mm/s do, against 54–60 at every 5 mm/s from 20 mm/s up (`tests/arbitrary_start.rs`,
-/// `UNIQUE_PATTERN_FROM`). The range keeps the slow band, since the walk there is normal; the
-/// reason text says what it lacks.
+/// `tests/stability.rs`); it is already a tripod there. The whole range walks: from 5 mm/s up
+/// random and contralateral-equal starts come back to the default step pattern (at least 57
+/// of 60 test starts at every 5 mm/s, `tests/arbitrary_start.rs`), and the default walk keeps
+/// its support at every 10 mm/s to 90 mm/s (`tests/stability.rs`). 0 is standing.
 pub const SPEED: Control = Control {
     field: "speed",
     key: "s",
