@@ -20,7 +20,9 @@ const GOLDEN_V1: &[(&str, &str)] = &[
     ("fig4b", "v1&s=50&seed=3&st=contra"),
     ("fig5", "v1&s=20&t=obstacle:60:20:4"),
     ("fig6", "v1"),
-    ("rule1-off", "v1&off=1"),
+    // The rule 1 experiment walks at 20 mm/s, where its effect shows (see the preset); links
+    // to the old preset still open it.
+    ("rule1-off", "v1&s=20&off=1"),
     ("no-targeting", "v1&off=4"),
     ("rough", "v1&s=30&t=rough:2:12:5"),
 ];
@@ -35,7 +37,7 @@ const GOLDEN: &[(&str, &str)] = &[
     ("fig4b", "v2&s=50&seed=3&st=contralateral-equal"),
     ("fig5", "v2&s=20&t=obstacle:60:20:4"),
     ("fig6", "v2"),
-    ("rule1-off", "v2&off=1"),
+    ("rule1-off", "v2&s=20&off=1"),
     ("no-targeting", "v2&off=4"),
     ("rough", "v2&s=30&t=rough:2:12:5"),
 ];

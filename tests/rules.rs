@@ -175,3 +175,24 @@ fn without_rule_3c_the_sides_stop_alternating() {
 fn without_rule_4_touchdowns_scatter() {
     check("4", Measure::TargetingScatter, [20.0, 80.0], TEST_SEEDS);
 }
+
+/// The page's rule 1 experiment (the `rule1-off` preset, 20 mm/s) shows what its caption
+/// says within its first 10 s: ipsilateral neighbours swing together, after every one of 20
+/// seeds, and never with the same seeds and rule 1 on.
+#[test]
+fn the_rule_1_experiment_shows_neighbours_swinging_together() {
+    let preset = carausius_sim::presets::PRESETS
+        .iter()
+        .find(|p| p.id == "rule1-off")
+        .expect("the rule 1 experiment");
+    for seed in 0..SEEDS {
+        let mut off = (preset.scenario)();
+        off.seed = seed;
+        off.duration = 10.0;
+        let mut on = off.clone();
+        on.coordination.rule1.enabled = true;
+        let overlaps = |s: &Scenario| GaitMetrics::compute(&record(s), 0.0).ipsilateral_overlaps;
+        assert!(overlaps(&off) > 0, "seed {seed}: no overlap without rule 1");
+        assert_eq!(overlaps(&on), 0, "seed {seed}: overlaps with rule 1");
+    }
+}

@@ -181,8 +181,12 @@ pub const PRESETS: &[Preset] = &[
         id: "rule1-off",
         name: "Experiment: rule 1 off",
         caption: "Without rule 1 nothing stops a leg from lifting while the leg behind it swings: neighbours swing together and the wave breaks.",
+        // 20 mm/s, the slow wave: there, without rule 1, ipsilateral neighbours swing together
+        // within a few seconds (10 times in 20 s from the default start). At 40–50 mm/s rule 3
+        // alone keeps the order most of the time (0–2 times in 20 s, seeds 4000–4009), so the
+        // experiment shows little there.
         scenario: || {
-            let mut s = walk(40.0);
+            let mut s = walk(20.0);
             s.coordination.rule1.enabled = false;
             s.coordination.rule1_contra.enabled = false;
             s
