@@ -271,9 +271,10 @@ mod tests {
 
     #[test]
     fn the_text_names_exactly_the_rules_that_acted() {
+        // With the legs' variability (the default): noise-free at 40 mm/s rule 3 alone keeps
+        // each side's order, and rule 1 never holds a lift-off back.
         let s = Scenario {
             speed: 40.0,
-            variability: 0.0,
             ..Scenario::default()
         };
         let trace = run(&s);
@@ -289,7 +290,8 @@ mod tests {
             // thAEP's rule 4 has no part in a lift-off.
             assert_eq!(w.parts[6], 0.0);
         }
-        // At 40 mm/s lift-offs are brought forward by rules 2 and 3 and held back by rule 1.
+        // At 40 mm/s lift-offs are brought forward by rules 2 and 3 and now and then held back
+        // by rule 1.
         for k in [0, 2, 4] {
             assert!(by_rule[k] > 0, "{by_rule:?}");
         }
