@@ -9,6 +9,10 @@ step() { printf '\n==> %s\n' "$*"; }
 step "tools"
 scripts/install-tools.sh test
 export CHROMEDRIVER=/usr/bin/chromedriver
+# wasm-bindgen's test runner gives a browser test binary 20 s in all (the browser's start
+# included) and chromedriver 5 s to start: tight on a fresh or loaded machine, so more here.
+export WASM_BINDGEN_TEST_TIMEOUT="${WASM_BINDGEN_TEST_TIMEOUT:-300}"
+export WASM_BINDGEN_TEST_DRIVER_TIMEOUT="${WASM_BINDGEN_TEST_DRIVER_TIMEOUT:-30}"
 
 step "format"
 cargo fmt --all -- --check

@@ -1,12 +1,36 @@
 // Opening the built page in Debian's Chromium for the end-to-end tests: one home for the
-// browser's flags, the console watch and the page's test bindings.
+// browser's flags, the slow-machine mode, the console watch and the page's test bindings.
+//
+// Slow-machine mode: CARAUSIUS_E2E_CPU_THROTTLE=4 (any rate ≥ 1) has every page opened here
+// run its main thread that many times slower (Chrome's CPU throttling, as DevTools does), the
+// way to check that a test does not depend on how fast the machine runs the page:
+//
+//   (cd tests/e2e && CARAUSIUS_E2E_CPU_THROTTLE=4 npm test)
+//
+// A test that asserts on the simulated walk (time, steps, metrics, texts, poses, pixels of the
+// insect) gets there by deterministic means: paused, then `carausius_run_to(t)` (or
+// `carausius_classroom_run_to`), or by waiting for the condition itself (`waitForFunction`), never by
+// a wall-clock wait. Only the tests that measure speed by design (frame budget, scrub cost)
+// read the clock, and they compare within one run.
 
 import { chromium } from 'playwright-core';
 
-/// Opens `base` in a browser with WebGPU (`webgpu`) or without it (`webgl`, which also asks for
-/// WebGL2 with `?renderer=webgl` unless `force` is false), once its 3D view has started.
-export async function open(base, backend, query = '', hash = '', { args = [], init = null, viewport = { width: 1280, height: 1000 }, force = true } = {}) {
-  const browser = await chromium.launch({
+/// The CPU throttling rate of the slow-machine mode (1: none).
+export const throttle = (() => {
+  const v = process.env.CARAUSIUS_E2E_CPU_THROTTLE;
+  if (v === undefined || v === '') return 1;
+  const rate = Number(v);
+  if (!Number.isFinite(rate) || rate < 1) throw new Error(`CARAUSIUS_E2E_CPU_THROTTLE=${v}: a rate of 1 or more`);
+  return rate;
+})();
+
+/// How long a test waits for a condition of the page before it fails, ms: generous, and longer
+/// in the slow-machine mode (a passing test waits only until the condition holds).
+export const patience = 30000 * throttle;
+
+/// Launches Chromium for `backend` (`webgpu` adds the flags of WebGPU, `webgl` none).
+export function launch(backend = 'webgl', args = []) {
+  return chromium.launch({
     executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
     headless: true,
     args: [
@@ -20,22 +44,55 @@ export async function open(base, backend, query = '', hash = '', { args = [], in
       ...args,
     ],
   });
-  const page = await browser.newPage({ viewport });
+}
+
+/// A fresh page in its own context of `browser` (with the context `options`), throttled in the
+/// slow-machine mode, its console errors collected into `errors` and its requests' paths into
+/// `downloads`.
+export async function newPage(browser, options = {}, { init = null } = {}) {
+  const context = await browser.newContext(options);
+  const page = await context.newPage();
+  if (throttle > 1) {
+    const cdp = await context.newCDPSession(page);
+    await cdp.send('Emulation.setCPUThrottlingRate', { rate: throttle });
+  }
+  page.setDefaultTimeout(patience);
   if (init) await page.addInitScript(init);
   const errors = [], downloads = [];
   page.on('request', (r) => downloads.push(new URL(r.url()).pathname));
   page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
   page.on('pageerror', (e) => errors.push(e.message));
+  return { context, page, errors, downloads };
+}
+
+/// Waits until the page (or frame) has started: its 3D view started or given up, the loading
+/// note gone, the test bindings there.
+export const ready = (page) => page.waitForFunction(() => {
+  const r = document.getElementById('renderer')?.textContent ?? '';
+  return !r.includes('starting') && !document.getElementById('loading') && window.wasmBindings;
+}, null, { timeout: patience });
+
+/// Waits for `n` animation frames of the page (what a command changed is drawn on the next).
+export const frames = (page, n = 3) => page.evaluate((n) => new Promise((resolve) => {
+  const next = (k) => (k === 0 ? resolve() : requestAnimationFrame(() => next(k - 1)));
+  next(n);
+}), n);
+
+/// Opens `base` in a browser with WebGPU (`webgpu`) or without it (`webgl`, which also asks for
+/// WebGL2 with `?renderer=webgl` unless `force` is false), once its 3D view has started.
+export async function open(base, backend, query = '', hash = '', { args = [], init = null, viewport = { width: 1280, height: 1000 }, force = true } = {}) {
+  const browser = await launch(backend, args);
+  const { page, errors, downloads } = await newPage(browser, { viewport }, { init });
   const q = [backend === 'webgl' && force ? 'renderer=webgl' : '', query].filter(Boolean).join('&');
   await page.goto(base + (q ? `?${q}` : '') + hash);
-  await page.waitForFunction(() => {
-    const r = document.getElementById('renderer')?.textContent ?? '';
-    return !r.includes('starting') && !document.getElementById('loading');
-  }, null, { timeout: 30000 });
+  await ready(page);
   const state = () => page.evaluate(() => window.wasmBindings.carausius_state());
   const at = (what) => page.evaluate((w) => window.wasmBindings.carausius_screen_position(w), what);
   const forward = (s) => page.evaluate((x) => window.wasmBindings.carausius_fast_forward(x), s);
-  return { browser, page, errors, state, at, forward, downloads };
+  const runTo = (t) => page.evaluate((x) => window.wasmBindings.carausius_run_to(x), t);
+  /// Pauses the walk (with the Play button, whatever has the focus) unless it is paused.
+  const pause = async () => { if ((await state()).playing) await page.evaluate(() => document.getElementById('play').click()); };
+  return { browser, page, errors, state, at, forward, runTo, pause, downloads };
 }
 
 /// The points [x, y] of an SVG path written as `M x,y L x,y …`.

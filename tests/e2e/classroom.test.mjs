@@ -10,8 +10,8 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { chromium } from 'playwright-core';
 import { dist, serve } from './serve.mjs';
+import { launch, newPage, ready, frames, patience } from './browser.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const lessonsDir = path.resolve(here, '../../lessons');
@@ -23,27 +23,14 @@ before(async () => {
   assert.ok(fs.existsSync(path.join(dist, 'index.html')), 'dist/ is built (scripts/build-page.sh)');
   server = await serve();
   base = `http://127.0.0.1:${server.address().port}/`;
-  browser = await chromium.launch({
-    executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
-    headless: true,
-    args: ['--no-sandbox', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'],
-  });
+  browser = await launch('webgl');
   if (shots) fs.mkdirSync(shots, { recursive: true });
 });
 after(async () => { await browser?.close(); server?.close(); });
 
-const ready = (page) => page.waitForFunction(() => {
-  const r = document.getElementById('renderer')?.textContent ?? '';
-  return !r.includes('starting') && !document.getElementById('loading') && window.wasmBindings;
-}, null, { timeout: 30000 });
-
-/// A fresh page (own context) at `url`, WebGL2 unless the options say otherwise.
+/// A fresh page (own context, `browser.mjs`) at `url`, with the context `options`.
 async function open(url, options = {}) {
-  const context = await browser.newContext({ viewport: { width: 1280, height: 1000 }, ...options });
-  const page = await context.newPage();
-  const errors = [];
-  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
-  page.on('pageerror', (e) => errors.push(e.message));
+  const { context, page, errors } = await newPage(browser, { viewport: { width: 1280, height: 1000 }, ...options });
   await page.goto(url);
   await ready(page);
   return { context, page, errors };
@@ -145,7 +132,7 @@ test('a lesson: every step sets up its experiment, and the link to step 3 opens 
       assert.ok(s.a.t < 1.5, `step ${k + 1} starts from t = 0`);
       await pause(page);
       await runTo(page, step.watch_at + 0.05);
-      await page.waitForTimeout(50);
+      await frames(page);
       assert.match(await page.getAttribute('#lesson-watch', 'class'), /now/, `step ${k + 1}: the moment to watch`);
       if (k === 2) {
         await page.click('#lesson-answer summary');
@@ -182,16 +169,15 @@ test('embed: the view plays inside an <iframe> of another origin and asks for no
     assert.doesNotMatch(src, /lesson=/, 'the embed shows the experiment, not the lesson');
     assert.ok((await page.inputValue('#share-link')).includes('lesson=paper&step=3'));
   } finally { await context.close(); }
-  const course = await browser.newContext({ viewport: { width: 900, height: 800 } });
+  const { context: course, page: page2 } = await newPage(browser, { viewport: { width: 900, height: 800 } });
   const requests = [];
   course.on('request', (r) => requests.push(r.url()));
-  const page2 = await course.newPage();
   try {
     await page2.goto(other);
     const frame = await (await page2.waitForSelector('iframe')).contentFrame();
     await ready(frame);
     const t0 = (await frame.evaluate(() => window.wasmBindings.carausius_state())).t;
-    await page2.waitForTimeout(800);
+    await frame.waitForFunction((t0) => window.wasmBindings.carausius_state().t > t0, t0, { timeout: patience }).catch(() => {});
     const t1 = (await frame.evaluate(() => window.wasmBindings.carausius_state())).t;
     assert.ok(t1 > t0, `it plays: ${t0} → ${t1}`);
     assert.equal(await frame.isVisible('#view'), true);
@@ -249,19 +235,20 @@ test('a phone: the 3D view in the first screen, controls in a drawer, a leg held
     assert.deepEqual(small, [], 'text ≥ 12 px and targets ≥ 24 px');
     await page.tap('#drawer');
     await page.evaluate(() => document.getElementById('play').click());
-    await page.waitForTimeout(200);
+    await runTo(page, 4); // one pose for every run
+    await frames(page);
     const [x, y] = await page.evaluate(() => window.wasmBindings.carausius_screen_position('L2'));
     const c = await page.$eval('#view', (e) => e.getBoundingClientRect().toJSON());
     const at = { x: c.left + x, y: c.top + y };
     await page.touchscreen.tap(at.x, at.y);
-    await page.waitForTimeout(200);
+    await frames(page);
     assert.deepEqual((await page.evaluate(() => window.wasmBindings.carausius_state())).held, [], 'a tap holds no leg');
     const cdp = await context.newCDPSession(page);
     const touch = (type) => cdp.send('Input.dispatchTouchEvent', { type, touchPoints: type === 'touchEnd' ? [] : [{ x: at.x, y: at.y }] });
     await touch('touchStart');
     await page.waitForTimeout(700);
     await touch('touchEnd');
-    await page.waitForTimeout(200);
+    await page.waitForFunction(() => window.wasmBindings.carausius_state().held.length > 0, null, { timeout: patience }).catch(() => {});
     assert.deepEqual((await page.evaluate(() => window.wasmBindings.carausius_state())).held, ['L2'], 'a long press holds the leg');
     if (shots) await page.screenshot({ path: path.join(shots, 'phone.png') });
     assert.deepEqual(errors, []);
@@ -279,7 +266,7 @@ test('reduced motion starts paused; a dark scheme is dark and passes axe; the ca
     const before = await page.evaluate(() => window.wasmBindings.carausius_screen_position('body'));
     await page.keyboard.press('ArrowLeft');
     await page.keyboard.press('+');
-    await page.waitForTimeout(100);
+    await frames(page);
     const afterKeys = await page.evaluate(() => window.wasmBindings.carausius_screen_position('body'));
     assert.notDeepEqual(afterKeys, before, 'arrow and + keys turn and zoom the view');
     assert.equal((await page.evaluate(() => window.wasmBindings.carausius_state())).t, s.t, 'arrows on the view do not step the walk');
@@ -296,7 +283,7 @@ test('the full page passes axe', async () => {
     await pause(page);
     await page.evaluate(() => window.wasmBindings.carausius_run_to(6));
     const pattern = /^(wave|tetrapod|tripod|irregular) gait; .* lift in turn; \d legs? in swing at most/;
-    await page.waitForFunction((re) => new RegExp(re).test(document.getElementById('step-pattern-text').textContent), pattern.source, { timeout: 10000 }).catch(() => {});
+    await page.waitForFunction((re) => new RegExp(re).test(document.getElementById('step-pattern-text').textContent), pattern.source, { timeout: patience }).catch(() => {});
     const text = await page.textContent('#step-pattern-text');
     assert.match(text, pattern);
     assert.equal(await page.getAttribute('#step-pattern', 'role'), 'img');
@@ -309,18 +296,23 @@ test('offline: with the network cut after the first load, a reload still works',
   const { context, page, errors } = await open(base + '#v2&s=60');
   try {
     await page.evaluate(() => navigator.serviceWorker.ready);
+    // Until the worker keeps every file of the page's own that it loaded (index.html names them).
     await page.waitForFunction(async () => {
       const names = await caches.keys();
       if (!names.length) return false;
-      const keys = await (await caches.open(names[0])).keys();
-      return keys.some((r) => r.url.endsWith('.wasm'));
-    }, null, { timeout: 20000 });
-    await page.waitForTimeout(500);
+      const cache = await caches.open(names[0]);
+      const keys = await cache.keys();
+      const loaded = [location.href.split('#')[0], ...performance.getEntriesByType('resource')
+        .filter((e) => new URL(e.name).origin === location.origin && (e.responseStatus ?? 200) === 200)
+        .map((e) => e.name)];
+      const kept = await Promise.all(loaded.map((u) => cache.match(u)));
+      return keys.some((r) => r.url.endsWith('.wasm')) && kept.every(Boolean);
+    }, null, { timeout: patience });
     await context.setOffline(true);
     await page.reload();
     await ready(page);
     const t0 = (await page.evaluate(() => window.wasmBindings.carausius_state())).t;
-    await page.waitForTimeout(600);
+    await page.waitForFunction((t0) => window.wasmBindings.carausius_state().t > t0, t0, { timeout: patience }).catch(() => {});
     const s = await page.evaluate(() => window.wasmBindings.carausius_state());
     assert.ok(s.t > t0, 'it walks offline');
     assert.match(s.link, /s=60/);

@@ -10,7 +10,7 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
 import { dist, serve } from './serve.mjs';
-import { open as openPage, points } from './browser.mjs';
+import { open as openPage, points, frames, patience } from './browser.mjs';
 
 let server, base;
 before(async () => {
@@ -22,9 +22,6 @@ after(() => server?.close());
 
 /// The page served here, with WebGPU or WebGL2 (`browser.mjs`).
 const open = (backend, options) => openPage(base, backend, '', '', options);
-
-/// Waits for a few animation frames (the page scrubs and draws on the next one).
-const frames = (page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => requestAnimationFrame(r)))));
 
 for (const backend of ['webgpu', 'webgl']) {
   test(`${backend}: scrubbing to a hold shows the held leg flat in the step pattern and in place in 3D; go on; back to live`, async () => {
@@ -173,7 +170,7 @@ for (const backend of ['webgpu', 'webgl']) {
       assert.ok(s.t >= from && s.t < from + 1, `going on from ${from}: ${s.t}`);
       assert.ok(s.held.includes('R2'), 'the hold made before that moment stays');
       assert.match(await page.textContent('#status'), /going on from t = /);
-      await page.waitForTimeout(500);
+      await page.waitForFunction((t) => window.wasmBindings.carausius_state().t > t, s.t, { timeout: patience }).catch(() => {});
       assert.ok((await state()).t > s.t, 'walking on');
       assert.deepEqual(errors, [], 'no console errors');
     } finally { await browser.close(); }

@@ -11,7 +11,7 @@ import path from 'node:path';
 import zlib from 'node:zlib';
 import { fileURLToPath } from 'node:url';
 import { dist, serve } from './serve.mjs';
-import { open as openPage } from './browser.mjs';
+import { open as openPage, frames, patience } from './browser.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const artifacts = path.join(here, 'artifacts');
@@ -68,19 +68,23 @@ after(() => {
 });
 
 /// Waits until the page shows its run fingerprint (computed a few steps per frame).
-const hex = (p) => p.waitForFunction(() => /^[0-9a-f]{16}$/.test(document.getElementById('fingerprint').textContent), null, { timeout: 20000 });
+const hex = (p) => p.waitForFunction(() => /^[0-9a-f]{16}$/.test(document.getElementById('fingerprint').textContent), null, { timeout: patience });
+
+/// Waits until the page function `condition(arg)` holds.
+const until = (p, condition, arg) => p.waitForFunction(condition, arg, { timeout: patience });
 
 const traceLengths = (page) => page.$$eval('#step-pattern path.leg-trace', (ps) => ps.map((p) => p.getAttribute('d').length));
 
 for (const backend of ['webgpu', 'webgl']) {
   test(`${backend}: loads without console errors and draws the insect`, async () => {
-    const { browser, page, errors, state, at } = await open(backend);
+    const { browser, page, errors, state, at, pause, runTo } = await open(backend);
     try {
-      await page.waitForTimeout(1500);
       const s = await state();
       assert.equal(s.renderer, backend === 'webgpu' ? 'WebGPU' : 'WebGL2');
-      await page.keyboard.press(' '); // pause, so the screenshot and the projection agree
-      await page.waitForTimeout(200);
+      // Paused (so that the screenshot and the projection agree) at one pose for every run.
+      await pause();
+      await runTo(2);
+      await frames(page);
       const shot = decodePng(await page.locator('#view').screenshot());
       fs.writeFileSync(path.join(artifacts, `view-${backend}.png`), await page.locator('#view').screenshot());
       const [x, y] = await at('body');
@@ -107,22 +111,28 @@ for (const backend of ['webgpu', 'webgl']) {
   });
 
   test(`${backend}: six leg traces grow while playing and stop while paused`, async () => {
-    const { browser, page, errors } = await open(backend);
+    const { browser, page, errors, state } = await open(backend);
     try {
       assert.equal((await traceLengths(page)).length, 6);
       const a = await traceLengths(page);
-      await page.waitForTimeout(800);
+      // Growing: every trace longer than it was, however many frames that takes.
+      await until(page, (a) => [...document.querySelectorAll('#step-pattern path.leg-trace')]
+        .every((p, i) => p.getAttribute('d').length > a[i]), a);
       const b = await traceLengths(page);
       assert.ok(b.every((v, i) => v > a[i]), `traces grow: ${a} → ${b}`);
       await page.keyboard.press(' ');
-      await page.waitForTimeout(300);
+      await until(page, () => !window.wasmBindings.carausius_state().playing);
+      await frames(page);
       const c = await traceLengths(page);
       const clock = await page.textContent('#clock');
-      await page.waitForTimeout(800);
+      // Paused for 60 frames (while playing, every frame advances the walk).
+      const t = (await state()).t;
+      await frames(page, 60);
+      assert.equal((await state()).t, t, 'paused time stays');
       assert.deepEqual(await traceLengths(page), c, 'paused traces stay');
       assert.equal(await page.textContent('#clock'), clock);
       await page.keyboard.press('ArrowRight');
-      await page.waitForTimeout(100);
+      await until(page, (c) => document.getElementById('clock').textContent !== c, clock).catch(() => {});
       assert.notEqual(await page.textContent('#clock'), clock, 'single step advances');
       assert.deepEqual(errors, []);
     } finally { await browser.close(); }
@@ -146,7 +156,7 @@ test('the loader: the WebGPU bundle where WebGPU works, the WebGL2 bundle otherw
       assert.match(wasm[0], bundle, `${backend} ?${query}`);
       if (renderer) {
         assert.equal((await state()).renderer, renderer, `${backend} ?${query}`);
-        await page.waitForFunction(() => /^[0-9a-f]{16}$/.test(document.getElementById('fingerprint').textContent), null, { timeout: 30000 });
+        await hex(page);
         fingerprints.push(await page.textContent('#fingerprint'));
         assert.deepEqual(errors, []);
       }
@@ -157,12 +167,10 @@ test('the loader: the WebGPU bundle where WebGPU works, the WebGL2 bundle otherw
 });
 
 test('presets: Fig. 3a walks in a tripod, Fig. 4b slower in a tetrapod', async () => {
-  const { browser, page, errors, state } = await open('webgpu');
+  const { browser, page, errors, runTo, pause } = await open('webgpu');
   try {
     // Paused and run to a set simulated time, so that the metrics' window does not depend on how
     // fast the page got there.
-    const runTo = (t) => page.evaluate((x) => window.wasmBindings.carausius_run_to(x), t);
-    const pause = async () => { if ((await state()).playing) await page.click('#play'); };
     await page.selectOption('#preset', 'fig3a');
     await pause();
     await runTo(9);
@@ -180,17 +188,17 @@ test('presets: Fig. 3a walks in a tripod, Fig. 4b slower in a tetrapod', async (
 });
 
 test('switching rule 1 off changes the pattern', async () => {
-  const { browser, page, errors, state, forward } = await open('webgpu');
+  const { browser, page, errors, state, runTo, pause } = await open('webgpu');
   try {
-    await page.keyboard.press(' ');
-    await forward(8);
-    await page.waitForTimeout(700);
+    // Paused, and the metrics read at set simulated times: 8 s with every rule, and 8 s after
+    // rule 1 is switched off.
+    await pause();
+    await runTo(8);
     const before = (await state()).metrics;
     assert.equal(before.ipsilateral_overlaps, 0);
     await page.uncheck('#rule1');
     await page.uncheck('#rule1-contra');
-    await forward(8);
-    await page.waitForTimeout(700);
+    await runTo(16);
     const afterOff = (await state()).metrics;
     const phases = (m) => m.legs.map((l) => l.phase);
     const moved = Math.max(...phases(afterOff).map((p, i) => Math.min(Math.abs(p - phases(before)[i]), 1 - Math.abs(p - phases(before)[i]))));
@@ -200,15 +208,17 @@ test('switching rule 1 off changes the pattern', async () => {
 });
 
 test('a click on a leg in the 3D view holds that leg', async () => {
-  const { browser, page, errors, state, at } = await open('webgpu');
+  const { browser, page, errors, state, at, pause, runTo } = await open('webgpu');
   try {
-    await page.keyboard.press(' ');
+    // Paused at one pose for every run, in the side view.
+    await pause();
+    await runTo(2);
     await page.click('#view-side');
-    await page.waitForTimeout(200);
+    await frames(page);
     const [x, y] = await at('R2');
     const box = await page.locator('#view').boundingBox();
     await page.mouse.click(box.x + x, box.y + y);
-    await page.waitForTimeout(100);
+    await until(page, () => window.wasmBindings.carausius_state().held.length > 0).catch(() => {});
     const s = await state();
     assert.ok(s.held.includes('R2'), `held: ${s.held}`);
     assert.match(await page.textContent('#status'), /R2 held/);
@@ -231,7 +241,9 @@ for (const backend of ['webgpu', 'webgl']) {
       // single bundle of both backends was, 949 KB (issue 12), the classroom features included.
       const limitKb = backend === 'webgpu' ? 300 : 949;
       assert.ok(gz <= limitKb * 1024, `${backend} visit downloads ${f.visit_wasm_js_gzip_kb} KB gzipped (limit ${limitKb} KB)`);
+      // The frame figures over 4 s of the walk, and at least 30 frames.
       await page.waitForTimeout(4000);
+      await until(page, () => window.wasmBindings.carausius_state().frames >= 30);
       const s = await state();
       f.first_insect_frame_ms = Math.round(s.first_insect_frame_ms);
       f.wasm_step_ns = Number((await page.evaluate(() => window.wasmBindings.carausius_bench_step(200000))).toFixed(1));
@@ -266,7 +278,6 @@ test('a link carries the experiment: same controls and same fingerprint in a fre
     await first.page.fill('#gain-rule3', '0.4');
     await first.page.dispatchEvent('#gain-rule3', 'change');
     await first.page.selectOption('#terrain', 'obstacle');
-    await first.page.waitForTimeout(800);
     await first.page.click('#copy-link');
     link = await first.page.inputValue('#link');
     await hex(first.page);
@@ -281,7 +292,6 @@ test('a link carries the experiment: same controls and same fingerprint in a fre
   const second = await open('webgl', '', new URL(link).hash);
   try {
     const p = second.page;
-    await p.waitForTimeout(800);
     await hex(p);
     assert.equal(await p.inputValue('#speed'), '70');
     assert.equal(await p.isChecked('#rule2'), false);
@@ -299,18 +309,19 @@ test('live changes are in the link: a fresh page replays the run, same fingerpri
   let link, fingerprint, t, steps;
   try {
     const p = first.page;
-    await p.waitForTimeout(700);
+    // Paused, the changes made at set simulated times (the hold at one pose for every run).
+    await first.pause();
+    await first.runTo(2);
     await p.$eval('#speed', (e) => { e.value = '70'; e.dispatchEvent(new Event('input')); });
-    await p.waitForTimeout(500);
+    await first.runTo(2.5);
     await p.uncheck('#rule2');
-    await p.waitForTimeout(300);
-    await p.click('#play'); // pause (space would toggle the focused checkbox)
+    await first.runTo(3);
     await p.click('#view-side');
-    await p.waitForTimeout(200);
+    await frames(p);
     const [x, y] = await first.at('R2');
     const box = await p.locator('#view').boundingBox();
     await p.mouse.click(box.x + x, box.y + y);
-    await p.waitForTimeout(100);
+    await until(p, () => /R2 held/.test(document.getElementById('status').textContent)).catch(() => {});
     assert.match(await p.textContent('#status'), /R2 held/);
     await first.forward(5);
     await p.click('#copy-link');
@@ -345,21 +356,21 @@ test('live changes are in the link: a fresh page replays the run, same fingerpri
 test('a mangled link shows a warning and a working default run', async () => {
   const { browser, page, errors, state } = await open('webgl', '', '#v1&s=abc&t=lava:1&g2=9');
   try {
-    await page.waitForTimeout(600);
+    await page.waitForSelector('#warning', { state: 'visible' }).catch(() => {});
     assert.equal(await page.isHidden('#warning'), false);
     const w = await page.textContent('#warning');
     assert.match(w, /s=abc/);
     assert.match(w, /t=lava/);
     assert.match(w, /rule2_ipsi\.gain.*clamped/);
     const t0 = (await state()).t;
-    await page.waitForTimeout(500);
+    await until(page, (t0) => window.wasmBindings.carausius_state().t > t0, t0).catch(() => {});
     assert.ok((await state()).t > t0, 'the walk runs');
     assert.equal(await page.inputValue('#speed'), '40');
     assert.deepEqual(errors, []);
   } finally { await browser.close(); }
   const other = await open('webgl', '', '#v42&s=10');
   try {
-    await other.page.waitForTimeout(300);
+    await until(other.page, () => document.getElementById('warning').textContent !== '').catch(() => {});
     assert.match(await other.page.textContent('#warning'), /v42/);
   } finally { await other.browser.close(); }
 });
@@ -367,14 +378,23 @@ test('a mangled link shows a warning and a working default run', async () => {
 test('the speed sweep runs in the background and fills in its curve', async () => {
   const { browser, page, errors, state } = await open('webgl');
   try {
+    // Every drawing of the curve, as the page makes it (a fixed share of the sweep a frame, so
+    // the same drawings however fast the page runs).
+    await page.evaluate(() => {
+      window.sweepCircles = [];
+      const sweep = document.getElementById('sweep');
+      new MutationObserver(() => window.sweepCircles.push(sweep.querySelectorAll('circle').length))
+        .observe(sweep, { childList: true, subtree: true });
+    });
     await page.click('#sweep-run');
-    let circles = [], times = [];
-    for (let k = 0; k < 120; k++) {
+    // The walk's time every half second until the sweep is done: it goes on meanwhile.
+    const times = [], end = Date.now() + 4 * patience;
+    while (Date.now() < end) {
       await page.waitForTimeout(500);
-      circles.push(await page.locator('#sweep circle').count());
       times.push((await state()).t);
       if ((await page.textContent('#sweep-progress')) === '10 of 10 runs') break;
     }
+    const circles = await page.evaluate(() => window.sweepCircles);
     assert.equal(await page.textContent('#sweep-progress'), '10 of 10 runs');
     assert.equal(await page.locator('#sweep circle').count(), 30, 'stance, swing and TCS at 10 speeds');
     assert.ok(new Set(circles).size > 2, `the curve fills in run by run: ${circles}`);
@@ -390,11 +410,12 @@ const pathYs = (d) => d.split(/[ML]/).filter(Boolean).map((p) => Number(p.split(
 
 for (const backend of ['webgpu', 'webgl']) {
   test(`${backend}: the rules at work: thresholds move, shifts in rule colours, arrows, support polygon`, async () => {
-    const { browser, page, errors, state, forward } = await open(backend);
+    const { browser, page, errors, state, pause, runTo } = await open(backend);
     try {
-      await page.keyboard.press(' ');
-      await forward(4);
-      await page.waitForTimeout(400);
+      // Paused at 6 s (a full step pattern of the walk), the 3D view drawn at that moment.
+      await pause();
+      await runTo(6);
+      await frames(page);
       const thpep = await page.$$eval('#step-pattern path.threshold[data-name="thPEP"]', (ps) => ps.map((p) => p.getAttribute('d')));
       assert.equal(thpep.length, 6, 'a thPEP line per leg');
       for (const d of thpep) {
@@ -417,12 +438,14 @@ for (const backend of ['webgpu', 'webgl']) {
 
 for (const backend of ['webgpu', 'webgl']) {
   test(`${backend}: a click on a lift-off on the step pattern says why it happened then`, async () => {
-    const { browser, page, errors, state, forward } = await open(backend);
+    const { browser, page, errors, state, pause, runTo } = await open(backend);
     try {
-      await page.keyboard.press(' ');
-      await forward(5);
-      await page.waitForTimeout(400);
+      // Paused at 6 s: the same step pattern in every run.
+      await pause();
+      await runTo(6);
+      await frames(page);
       const plot = page.locator('#step-pattern svg');
+      await plot.scrollIntoViewIfNeeded();
       const box = await plot.boundingBox();
       const scale = box.width / 720;
       const band = (330 - 28 - 40) / 6;
@@ -431,7 +454,9 @@ for (const backend of ['webgpu', 'webgl']) {
       const texts = [];
       for (let k = 0; k < 40; k++) {
         const x = (56 + (720 - 72) * (k + 0.5) / 40) * scale;
-        await plot.click({ position: { x, y } });
+        // A plain click where the page is paused and still (a locator's click would wait for the
+        // plot to hold still over two frames, each time).
+        await page.mouse.click(box.x + x, box.y + y);
         texts.push(await page.textContent('#why'));
       }
       const lift = texts.find((t) => /^R2 lifted off at/.test(t));
@@ -448,19 +473,19 @@ test('Space and Enter press a focused button instead of toggling the walk', asyn
   const { browser, page, errors, state } = await open('webgpu');
   try {
     await page.keyboard.press(' '); // on the page: pause
-    await page.waitForTimeout(100);
+    await frames(page);
     assert.equal((await state()).playing, false);
     const t0 = (await state()).t;
     await page.focus('#step');
     await page.keyboard.press(' ');
     await page.keyboard.press('Enter');
-    await page.waitForTimeout(100);
+    await frames(page);
     const s = await state();
     assert.equal(s.playing, false, 'still paused');
     assert.ok(Math.abs(s.t - t0 - 0.02) < 1e-6, `two single steps: ${t0} → ${s.t}`);
     await page.focus('#play');
     await page.keyboard.press('Enter');
-    await page.waitForTimeout(100);
+    await frames(page);
     assert.equal((await state()).playing, true, 'Enter on Play plays');
     await page.focus('.about summary');
     await page.keyboard.press('Enter');
@@ -471,12 +496,11 @@ test('Space and Enter press a focused button instead of toggling the walk', asyn
 });
 
 test('fig4a: the hold is marked on the timeline', async () => {
-  const { browser, page, errors, forward } = await open('webgpu');
+  const { browser, page, errors, pause, runTo } = await open('webgpu');
   try {
     await page.selectOption('#preset', 'fig4a');
-    await page.keyboard.press(' ');
-    await forward(8);
-    await page.waitForTimeout(500);
+    await pause();
+    await runTo(8);
     const holds = await page.$$eval('#timeline svg line.mark[data-kind="hold"]', (ls) => ls.map((l) => Number(l.dataset.t)));
     assert.deepEqual(holds, [6.43]);
     assert.deepEqual(errors, []);
@@ -487,7 +511,7 @@ test('a long bad link gives a short warning that can be dismissed and goes with 
   const junk = Array.from({ length: 300 }, (_, i) => `q${i}=${'z'.repeat(30)}`).join('&');
   const { browser, page, errors } = await open('webgl', '', `#v1&s=abc&${junk}`);
   try {
-    await page.waitForTimeout(500);
+    await page.waitForSelector('#warning-box', { state: 'visible' }).catch(() => {});
     assert.equal(await page.isHidden('#warning-box'), false);
     const box = await page.locator('#warning-box').boundingBox();
     assert.ok(box.height < 160, `the warning is ${box.height} px high`);
@@ -498,11 +522,11 @@ test('a long bad link gives a short warning that can be dismissed and goes with 
   } finally { await browser.close(); }
   const other = await open('webgl', '', '#v1&s=abc');
   try {
-    await other.page.waitForTimeout(300);
+    await other.page.waitForSelector('#warning-box', { state: 'visible' }).catch(() => {});
     assert.equal(await other.page.isHidden('#warning-box'), false);
     await other.page.fill('#speed', '60');
     await other.page.dispatchEvent('#speed', 'input');
-    await other.page.waitForTimeout(100);
+    await other.page.waitForSelector('#warning-box', { state: 'hidden' }).catch(() => {});
     assert.equal(await other.page.isHidden('#warning-box'), true, 'gone with the next change');
   } finally { await other.browser.close(); }
 });
@@ -517,7 +541,7 @@ test('without 3D graphics the page says so plainly and hides the view and its bu
     assert.equal(await page.isHidden('#view-orbit'), true);
     assert.equal(await page.isHidden('#download-png'), true);
     const t0 = (await state()).t;
-    await page.waitForTimeout(400);
+    await until(page, (t0) => window.wasmBindings.carausius_state().t > t0, t0).catch(() => {});
     assert.ok((await state()).t > t0, 'the walk and the plots go on');
     assert.equal(await page.locator('#step-pattern path.leg-trace').count(), 6);
   } finally { await browser.close(); }
@@ -541,16 +565,15 @@ for (const backend of ['webgpu', 'webgl']) {
   test(`${backend}: the first view at 1280×800: the insect fills the view, the step pattern is above the fold, a hint says what to try`, async () => {
     const { browser, page, errors } = await open(backend, '', '', { viewport: { width: 1280, height: 800 } });
     try {
-      await page.waitForTimeout(1000);
       await page.keyboard.press(' ');
       // One pose for every run: the walk at 2 s (the share varies by a few per cent with the
       // pose, and the pose here would otherwise depend on how fast the page started).
       await page.evaluate(() => window.wasmBindings.carausius_run_to(2));
-      await page.waitForTimeout(200);
+      await frames(page);
       const insect = decodePng(await page.locator('#view').screenshot());
       fs.writeFileSync(path.join(artifacts, `first-view-${backend}.png`), await page.locator('#view').screenshot());
       await page.evaluate(() => window.wasmBindings.carausius_show_insect(false));
-      await page.waitForTimeout(100);
+      await frames(page);
       const empty = decodePng(await page.locator('#view').screenshot());
       await page.evaluate(() => window.wasmBindings.carausius_show_insect(true));
       let differ = 0;
@@ -574,7 +597,7 @@ for (const backend of ['webgpu', 'webgl']) {
       assert.match(await page.textContent('#caption'), /tripod/);
       await page.fill('#speed', '0');
       await page.dispatchEvent('#speed', 'input');
-      await page.waitForTimeout(100);
+      await frames(page);
       assert.doesNotMatch(await page.textContent('#caption'), /100 mm\/s/, 'the caption goes with its settings');
       assert.deepEqual(errors, []);
     } finally { await browser.close(); }
@@ -585,23 +608,38 @@ for (const backend of ['webgpu', 'webgl']) {
   test(`${backend}: frame budget: what explains the walk costs at most a fifth more main-thread time per frame`, async () => {
     const { browser, page, state } = await open(backend);
     try {
+      // The mean over 2 s and at least 20 frames (a slow machine draws fewer frames in 2 s),
+      // after 2 s and as many frames of warming up.
+      const atLeast = (n) => until(page, (n) => window.wasmBindings.carausius_state().frames >= n, n);
       const measure = async (on) => {
         await page.evaluate((x) => window.wasmBindings.carausius_explain_drawing(x), on);
-        await page.waitForTimeout(5000);
+        await page.waitForTimeout(2000);
+        await atLeast(20);
         const s = await state();
         return { mean: s.frame_mean_ms.reduce((a, b) => a + b, 0), parts: s.frame_mean_ms, p95: s.frame_ms_p95, frames: s.frames };
       };
       await page.waitForTimeout(2000);
-      // Alternated, so that both see the same walk and the same machine load.
-      const off1 = await measure(false), on1 = await measure(true);
-      const off2 = await measure(false), on2 = await measure(true);
-      const off = (off1.mean + off2.mean) / 2, on = (on1.mean + on2.mean) / 2;
+      await atLeast(20);
+      // Six pairs, each measured back to back in turns (off then on, on then off), so that both
+      // of a pair see the same walk and the same machine load; the cost is the median of the
+      // pairs' ratios, so that a stretch of load from another process does not decide.
+      const pairs = [];
+      for (let k = 0; k < 6; k++) {
+        const m = {};
+        for (const on of k % 2 ? [true, false] : [false, true]) m[on] = await measure(on);
+        pairs.push([m[false], m[true]]);
+      }
+      const median = (xs) => { const v = [...xs].sort((a, b) => a - b); return (v[2] + v[3]) / 2; };
+      const ratios = pairs.map(([o, w]) => w.mean / o.mean);
+      const off = median(pairs.map(([o]) => o.mean)), ratio = median(ratios), on = ratio * off;
+      const [off1, on1] = pairs[0];
       figures[`frame_budget_${backend}`] = {
         without_ms: Number(off.toFixed(2)), with_ms: Number(on.toFixed(2)),
         parts_without: off1.parts.map((v) => Number(v.toFixed(2))), parts_with: on1.parts.map((v) => Number(v.toFixed(2))),
-        ratio: Number((on / off).toFixed(3)),
+        ratio: Number(ratio.toFixed(3)),
+        ratios: ratios.map((r) => Number(r.toFixed(3))),
       };
-      assert.ok(on <= 1.2 * off, `main-thread ms per frame: ${off.toFixed(2)} without, ${on.toFixed(2)} with`);
+      assert.ok(on <= 1.2 * off, `main-thread ms per frame: ${off.toFixed(2)} without, ${on.toFixed(2)} with (ratios ${figures[`frame_budget_${backend}`].ratios})`);
     } finally { await browser.close(); }
   });
 }

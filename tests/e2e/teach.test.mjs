@@ -10,7 +10,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { dist, serve } from './serve.mjs';
-import { open as openPage, points } from './browser.mjs';
+import { open as openPage, points, frames, patience } from './browser.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const artifacts = path.join(here, 'artifacts');
@@ -51,10 +51,10 @@ async function playInto(page, state, id) {
   await page.fill('#rate', '4');
   await page.dispatchEvent('#rate', 'change');
   await page.selectOption('#preset', id);
-  await page.waitForFunction(() => /^Slowed to 0\.25×/.test(document.getElementById('moment').textContent), null, { timeout: 30000 });
+  await page.waitForFunction(() => /^Slowed to 0\.25×/.test(document.getElementById('moment').textContent), null, { timeout: patience });
   assert.equal(Number(await page.inputValue('#rate')), 0.25, `${id}: slowed to 0.25×`);
-  await page.waitForFunction(() => !window.wasmBindings.carausius_state().playing, null, { timeout: 60000 });
-  await page.waitForTimeout(300);
+  await page.waitForFunction(() => !window.wasmBindings.carausius_state().playing, null, { timeout: 2 * patience });
+  await frames(page);
   const s = await state();
   assert.match(await page.textContent('#moment'), /Press play to go on\.$/, `${id}: the line says what to look at`);
   assert.equal(await page.isHidden('#moment'), false);
@@ -92,7 +92,7 @@ for (const backend of ['webgpu', 'webgl']) {
 
       // Play goes on, at the user's rate, and the line goes.
       await page.click('#play');
-      await page.waitForTimeout(500);
+      await page.waitForFunction(() => window.wasmBindings.carausius_state().t > 7.7, null, { timeout: patience }).catch(() => {});
       assert.ok((await state()).t > 7.7);
       assert.equal(await page.isHidden('#moment'), true);
 
@@ -126,7 +126,7 @@ for (const backend of ['webgpu', 'webgl']) {
 }
 
 test('texts: the start-and-ground settings say they restart the walk, and do; fig3b says what the metrics show; no-targeting shows footprints', async () => {
-  const { browser, page, errors, state, forward } = await open('webgl');
+  const { browser, page, errors, state, forward, pause, runTo } = await open('webgl');
   try {
     const legend = await page.textContent('fieldset:has(#seed) legend');
     assert.match(legend, /restarts the walk/);
@@ -135,12 +135,12 @@ test('texts: the start-and-ground settings say they restart the walk, and do; fi
     assert.ok((await state()).t > 3);
     await page.fill('#seed', '7');
     await page.dispatchEvent('#seed', 'change');
-    await page.waitForTimeout(100);
     assert.ok((await state()).t < 0.5, 'a new seed restarts the walk at once');
 
     await page.selectOption('#preset', 'fig3b');
-    await forward(12);
-    await page.waitForTimeout(800);
+    // Paused, the metrics at 12 s of the preset's walk.
+    await pause();
+    await runTo(12);
     assert.equal(await page.textContent('#in-swing'), '3');
     assert.match(await page.textContent('#caption'), /mostly two at a time and for moments three/);
 
