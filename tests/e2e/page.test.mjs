@@ -11,7 +11,7 @@ import path from 'node:path';
 import zlib from 'node:zlib';
 import { fileURLToPath } from 'node:url';
 import { dist, serve } from './serve.mjs';
-import { open as openPage, frames, patience } from './browser.mjs';
+import { open as openPage, frames, patience, throttle } from './browser.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const artifacts = path.join(here, 'artifacts');
@@ -604,8 +604,14 @@ for (const backend of ['webgpu', 'webgl']) {
   });
 }
 
+// A speed test by design, and load-sensitive: what explaining costs per frame grows as the frames
+// get slower (a slower frame simulates more and redraws the timeline more often), so with the
+// main thread 4 to 6 times slower it costs 1.3 to 1.8 times, not at most 1.2. In the
+// slow-machine mode it runs and reports, as a "todo" that does not fail the suite.
+const speedTest = { todo: throttle > 1 && `a speed test by design, at CPU throttling ${throttle}` };
+
 for (const backend of ['webgpu', 'webgl']) {
-  test(`${backend}: frame budget: what explains the walk costs at most a fifth more main-thread time per frame`, async () => {
+  test(`${backend}: frame budget: what explains the walk costs at most a fifth more main-thread time per frame`, speedTest, async () => {
     const { browser, page, state } = await open(backend);
     try {
       // The mean over 2 s and at least 20 frames (a slow machine draws fewer frames in 2 s),
