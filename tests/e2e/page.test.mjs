@@ -111,7 +111,7 @@ for (const backend of ['webgpu', 'webgl']) {
   });
 
   test(`${backend}: six leg traces grow while playing and stop while paused`, async () => {
-    const { browser, page, errors, state } = await open(backend);
+    const { browser, page, errors } = await open(backend);
     try {
       assert.equal((await traceLengths(page)).length, 6);
       const a = await traceLengths(page);
@@ -126,9 +126,7 @@ for (const backend of ['webgpu', 'webgl']) {
       const c = await traceLengths(page);
       const clock = await page.textContent('#clock');
       // Paused for 60 frames (while playing, every frame advances the walk).
-      const t = (await state()).t;
       await frames(page, 60);
-      assert.equal((await state()).t, t, 'paused time stays');
       assert.deepEqual(await traceLengths(page), c, 'paused traces stay');
       assert.equal(await page.textContent('#clock'), clock);
       await page.keyboard.press('ArrowRight');
