@@ -186,7 +186,9 @@ test('presets: Fig. 3a walks in a tripod, Fig. 4b slower in a tetrapod', async (
 });
 
 test('switching rule 1 off changes the pattern', async () => {
-  const { browser, page, errors, state, runTo, pause } = await open('webgpu');
+  // At 20 mm/s, the slow wave of the rule 1 experiment: there rule 1 is what keeps neighbours
+  // from swinging together (at 40-50 mm/s rule 3 alone keeps the order most of the time).
+  const { browser, page, errors, state, runTo, pause } = await open('webgpu', '', '#v2&s=20');
   try {
     // Paused, and the metrics read at set simulated times: 8 s with every rule, and 8 s after
     // rule 1 is switched off.
