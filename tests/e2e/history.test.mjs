@@ -28,13 +28,15 @@ for (const backend of ['webgpu', 'webgl']) {
     const { browser, page, errors, state, at, forward } = await open(backend);
     try {
       assert.equal((await state()).renderer, backend === 'webgpu' ? 'WebGPU' : 'WebGL2');
-      // At 8 s (so that the step pattern's 6 s lie within the run), hold R2 for 2 s by clicking
+      // At 7.7 s (so that the step pattern's 6 s lie within the run), hold R2 for 2 s by clicking
       // it in the side view (paused, so that the click finds it). Paused first and run to that
-      // time, so that the hold comes at the same step whatever the page's start-up took: a hold
-      // a quarter of a second later has the body lose support and sink while R2 is held, which
-      // moves its tarsus on screen (`carausius run --at 8.25:h=R2:2 --summary`).
+      // time, so that the hold comes at the same step whatever the page's start-up took. 7.7 s
+      // is the middle of R2's power stroke (7.55-7.92 s): held there, as in Fig. 4a, the others
+      // step on (4-5 steps each in the 2 s) and support holds. Held in its return stroke (as at
+      // 8.0 s, 7.92-8.02 s), R2 keeps R1 from lifting by rule 1 for the whole hold (see
+      // `carausius run --at 8:h=R2:2 --csv -`).
       if ((await state()).playing) await page.click('#play');
-      await page.evaluate(() => window.wasmBindings.carausius_run_to(8));
+      await page.evaluate(() => window.wasmBindings.carausius_run_to(7.7));
       await page.click('#view-side');
       await page.fill('#hold-duration', '2');
       await frames(page);
