@@ -176,7 +176,7 @@ pub struct Signal {
 /// - rule 3, graded: up to +1.24 L ipsilateral at the sender's thPEP (Walknet +0.4 L as a
 ///   step; the ramp gives about half of its gain on average), up to +0.37 L contralateral
 ///   (Walknet +0.3 L). Ipsilateral onset at 0.6 of the sender's stance at rest, falling
-///   linearly to 0.29 at 60 mm/s and staying there, so that the caudal leg lifts about one
+///   linearly to 0.29 at 80 mm/s (`fast_speed`) and staying there, so that the caudal leg lifts about one
 ///   return stroke before its rostral neighbour at every speed. Contralateral onset at 0.14.
 ///   Both ends of the ipsilateral onset were chosen after progress came to be measured over
 ///   the sender's actual stance ([`stance_progress`]), on the recovery from arbitrary starts
@@ -185,7 +185,8 @@ pub struct Signal {
 ///   best; at 0.4 no start kept one step pattern at 5 mm/s), the speed where it reaches
 ///   0.29 tried at 40, 50, 60, 70 and 100 mm/s (at 100, as before, ipsilateral neighbours
 ///   swung together after some starts at 35–65 mm/s; 60 had the fewest abnormal starts,
-///   5 of 3,600);
+///   5 of 3,600, but three legs in swing 5.8 % of the time at 60 mm/s, past the tetrapod's
+///   5 %; 80 is next, 9 of 3,600);
 /// - rule 4: the receiver's thAEP moves by 0.27 of the sender's displacement from its thPEP,
 ///   limited to ±L/4.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
