@@ -183,8 +183,10 @@ fn run(a: RunArgs) -> Result<(), Failure> {
     // The run is streamed: each sample goes to the CSV and the metrics as it is taken, and is
     // kept only for the figures.
     let mut sim = Simulation::new(&scenario).map_err(|e| UsageError::scenario(&e))?;
-    // The run fingerprint is digested from this same run.
-    let mut digest = FingerprintDigest::new(&sim);
+    // The one-line report on standard error (unless the CSV goes to standard output).
+    let report = !a.summary && a.csv.as_deref() != Some(Path::new("-"));
+    // The run fingerprint, where printed, is digested from this same run.
+    let mut digest = (a.fingerprint || report).then(|| FingerprintDigest::new(&sim));
     let mut csv = a.csv.as_deref().map(CsvOut::create).transpose()?;
     let every = trace::steps_per_sample(&scenario, a.sample);
     let mut metrics = GaitAccumulator::new(settle, every as f64 * scenario.dt);
@@ -208,7 +210,9 @@ fn run(a: RunArgs) -> Result<(), Failure> {
     take(&sim, &mut metrics)?;
     while !sim.finished() {
         sim.step();
-        digest.step(&sim);
+        if let Some(d) = &mut digest {
+            d.step(&sim);
+        }
         metrics.events(sim.events());
         if let Some(kept) = &mut kept_events {
             kept.extend(sim.events().cloned());
@@ -223,15 +227,19 @@ fn run(a: RunArgs) -> Result<(), Failure> {
     let metrics = metrics.finish();
     // A fingerprint that covers more than the run (10 s after an intervention near its end)
     // runs on past it.
-    let fingerprint = loop {
-        if let Some(f) = digest.value(&sim) {
-            break format!("{f:016x}");
+    let fingerprint = digest.map(|mut d| {
+        loop {
+            if let Some(f) = d.value(&sim) {
+                break format!("{f:016x}");
+            }
+            sim.step();
+            d.step(&sim);
         }
-        sim.step();
-        digest.step(&sim);
-    };
-    if a.fingerprint {
-        println!("{fingerprint}");
+    });
+    if a.fingerprint
+        && let Some(f) = &fingerprint
+    {
+        println!("{f}");
     }
     if let (Some(dir), Some(samples), Some(events)) = (&a.svg_dir, &kept, &kept_events) {
         write_figures(dir, &scenario, samples, events)?;
@@ -239,7 +247,8 @@ fn run(a: RunArgs) -> Result<(), Failure> {
     if a.summary {
         let json = serde_json::to_string_pretty(&metrics).expect("metrics serialise");
         println!("{json}");
-    } else if a.csv.as_deref() != Some(Path::new("-")) {
+    }
+    if report && let Some(fingerprint) = fingerprint {
         eprintln!(
             "{:.1} s at {} mm/s: {} gait, TCS {:.2}, swing {:.3} s, stance {:.3} s, fingerprint {}",
             scenario.duration,
