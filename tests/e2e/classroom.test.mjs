@@ -10,7 +10,7 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { dist, serve } from './serve.mjs';
+import { serve, serveDist } from './serve.mjs';
 import { launch, newPage, ready, frames, patience } from './browser.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
@@ -20,9 +20,7 @@ const shots = process.env.SCREENSHOTS;
 
 let server, base, browser;
 before(async () => {
-  assert.ok(fs.existsSync(path.join(dist, 'index.html')), 'dist/ is built (scripts/build-page.sh)');
-  server = await serve();
-  base = `http://127.0.0.1:${server.address().port}/`;
+  ({ server, base } = await serveDist());
   browser = await launch('webgl');
   if (shots) fs.mkdirSync(shots, { recursive: true });
 });

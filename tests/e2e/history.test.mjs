@@ -7,16 +7,12 @@
 
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import fs from 'node:fs';
-import path from 'node:path';
-import { dist, serve } from './serve.mjs';
+import { serveDist } from './serve.mjs';
 import { open as openPage, points, frames, patience } from './browser.mjs';
 
 let server, base;
 before(async () => {
-  assert.ok(fs.existsSync(path.join(dist, 'index.html')), 'dist/ is built (scripts/build-page.sh)');
-  server = await serve();
-  base = `http://127.0.0.1:${server.address().port}/`;
+  ({ server, base } = await serveDist());
 });
 after(() => server?.close());
 

@@ -10,7 +10,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import zlib from 'node:zlib';
 import { fileURLToPath } from 'node:url';
-import { dist, serve } from './serve.mjs';
+import { dist, serveDist } from './serve.mjs';
 import { open as openPage, frames, patience, throttle } from './browser.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
@@ -53,10 +53,8 @@ function decodePng(buf) {
 
 let server, base;
 before(async () => {
-  assert.ok(fs.existsSync(path.join(dist, 'index.html')), 'dist/ is built (trunk build --release)');
   fs.mkdirSync(artifacts, { recursive: true });
-  server = await serve();
-  base = `http://127.0.0.1:${server.address().port}/`;
+  ({ server, base } = await serveDist());
 });
 /// The page served here, with WebGPU or WebGL2 (`browser.mjs`).
 const open = (backend, query, hash, options) => openPage(base, backend, query, hash, options);

@@ -1,6 +1,7 @@
 // The built page's directory, and a static file server for it on 127.0.0.1, as any file server
 // would serve it: shared by the end-to-end tests.
 
+import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import http from 'node:http';
 import path from 'node:path';
@@ -26,4 +27,12 @@ export function serve(page) {
     fs.createReadStream(file).pipe(res);
   });
   return new Promise((resolve) => server.listen(0, '127.0.0.1', () => resolve(server)));
+}
+
+/// The built page (dist/, made by scripts/build-page.sh) served on a free port of 127.0.0.1: the
+/// server, and the page's address.
+export async function serveDist() {
+  assert.ok(fs.existsSync(path.join(dist, 'index.html')), 'dist/ is built (scripts/build-page.sh)');
+  const server = await serve();
+  return { server, base: `http://127.0.0.1:${server.address().port}/` };
 }

@@ -9,7 +9,7 @@ import assert from 'node:assert/strict';
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { dist, serve } from './serve.mjs';
+import { serveDist } from './serve.mjs';
 import { open as openPage, points, frames, patience } from './browser.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
@@ -17,10 +17,8 @@ const artifacts = path.join(here, 'artifacts');
 
 let server, base;
 before(async () => {
-  assert.ok(fs.existsSync(path.join(dist, 'index.html')), 'dist/ is built (scripts/build-page.sh)');
   fs.mkdirSync(artifacts, { recursive: true });
-  server = await serve();
-  base = `http://127.0.0.1:${server.address().port}/`;
+  ({ server, base } = await serveDist());
 });
 after(() => server?.close());
 
