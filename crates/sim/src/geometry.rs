@@ -88,7 +88,13 @@ impl LegId {
     }
 
     pub const fn segment(self) -> Segment {
-        [Segment::Front, Segment::Middle, Segment::Hind][self as usize % 3]
+        // A match rather than a table indexed by `self as usize % 3`: the table was built on
+        // the stack at every call in the time step.
+        match self {
+            LegId::L1 | LegId::R1 => Segment::Front,
+            LegId::L2 | LegId::R2 => Segment::Middle,
+            LegId::L3 | LegId::R3 => Segment::Hind,
+        }
     }
 
     /// +1 on the left (y > 0), −1 on the right.

@@ -759,11 +759,10 @@ impl Simulation {
         let mut supports = [Support::default(); 6];
         let mut n = 0;
         for leg in self.legs.iter().filter(|l| l.contact) {
-            let w = frame.to_world(leg.pos);
             supports[n] = Support {
                 x: leg.pos.x,
                 y: leg.pos.y,
-                ground: terrain.height(w.x, w.y),
+                ground: ground_under(terrain, &frame, leg.pos),
             };
             n += 1;
         }
@@ -872,6 +871,10 @@ impl Simulation {
 /// a little with z when the body is tilted, so the search repeats; a last correction keeps the
 /// tarsus from ending a hair below the surface.
 fn place_on_ground(terrain: &Terrain, frame: &Frame, leg: &mut LegState) {
+    if let Terrain::Flat = terrain {
+        place_on_flat(frame, leg);
+        return;
+    }
     // Up to three rounds. A round whose ground height is the last round's gives the same z
     // (`body_z_at` depends only on x, y and that height), so the search has settled without
     // evaluating it again; the world position of the last round is then the tarsus's.
@@ -911,6 +914,34 @@ fn place_on_ground(terrain: &Terrain, frame: &Frame, leg: &mut LegState) {
         leg.pos.z += 1.5 * below + 1e-12;
         leg.world = frame.to_world(leg.pos);
     }
+}
+
+/// [`place_on_ground`] on flat ground (height 0 everywhere), the same steps without reading the
+/// ground: one round finds z, and the world position is transformed once rather than twice.
+fn place_on_flat(frame: &Frame, leg: &mut LegState) {
+    let z = frame.body_z_at(leg.pos.x, leg.pos.y, 0.0);
+    // As `place_on_ground`: an equal z (0.0 and -0.0 included) leaves the position as it is.
+    if z != leg.pos.z {
+        leg.pos.z = z;
+    }
+    leg.world = frame.to_world(leg.pos);
+    for _ in 0..12 {
+        let below = 0.0 - leg.world.z;
+        if below <= 0.0 {
+            break;
+        }
+        leg.pos.z += 1.5 * below + 1e-12;
+        leg.world = frame.to_world(leg.pos);
+    }
+}
+
+/// The ground height under the body-frame point `p`; on flat ground without transforming `p`.
+fn ground_under(terrain: &Terrain, frame: &Frame, p: DVec3) -> f64 {
+    if let Terrain::Flat = terrain {
+        return 0.0;
+    }
+    let w = frame.to_world(p);
+    terrain.height(w.x, w.y)
 }
 
 /// A standard normal deviate, approximated by the sum of four uniform ones (Irwin–Hall;
