@@ -222,7 +222,7 @@ pub fn stability_margin(centre: (f64, f64), points: &[(f64, f64)]) -> f64 {
     for i in 0..n {
         let (a, b) = (hull[i], hull[(i + 1) % n]);
         let (ex, ey) = (b.0 - a.0, b.1 - a.1);
-        let len = libm::sqrt(ex * ex + ey * ey);
+        let len = f64::sqrt(ex * ex + ey * ey);
         if len < 1e-12 {
             continue;
         }

@@ -392,7 +392,7 @@ impl LegKinematics {
         let limits = geometry.limits[leg.segment() as usize];
         let (f, t) = (m.femur, m.tibia);
         let reach =
-            |gamma: f64| libm::sqrt((f * f + t * t + 2.0 * f * t * libm::cos(gamma)).max(0.0));
+            |gamma: f64| f64::sqrt((f * f + t * t + 2.0 * f * t * libm::cos(gamma)).max(0.0));
         let plane = |a: f64| {
             let p = a - m.zero_offset;
             (libm::cos(p), libm::sin(p))
@@ -425,7 +425,7 @@ impl LegKinematics {
         let perp = d - self.axis * h;
         let cu = perp.dot(self.u0);
         let cf = perp.dot(self.f0);
-        (cu, cf, h, libm::sqrt(cu * cu + cf * cf))
+        (cu, cf, h, f64::sqrt(cu * cu + cf * cf))
     }
 
     /// Closed-form inverse kinematics: joint angles that put the tarsus at `p` (body frame), or
@@ -528,7 +528,7 @@ impl LegKinematics {
         let (cu, cf, h, rho) = self.plane_coordinates(p);
         let cross = |a: (f64, f64), b: (f64, f64)| a.0 * b.1 - a.1 * b.0;
         let r = rho - self.coxa;
-        let d = libm::sqrt(r * r + h * h);
+        let d = f64::sqrt(r * r + h * h);
         use crate::minmax::{max, min};
         let margin = min(
             min(

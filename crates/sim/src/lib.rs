@@ -15,7 +15,8 @@
 //! 1(2).
 //!
 //! No I/O, no web, no GPU: the crate runs natively and in WebAssembly, and gives the same bits
-//! on both (fixed time step, seeded randomness, `libm` for every transcendental function).
+//! on both (fixed time step, seeded randomness, `libm` for every transcendental function;
+//! square root and floor, exactly rounded by IEEE 754, from `std`).
 
 pub mod body;
 pub mod controls;

@@ -128,8 +128,8 @@ impl CircularMean {
         if n < 2.0 {
             return 0.0;
         }
-        let r = (libm::sqrt(self.sin * self.sin + self.cos * self.cos) / n).clamp(1e-12, 1.0);
-        libm::sqrt(-2.0 * libm::log(r)) / (2.0 * std::f64::consts::PI)
+        let r = (f64::sqrt(self.sin * self.sin + self.cos * self.cos) / n).clamp(1e-12, 1.0);
+        f64::sqrt(-2.0 * libm::log(r)) / (2.0 * std::f64::consts::PI)
     }
 
     fn value(&self) -> Option<f64> {
@@ -552,8 +552,8 @@ mod tests {
             if n < 2.0 {
                 return 0.0;
             }
-            let r = (libm::sqrt(s * s + c * c) / n).clamp(1e-12, 1.0);
-            libm::sqrt(-2.0 * libm::log(r)) / (2.0 * std::f64::consts::PI)
+            let r = (f64::sqrt(s * s + c * c) / n).clamp(1e-12, 1.0);
+            f64::sqrt(-2.0 * libm::log(r)) / (2.0 * std::f64::consts::PI)
         };
         mean((0..6).filter(|&i| i != REFERENCE_LEG.index()).map(sd))
     }
@@ -583,7 +583,7 @@ mod tests {
             }
         }
         let m = mean(d.iter().copied());
-        libm::sqrt(mean(d.iter().map(|x| (x - m) * (x - m))))
+        f64::sqrt(mean(d.iter().map(|x| (x - m) * (x - m))))
     }
 
     /// The accumulator gives the measures of the whole-list definition, over the paper's

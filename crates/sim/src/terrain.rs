@@ -231,7 +231,7 @@ impl std::str::FromStr for Terrain {
 /// Value noise in [−1, 1]: a hashed random value at each lattice point, blended with a
 /// smoothstep so that the surface and its slope are continuous.
 fn value_noise(x: f64, y: f64, seed: u64) -> f64 {
-    let (ix, iy) = (libm::floor(x), libm::floor(y));
+    let (ix, iy) = (f64::floor(x), f64::floor(y));
     let (fx, fy) = (x - ix, y - iy);
     let lattice = |i: f64, j: f64| {
         let h = mix(seed ^ mix((i as i64 as u64) ^ mix(j as i64 as u64)));

@@ -258,7 +258,7 @@ impl GaitAccumulator {
         let targeting_scatter = if n == 0 {
             0.0
         } else {
-            libm::sqrt(m2 / n as f64)
+            f64::sqrt(m2 / n as f64)
         };
         let mut m = GaitMetrics {
             from,
