@@ -228,10 +228,25 @@ impl std::str::FromStr for Terrain {
     }
 }
 
+/// The largest whole number not above `x`: exact, so the same bits from every implementation.
+/// In WebAssembly `f64::floor` is one instruction where `libm`'s is software; natively `libm`'s
+/// is inlined where `f64::floor` calls the C library's (x86-64 without SSE 4.1).
+#[inline(always)]
+fn floor(x: f64) -> f64 {
+    #[cfg(target_arch = "wasm32")]
+    {
+        f64::floor(x)
+    }
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        libm::floor(x)
+    }
+}
+
 /// Value noise in [−1, 1]: a hashed random value at each lattice point, blended with a
 /// smoothstep so that the surface and its slope are continuous.
 fn value_noise(x: f64, y: f64, seed: u64) -> f64 {
-    let (ix, iy) = (f64::floor(x), f64::floor(y));
+    let (ix, iy) = (floor(x), floor(y));
     let (fx, fy) = (x - ix, y - iy);
     let lattice = |i: f64, j: f64| {
         let h = mix(seed ^ mix((i as i64 as u64) ^ mix(j as i64 as u64)));
@@ -249,6 +264,36 @@ mod tests {
     use super::*;
     #[cfg(target_arch = "wasm32")]
     use wasm_bindgen_test::wasm_bindgen_test as test;
+
+    /// The floor used by the noise gives the bits of `libm`'s and the standard one's, on the
+    /// target the test runs on (natively and in wasm).
+    #[test]
+    fn floor_agrees_with_libm_and_std() {
+        let values = [
+            f64::NEG_INFINITY,
+            -1e300,
+            -4503599627370497.0,
+            -2.5,
+            -1.0,
+            -0.5,
+            -1e-300,
+            -0.0,
+            0.0,
+            1e-300,
+            0.999_999_999_999_999_9,
+            1.0,
+            2.5,
+            4503599627370497.0,
+            1e300,
+            f64::INFINITY,
+            f64::NAN,
+        ];
+        for x in values {
+            let bits = |v: f64| if v.is_nan() { u64::MAX } else { v.to_bits() };
+            assert_eq!(bits(floor(x)), bits(libm::floor(x)), "floor({x})");
+            assert_eq!(bits(floor(x)), bits(f64::floor(x)), "floor({x})");
+        }
+    }
 
     #[test]
     fn every_kind_round_trips_through_json_and_takes_only_its_fields() {
