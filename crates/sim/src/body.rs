@@ -215,6 +215,13 @@ fn solve3(a: [[f64; 3]; 3], b: [f64; 3]) -> Option<[f64; 3]> {
 pub fn stability_margin(centre: (f64, f64), points: &[(f64, f64)]) -> f64 {
     let mut hull = [(0.0, 0.0); 6];
     let n = convex_hull(points, &mut hull);
+    hull_margin(centre, &hull[..n])
+}
+
+/// The margin of `centre` in a counter-clockwise convex hull (as [`convex_hull`] gives it):
+/// as [`stability_margin`], `-inf` with fewer than three corners.
+pub fn hull_margin(centre: (f64, f64), hull: &[(f64, f64)]) -> f64 {
+    let n = hull.len();
     if n < 3 {
         return f64::NEG_INFINITY;
     }

@@ -645,6 +645,32 @@ impl Simulation {
             self.scenario
                 .coordination
                 .thresholds(i, &own, &self.neighbours, signals, at);
+        // The load condition of lift-off (`LoadGate`): whether the other stance tarsi carry
+        // the body now and over the next return stroke. Evaluated only when the leg would lift.
+        let gate = self.scenario.step.load_gate;
+        let mut stance = [(0.0, 0.0); 6];
+        let mut n_stance = 0;
+        if gate.enabled {
+            for (j, l) in self.legs.iter().enumerate() {
+                if j != i && l.contact {
+                    stance[n_stance] = (l.world.x, l.world.y);
+                    n_stance += 1;
+                }
+            }
+        }
+        let com = self.centre_of_mass();
+        let may_lift = |horizon: f64| {
+            if !gate.enabled {
+                return true;
+            }
+            let mut hull = [(0.0, 0.0); 6];
+            let n = body::convex_hull(&stance[..n_stance], &mut hull);
+            let ahead = (com.x + v * horizon, com.y);
+            min(
+                body::hull_margin((com.x, com.y), &hull[..n]),
+                body::hull_margin(ahead, &hull[..n]),
+            ) >= gate.margin
+        };
         let swing_speed = self.scenario.step.swing_speed;
         let (gain_x, gain_z) = (self.gain_x, self.gain_z);
         let dt = self.scenario.dt;
@@ -676,7 +702,7 @@ impl Simulation {
 
         // State switches at the thresholds.
         match leg.stroke {
-            Stroke::Power if leg.pos.x <= pep => {
+            Stroke::Power if leg.pos.x <= pep && (!leg.contact || may_lift(gate.horizon)) => {
                 let was_down = lift_off(leg);
                 if was_down {
                     note(EventKind::LiftOff, pep, leg.pos);
@@ -707,7 +733,7 @@ impl Simulation {
             if leg.contact {
                 // Full extension in stance: start the return stroke if no neighbour is in its
                 // return stroke; otherwise drag along the ground until it may.
-                if neighbour_swinging {
+                if neighbour_swinging || !may_lift(0.0) {
                     leg.dragging = true;
                 } else {
                     lift_off(leg);

@@ -112,6 +112,41 @@ pub struct StepParams {
     pub aep_scatter: f64,
     /// Standard deviation of each leg's fixed thPEP offset, mm (at variability 1).
     pub leg_scatter: f64,
+    /// The load condition of lift-off: a stance leg begins its return stroke only if the
+    /// others can carry the body meanwhile ([`LoadGate`]).
+    pub load_gate: LoadGate,
+}
+
+/// The load condition of lift-off. In the animal a leg that carries load does not begin its
+/// return stroke: load signalled by the campaniform sensilla inhibits the start of the return
+/// stroke (Bässler 1977; Dean 1991; Cruse 1985b), and Walknet gates the return stroke on
+/// ground contact and load (Cruse et al. 1998). In the paper's model a leg's lift-off is
+/// already conditional (at full extension it lifts only if no neighbour swings); this is a
+/// condition of that kind, in the model's quasi-static terms: a stance leg may begin its
+/// return stroke (at thPEP, or at full extension) only if the tarsi that stay on the ground
+/// carry the body for the next `horizon` seconds: the centre of mass, now and where the
+/// walking body will have carried it by then, projects inside their polygon by at least
+/// `margin`. Until it may, the leg goes on pushing (past thPEP, then dragged at full
+/// extension), as a leg waiting for a swinging neighbour does.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct LoadGate {
+    pub enabled: bool,
+    /// The least margin the remaining polygon must leave the centre of mass, mm.
+    pub margin: f64,
+    /// How far ahead the remaining legs must carry the body, s: about one return stroke
+    /// (0.1–0.125 s over the range, see [`StepParams`]).
+    pub horizon: f64,
+}
+
+impl Default for LoadGate {
+    fn default() -> Self {
+        LoadGate {
+            enabled: true,
+            margin: 0.5,
+            horizon: 0.13,
+        }
+    }
 }
 
 impl Default for StepParams {
@@ -141,6 +176,7 @@ impl Default for StepParams {
             pep_scatter: 1.0,
             aep_scatter: 0.5,
             leg_scatter: 0.5,
+            load_gate: LoadGate::default(),
         }
     }
 }
