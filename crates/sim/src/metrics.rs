@@ -186,6 +186,10 @@ pub struct GaitMetrics {
     pub time_unsupported: f64,
     /// Times static support was lost in the window.
     pub support_losses: usize,
+    /// Power strokes in the window in which a leg's load held it in stance past the point
+    /// where it would have lifted ([`crate::EventKind::LoadHeld`]): how often the load
+    /// condition of lift-off, rather than the rules, kept the insect on its legs.
+    pub load_holds: usize,
     /// Steps to recovery: the fewest steps n such that, once every leg has made n steps, no
     /// ipsilateral neighbours swing together and support is never lost to the end of the run
     /// (whole run, not only the window); `None` if that never happens.
@@ -460,12 +464,18 @@ mod tests {
             .iter()
             .filter(|e| e.kind == EventKind::SupportLost && e.t >= from)
             .count();
+        let load_holds = trace
+            .events
+            .iter()
+            .filter(|e| e.kind == EventKind::LoadHeld && e.t >= from)
+            .count();
         let mut m = GaitMetrics {
             contralateral_phase_error: contralateral_phase_error(&lifts, from),
             phase_scatter: phase_scatter(&cycles),
             targeting_scatter: targeting_scatter(trace, from),
             time_unsupported,
             support_losses,
+            load_holds,
             steps_to_recovery: steps_to_recovery(trace, &all_swings, &lifts),
             from,
             to,
@@ -645,6 +655,7 @@ mod tests {
                         a.ipsilateral_overlaps,
                         &a.gait,
                         a.support_losses,
+                        a.load_holds,
                         a.steps_to_recovery,
                     ),
                     (
@@ -653,6 +664,7 @@ mod tests {
                         b.ipsilateral_overlaps,
                         &b.gait,
                         b.support_losses,
+                        b.load_holds,
                         b.steps_to_recovery,
                     ),
                     "{what}"

@@ -55,6 +55,8 @@ pub struct LegState {
     pub since_lift_off: f64,
     /// Fully extended in stance and waiting for a neighbour: dragged along the ground.
     pub dragging: bool,
+    /// Held in stance by its load in this power stroke ([`EventKind::LoadHeld`]).
+    pub load_held: bool,
     /// Held by a perturbation this step.
     pub held: bool,
     /// This step's random offsets of thPEP and thAEP (step-to-step variability), mm.
@@ -86,6 +88,11 @@ pub enum EventKind {
     SupportLost,
     /// The centre of mass is back inside the support polygon; fields as for `SupportLost`.
     SupportRegained,
+    /// The leg would begin its return stroke (it reached thPEP, or full extension), but its
+    /// load holds it in stance: the other tarsi would not carry the body
+    /// ([`crate::step_generator::LoadGate`]). Once per power stroke; `threshold` is the thPEP
+    /// in force.
+    LoadHeld,
 }
 
 /// One event of one leg.
@@ -255,6 +262,7 @@ impl Simulation {
                 since_touchdown: 1e3,
                 since_lift_off: 1e3,
                 dragging: false,
+                load_held: false,
                 held: false,
                 pep_noise: vary * s.step.pep_scatter * gauss(&mut noise[l.index()]),
                 aep_noise: vary * s.step.aep_scatter * gauss(&mut noise[l.index()]),
@@ -701,10 +709,12 @@ impl Simulation {
         let vx_before = leg.filters.velocity(swing_speed, v);
 
         // State switches at the thresholds.
+        let mut load_held = false;
         match leg.stroke {
-            Stroke::Power if leg.pos.x <= pep && (!leg.contact || may_lift(gate.horizon)) => {
-                let was_down = lift_off(leg);
-                if was_down {
+            Stroke::Power if leg.pos.x <= pep => {
+                if leg.contact && !may_lift(gate.horizon) {
+                    load_held = true;
+                } else if lift_off(leg) {
                     note(EventKind::LiftOff, pep, leg.pos);
                     lifted = true;
                 }
@@ -733,8 +743,11 @@ impl Simulation {
             if leg.contact {
                 // Full extension in stance: start the return stroke if no neighbour is in its
                 // return stroke; otherwise drag along the ground until it may.
-                if neighbour_swinging || !may_lift(0.0) {
+                if neighbour_swinging {
                     leg.dragging = true;
+                } else if !may_lift(0.0) {
+                    leg.dragging = true;
+                    load_held = true;
                 } else {
                     lift_off(leg);
                     note(EventKind::ExtendedLiftOff, leg.pos.x, leg.pos);
@@ -757,6 +770,10 @@ impl Simulation {
                 }
             }
         }
+        if load_held && !leg.load_held {
+            note(EventKind::LoadHeld, pep, leg.pos);
+        }
+        leg.load_held = load_held || (leg.load_held && leg.contact);
         if vx_before < 0.0 && vx >= 0.0 {
             note(EventKind::PosteriorTurn, pep, next);
         }

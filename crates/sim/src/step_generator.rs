@@ -143,7 +143,7 @@ impl Default for LoadGate {
     fn default() -> Self {
         LoadGate {
             enabled: true,
-            margin: 0.5,
+            margin: 1.5,
             horizon: 0.13,
         }
     }

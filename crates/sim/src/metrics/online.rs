@@ -90,6 +90,7 @@ pub struct GaitAccumulator {
     min_margin: f64,
     unsupported_samples: usize,
     support_losses: usize,
+    load_holds: usize,
     /// Steps to recovery: the last time anything abnormal happened (an ipsilateral overlap's
     /// later lift-off, a sample without support), how many steps every leg has made, and the
     /// step counts n with the time every leg had made n steps, later than that: the first (the
@@ -137,6 +138,7 @@ impl GaitAccumulator {
             min_margin: f64::INFINITY,
             unsupported_samples: 0,
             support_losses: 0,
+            load_holds: 0,
             last_bad: f64::NEG_INFINITY,
             lift_offs: [0; 6],
             steps_done: 0,
@@ -277,6 +279,7 @@ impl GaitAccumulator {
             targeting_scatter,
             time_unsupported: self.unsupported_samples as f64 * self.sample_interval,
             support_losses: self.support_losses,
+            load_holds: self.load_holds,
             steps_to_recovery: self
                 .recovery
                 .front()
@@ -348,6 +351,7 @@ impl GaitAccumulator {
                 }
             }
             EventKind::SupportLost if e.t >= from => self.support_losses += 1,
+            EventKind::LoadHeld if e.t >= from => self.load_holds += 1,
             EventKind::TouchDown => {
                 if e.t >= from {
                     l.aep.add(e.pos.x);
