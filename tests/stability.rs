@@ -19,11 +19,7 @@ fn speeds() -> impl Iterator<Item = f64> {
 /// height, at every speed.
 ///
 /// Two steps, not one: the start posture is a moment of the slow walk (`DEFAULT_START`),
-/// and at the top of the range the change from it into the tripod takes the second step. At
-/// 100 mm/s, of the tuning seeds 4000–4049, 8 have a moment with two legs down during the
-/// second step (at about 0.35 s), none at 80 or 90 mm/s; after two steps 1 of 50 has one
-/// such moment (at 100 mm/s, 5.3 s), which is why `once_walking_the_centre_of_mass_…`
-/// bounds the time unsupported rather than asserting none.
+/// and at the top of the range the change from it into the tripod takes the second step.
 #[test]
 fn always_three_legs_down_and_body_height_within_a_quarter_of_nominal() {
     for v in speeds() {
@@ -49,25 +45,22 @@ fn always_three_legs_down_and_body_height_within_a_quarter_of_nominal() {
     }
 }
 
-/// Static support is lost now and then for a moment, a known deviation from the aim of "at
-/// every time step": the tripod's triangle, and in the slow gait the polygon when a hind leg
-/// swings, leave the centre of mass little room, and the step-to-step scatter sometimes lets
-/// a hind leg lift while its contralateral partner has just touched down. Measured over
-/// seeds 0–19, 20 s each: 2 runs of 20 at 100 mm/s lose support for 5 ms (worst margin
-/// −2.2 mm); none at 10–90 mm/s (before rule 3 read the sender's actual stance and the start
-/// posture was renewed: a few runs at 10, 20, 90 and 100 mm/s, for 5–50 ms). So the test
-/// bounds the fraction of time unsupported at every speed.
-const MAX_UNSUPPORTED: f64 = 2e-4;
+/// The smallest margin asserted once walking, mm: the load condition of lift-off keeps the
+/// centre of mass 1.5 mm inside the polygon of the tarsi that stay down when a leg lifts
+/// (`LoadGate::margin`), and the walk then moves it a little closer to an edge. Measured over
+/// seeds 0–19, 20 s each, every 10 mm/s: worst 1.33 mm (at 100 mm/s). Before the load
+/// condition, 2 runs of 20 at 100 mm/s lost support for 5 ms (worst margin −2.15 mm).
+const MIN_MARGIN: f64 = 0.5;
 
 /// From the default start with 20 seeds of the legs' variability (seeds 0–19; the tuning saw
-/// 1000–1002 only), once every leg has stepped twice, the centre of mass is outside the
-/// support polygon for at most `MAX_UNSUPPORTED` of the time, at every 10 mm/s of the
-/// range. Prints the worst margin and the fraction per speed, and the runs that lost support.
+/// 1000–1002 and 4000–6059 only), once every leg has stepped twice, the centre of mass
+/// stays inside the support polygon at every time step (no `SupportLost` event, no sample
+/// unsupported) with at least `MIN_MARGIN` to spare, at every 10 mm/s of the range. Prints the
+/// worst margin per speed.
 #[test]
 fn once_walking_the_centre_of_mass_stays_inside_the_support_polygon_at_every_speed() {
     let mut failures = Vec::new();
     for v in speeds() {
-        let mut unsupported = 0.0;
         let mut worst = f64::INFINITY;
         for seed in 0..20 {
             let mut s = walk(v, 20.0);
@@ -76,40 +69,30 @@ fn once_walking_the_centre_of_mass_stays_inside_the_support_polygon_at_every_spe
             let walking = after_steps(&trace, 2).unwrap();
             let m = GaitMetrics::compute(&trace, walking);
             worst = worst.min(m.min_stability_margin);
-            unsupported += m.time_unsupported / (20.0 * (20.0 - walking));
-            if m.time_unsupported > 0.0 {
+            if m.support_losses > 0
+                || m.time_unsupported > 0.0
+                || m.min_stability_margin < MIN_MARGIN
+            {
                 failures.push(format!(
-                    "{v} mm/s, seed {seed}: margin {:.2} mm, {:.3} s unsupported",
-                    m.min_stability_margin, m.time_unsupported
+                    "{v} mm/s, seed {seed}: margin {:.2} mm, {} losses, {:.3} s unsupported",
+                    m.min_stability_margin, m.support_losses, m.time_unsupported
                 ));
             }
         }
-        eprintln!(
-            "{v:5} mm/s: worst margin {worst:.2} mm over 20 seeds, unsupported {:.4} % of the time",
-            100.0 * unsupported
-        );
-        assert!(
-            unsupported <= MAX_UNSUPPORTED,
-            "{v} mm/s: unsupported {:.4} % of the time:\n{}",
-            100.0 * unsupported,
-            failures.join("\n")
-        );
+        eprintln!("{v:5} mm/s: worst margin {worst:.2} mm over 20 seeds");
     }
-    eprintln!(
-        "{} of {} runs lost support for moments:\n{}",
-        failures.len(),
-        20 * speeds().count(),
-        failures.join("\n")
-    );
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
 /// The flag, the events and the metrics agree with the margin, and the body's documented
 /// response to lost support (it sinks towards the ground) happens, when support is lost: with
-/// all rules off the legs step as independent clocks and the insect loses its support.
+/// all rules off and without the load condition of lift-off the legs step as independent
+/// clocks and the insect loses its support.
 #[test]
 fn lost_support_is_flagged_counted_and_the_body_sinks() {
     let mut s = walk(60.0, 20.0);
     s.coordination.enable_only(&[]);
+    s.step.load_gate.enabled = false;
     let trace = record(&s);
     let m = GaitMetrics::compute(&trace, 2.0);
     assert!(m.time_unsupported > 0.05, "{} s", m.time_unsupported);
@@ -166,12 +149,24 @@ fn the_body_stays_level_on_flat_ground() {
     }
 }
 
-/// Random starts too: once recovered (five steps of every leg), support holds at every
-/// 10 mm/s, for 20 seeds each (seeds 100–119), but for moments (at most 20 ms) in at most
-/// one run in twenty (measured: 4 of 200; before the change of rule 3 above, 7).
+/// With all rules off, the load condition of lift-off alone keeps the insect on its legs:
+/// the legs are held in stance by their load again and again, and support is never lost.
+#[test]
+fn with_all_rules_off_the_load_condition_alone_keeps_support() {
+    let mut s = walk(60.0, 20.0);
+    s.coordination.enable_only(&[]);
+    let m = GaitMetrics::compute(&record(&s), 2.0);
+    assert_eq!(m.support_losses, 0);
+    assert!(m.load_holds > 20, "{} load holds", m.load_holds);
+}
+
+/// Random starts too: once recovered (five steps of every leg), support holds at every time
+/// step at every 10 mm/s, for 20 seeds each (seeds 100–119; before the load condition of
+/// lift-off, 4 of 200 runs lost it for moments).
 #[test]
 fn after_random_starts_support_holds_once_recovered() {
     let mut failures = Vec::new();
+    let mut worst = f64::INFINITY;
     for v in speeds() {
         for seed in 100..120 {
             let mut s = walk(v, 40.0 * 16.0 / v + 4.0);
@@ -183,12 +178,11 @@ fn after_random_starts_support_holds_once_recovered() {
                 continue;
             };
             let m = GaitMetrics::compute(&trace, settled);
-            assert!(
-                m.time_unsupported <= 0.02,
-                "{v} mm/s, seed {seed}: {} s unsupported",
-                m.time_unsupported
-            );
-            if m.time_unsupported > 0.0 {
+            worst = worst.min(m.min_stability_margin);
+            if m.support_losses > 0
+                || m.time_unsupported > 0.0
+                || m.min_stability_margin < MIN_MARGIN
+            {
                 failures.push(format!(
                     "{v} mm/s, seed {seed}: {:.3} s unsupported, margin {:.2}",
                     m.time_unsupported, m.min_stability_margin
@@ -196,7 +190,6 @@ fn after_random_starts_support_holds_once_recovered() {
             }
         }
     }
-    let runs = 20 * speeds().count();
-    eprintln!("{} of {runs} runs lost support", failures.len());
-    assert!(failures.len() * 20 <= runs, "{}", failures.join("\n"));
+    eprintln!("random starts: worst margin {worst:.2} mm once recovered");
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
