@@ -20,7 +20,11 @@ const EQUAL_STARTS: u64 = 10;
 #[derive(Debug)]
 enum Failure {
     /// Ipsilateral neighbours swung together, support was lost, or a leg made fewer than
-    /// five steps: abnormal coordination.
+    /// five steps, to the end of the run: a lasting abnormal coordination (an abnormal
+    /// attractor).
+    Lasting(String),
+    /// Ipsilateral neighbours swung together, support was lost, or a leg made fewer than
+    /// five steps: abnormal coordination, in the three step periods after five steps.
     Abnormal(String),
     /// Coordination is normal but the step pattern differs from the default run's (another
     /// phase between the two sides, or a hind leg slipping a step against the front legs):
@@ -28,26 +32,36 @@ enum Failure {
     Pattern(f64, String),
 }
 
-/// The check: once every leg has made five steps, and over the three step periods after that,
-/// ipsilateral neighbours never swing together and support holds (else `Abnormal`), and
+/// The check: after the three step periods that follow five steps of every leg, to the end
+/// of the run (about four periods more), ipsilateral neighbours never swing together and
+/// support holds (else `Lasting`); once every leg has made five steps, and over the three
+/// step periods after that, the same (else `Abnormal`); and
 /// every leg's phase in every cycle is within 0.1 of the default run's pattern or of its
 /// mirror image (else `Pattern`).
 /// On success, the worst phase error (against the default pattern or its mirror).
 fn recovers(trace: &Trace, normal: &[f64; 6]) -> Result<f64, Failure> {
-    let abnormal = |m: &str| Failure::Abnormal(m.to_string());
-    let settled = after_steps(trace, 5).ok_or(abnormal("fewer than five steps"))?;
+    let lasting = |m: &str| Failure::Lasting(m.to_string());
+    let settled = after_steps(trace, 5).ok_or(lasting("fewer than five steps"))?;
     let lifts = metrics::lift_offs(trace);
     let reference = &lifts[metrics::REFERENCE_LEG.index()];
     let first = reference
         .iter()
         .position(|&t| t >= settled)
-        .ok_or(abnormal("no cycle"))?;
+        .ok_or(lasting("no cycle"))?;
     let end = *reference
         .get(first + 3)
-        .ok_or(abnormal("fewer than three cycles after five steps"))?;
+        .ok_or(lasting("fewer than three cycles after five steps"))?;
     let swings = metrics::swings(trace);
-    let overlaps = metrics::ipsilateral_overlaps(&swings, settled)
-        - metrics::ipsilateral_overlaps(&swings, end);
+    let later = metrics::ipsilateral_overlaps(&swings, end);
+    if later > 0 {
+        return Err(Failure::Lasting(format!(
+            "{later} ipsilateral overlaps after {end:.2} s"
+        )));
+    }
+    if let Some(x) = trace.samples.iter().find(|x| x.t >= end && !x.supported) {
+        return Err(Failure::Lasting(format!("support lost at {:.2} s", x.t)));
+    }
+    let overlaps = metrics::ipsilateral_overlaps(&swings, settled) - later;
     if overlaps > 0 {
         return Err(Failure::Abnormal(format!(
             "{overlaps} ipsilateral overlaps after {settled:.2} s"
@@ -122,36 +136,39 @@ fn speeds() -> impl Iterator<Item = f64> {
         .take_while(|v| *v <= SPEED_RANGE.1)
 }
 
-/// At most one start in this many may end abnormal (ipsilateral neighbours swinging together,
-/// or support lost, in the three step periods after five steps), and at most one in
-/// `PATTERN_ONE_IN` may keep another step pattern.
+/// No start may end in a lasting abnormal coordination (`Failure::Lasting`: no abnormal
+/// attractor anywhere), at most one start in this many may be abnormal in the three step
+/// periods after five steps (ipsilateral neighbours swinging together once, or support
+/// lost), and at most one in `PATTERN_ONE_IN` may keep another step pattern.
 ///
 /// Measured on the tuning seeds (`tune_on_other_seeds`, seeds 4000–4059, 5000–5059 and
 /// 6000–6059, 60 starts per speed and set, 3,600 in all), back to the default pattern within
-/// 0.1, before and after rule 3 came to read the sender's progress through the stance it is
-/// actually making (`coordination::stance_progress`) with its slow onset at 0.6, reaching
-/// 0.29 at 80 mm/s (`Coordination::rule3_onset_slow`, `fast_speed`), and the default start
-/// posture was read afresh off the model's own walk (`DEFAULT_START`):
+/// 0.1: before rule 3 came to read the sender's progress through the stance it is actually
+/// making (`coordination::stance_progress`), with its slow onset at 0.6 reaching 0.29 at
+/// 80 mm/s (`Coordination::rule3_onset_slow`, `fast_speed`), and before the default start
+/// posture was read afresh off the model's own walk (`DEFAULT_START`); then with those; and
+/// now with the load condition of lift-off (`LoadGate`, its margin 1.5 mm chosen here:
+/// 0.5 mm left 2 abnormal starts, 1.0 mm 1, 1.5 mm none):
 ///
 /// | mm/s | 5 | 10 | 15 | 20 | 25–50 | 55–100 |
 /// |---|---|---|---|---|---|---|
 /// | before, of 180 | 2 | 0 | 125 | 171 | 174–180 | 174–180 |
-/// | after, of 180 | 180 | 170 | 176 | 172 | 173–178 | 176–180 |
+/// | rule 3 and start, of 180 | 180 | 170 | 176 | 172 | 173–178 | 176–180 |
+/// | load condition, of 180 | 179 | 171 | 178 | 171 | 174–177 | 179–180 |
 ///
 /// Before, below 20 mm/s no start (not even the default) kept one step pattern: the front
 /// legs' rule 3 drive lifted the middle legs after about 10 mm of their 16, so the middle
 /// legs' own drive on the hind legs, read against their unshifted plan, stayed weak; the
 /// hind legs ran on to their own thPEP and slipped a step against the others now and then.
 ///
-/// Abnormal starts, before and after: 17 and 9 of 3,600. Before, six were a stall at
-/// 80–100 mm/s (four legs lifting in the first step, a middle leg caught in the air by rule
-/// 3), now gone. After: support lost after one (at 30 mm/s); ipsilateral neighbours swinging
-/// together once, just after the start at 100 mm/s, after four; and again and again after two
-/// (random 6017 at 55–65 mm/s, 5017 at 70 mm/s: an abnormal pattern that lasts). So
-/// ipsilateral neighbours still swing together after a few starts in a thousand, short of the
-/// aim of no abnormal attractor anywhere: a known deviation, counted and bounded here (test
-/// seeds: 1 of 1,200, at 35 mm/s).
-const ABNORMAL_ONE_IN: u64 = 200;
+/// Abnormal starts: 17 of 3,600 before, 9 with rule 3 and the start (two of them lasting:
+/// random 6017 at 55–65 mm/s, 5017 at 70 mm/s), none with the load condition. On 3,600
+/// further tuning starts (seeds 7000–7059, 8000–8059, 9000–9059) one is abnormal, none
+/// lasting: random 7029 at 30 mm/s, where after five steps a middle leg lifts once while
+/// the front leg before it swings (no rule of the paper's set forbids a caudal leg to lift
+/// while its rostral neighbour swings; the load condition does not, as the other four legs
+/// carry the body). On the test seeds: 1 of 1,200, of that kind (30 mm/s), none lasting.
+const ABNORMAL_ONE_IN: u64 = 1000;
 
 /// See `ABNORMAL_ONE_IN`.
 const PATTERN_ONE_IN: u64 = 20;
@@ -162,6 +179,7 @@ const BACK_AT_EVERY_SPEED: f64 = 5.0 / 6.0;
 
 #[test]
 fn random_and_contralateral_equal_starts_recover_at_every_5_mm_per_s() {
+    let mut lasting = Vec::new();
     let mut abnormal = Vec::new();
     let mut pattern = Vec::new();
     for v in speeds() {
@@ -181,6 +199,7 @@ fn random_and_contralateral_equal_starts_recover_at_every_5_mm_per_s() {
         for (start, seed, r) in all {
             let at = format!("{v} mm/s, {start:?} start, seed {seed}");
             match r {
+                Err(Failure::Lasting(e)) => lasting.push(format!("{at}: {e}")),
                 Err(Failure::Abnormal(e)) => abnormal.push(format!("{at}: {e}")),
                 Err(Failure::Pattern(_, e)) => pattern.push(format!("{at}: {e}")),
                 Ok(_) => {}
@@ -188,6 +207,11 @@ fn random_and_contralateral_equal_starts_recover_at_every_5_mm_per_s() {
         }
     }
     let total = speeds().count() as u64 * (RANDOM_STARTS + EQUAL_STARTS);
+    assert!(
+        lasting.is_empty(),
+        "a lasting abnormal coordination:\n{}",
+        lasting.join("\n")
+    );
     eprintln!(
         "abnormal after {} of {total} starts:\n{}",
         abnormal.len(),
@@ -272,7 +296,7 @@ fn tune_on_other_seeds() {
         let ok = all.iter().filter(|o| o.2.is_ok()).count();
         let bad = all
             .iter()
-            .filter(|o| matches!(o.2, Err(Failure::Abnormal(_))))
+            .filter(|o| matches!(o.2, Err(Failure::Abnormal(_) | Failure::Lasting(_))))
             .count();
         eprintln!(
             "{v:5} mm/s: {ok} of {} back, {bad} abnormal, worst phase error {:.3}",
@@ -297,7 +321,7 @@ fn worst_phase_error(all: &[(StartPosture, u64, Result<f64, Failure>)]) -> f64 {
     all.iter()
         .filter_map(|o| match &o.2 {
             Ok(e) | Err(Failure::Pattern(e, _)) => Some(*e),
-            Err(Failure::Abnormal(_)) => None,
+            Err(Failure::Abnormal(_) | Failure::Lasting(_)) => None,
         })
         .fold(0.0, f64::max)
 }
