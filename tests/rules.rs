@@ -5,7 +5,7 @@
 //!
 //! | path | what degrades | measure ([`GaitMetrics`]) |
 //! | --- | --- | --- |
-//! | `1` | ipsilateral neighbours swing together | `ipsilateral_overlaps` |
+//! | `1` | legs are held in stance by their load: nothing stops a leg from lifting while the leg behind it swings, but the load condition of lift-off (the other legs could not carry the body), so ipsilateral neighbours (almost) never swing together | `load_holds` |
 //! | `2` | the phases drift from cycle to cycle | `phase_scatter` |
 //! | `2c` | the two sides stop alternating | `contralateral_phase_error` |
 //! | `3` | touchdowns scatter: the caudal leg no longer lifts in step with its rostral neighbour, so it lands off target | `targeting_scatter` |
@@ -13,6 +13,12 @@
 //! | `4` | touchdowns scatter around the rostral leg's tarsus | `targeting_scatter` |
 //!
 //! Rule 1's contralateral path `1c` is off by default and not part of this.
+//!
+//! Rule 1's measure was ipsilateral overlaps until the load condition of lift-off
+//! (`LoadGate`) came: it stops most of them (seeds 3000–3019, rule 1 off, 20 s: 3 overlaps
+//! at 20 mm/s, none at 80), and the legs are held by their load instead (324 and 1,637 load
+//! holds against none with rule 1 on; picked on those seeds). Without the load condition too
+//! (`without_rule_1_and_the_load_condition_…`) the neighbours swing together.
 //!
 //! The measures and speeds were picked on seeds 3000–3019 (where each path's switch-off shows
 //! most); the test runs seeds 0–19. Rule 3's measure is the exception: worst margin, picked
@@ -40,6 +46,7 @@ const FRESH_SEEDS: std::ops::Range<u64> = 700..700 + SEEDS;
 #[derive(Clone, Copy)]
 enum Measure {
     IpsilateralOverlaps,
+    LoadHolds,
     PhaseScatter,
     ContralateralPhaseError,
     WorstMargin,
@@ -50,6 +57,7 @@ impl Measure {
     fn of(self, m: &GaitMetrics) -> f64 {
         match self {
             Measure::IpsilateralOverlaps => m.ipsilateral_overlaps as f64,
+            Measure::LoadHolds => m.load_holds as f64,
             Measure::PhaseScatter => m.phase_scatter,
             Measure::ContralateralPhaseError => m.contralateral_phase_error,
             Measure::WorstMargin => m.min_stability_margin.max(-50.0),
@@ -76,12 +84,18 @@ impl Measure {
 
 /// The measure over 2–22 s of the default walk at `speed`, with `path` switched off.
 fn measure(speed: f64, seed: u64, path: Option<&str>, m: Measure) -> f64 {
+    measure_with(speed, seed, path, true, m)
+}
+
+/// As [`measure`], with the load condition of lift-off on or off.
+fn measure_with(speed: f64, seed: u64, path: Option<&str>, load_gate: bool, m: Measure) -> f64 {
     let mut s = Scenario {
         speed,
         duration: 22.0,
         seed,
         ..Scenario::default()
     };
+    s.step.load_gate.enabled = load_gate;
     if let Some(k) = path {
         s.coordination.path_mut(k).unwrap().enabled = false;
     }
@@ -122,8 +136,25 @@ fn with_all_rules_on_ipsilateral_neighbours_never_swing_together() {
 }
 
 #[test]
-fn without_rule_1_ipsilateral_neighbours_swing_together() {
-    check("1", Measure::IpsilateralOverlaps, [20.0, 80.0], TEST_SEEDS);
+fn without_rule_1_legs_are_held_by_their_load() {
+    check("1", Measure::LoadHolds, [20.0, 80.0], TEST_SEEDS);
+}
+
+/// Without the load condition of lift-off as well, rule 1 off lets ipsilateral neighbours
+/// swing together, in every seed, and never with rule 1 on.
+#[test]
+fn without_rule_1_and_the_load_condition_ipsilateral_neighbours_swing_together() {
+    for v in [20.0, 80.0] {
+        for seed in TEST_SEEDS {
+            let m = Measure::IpsilateralOverlaps;
+            let off = measure_with(v, seed, Some("1"), false, m);
+            let on = measure_with(v, seed, None, false, m);
+            assert!(
+                off > 0.0 && on == 0.0,
+                "{v} mm/s, seed {seed}: {off} vs {on}"
+            );
+        }
+    }
 }
 
 #[test]
@@ -177,10 +208,10 @@ fn without_rule_4_touchdowns_scatter() {
 }
 
 /// The page's rule 1 experiment (the `rule1-off` preset, 20 mm/s) shows what its caption
-/// says within its first 10 s: ipsilateral neighbours swing together, after every one of 20
+/// says within its first 10 s: legs are held in stance by their load, after every one of 20
 /// seeds, and never with the same seeds and rule 1 on.
 #[test]
-fn the_rule_1_experiment_shows_neighbours_swinging_together() {
+fn the_rule_1_experiment_shows_legs_held_by_their_load() {
     let preset = carausius_sim::presets::PRESETS
         .iter()
         .find(|p| p.id == "rule1-off")
@@ -191,8 +222,8 @@ fn the_rule_1_experiment_shows_neighbours_swinging_together() {
         off.duration = 10.0;
         let mut on = off.clone();
         on.coordination.rule1.enabled = true;
-        let overlaps = |s: &Scenario| GaitMetrics::compute(&record(s), 0.0).ipsilateral_overlaps;
-        assert!(overlaps(&off) > 0, "seed {seed}: no overlap without rule 1");
-        assert_eq!(overlaps(&on), 0, "seed {seed}: overlaps with rule 1");
+        let holds = |s: &Scenario| GaitMetrics::compute(&record(s), 0.0).load_holds;
+        assert!(holds(&off) > 0, "seed {seed}: no load hold without rule 1");
+        assert_eq!(holds(&on), 0, "seed {seed}: load holds with rule 1");
     }
 }

@@ -180,11 +180,12 @@ pub const PRESETS: &[Preset] = &[
     Preset {
         id: "rule1-off",
         name: "Experiment: rule 1 off",
-        caption: "Without rule 1 nothing stops a leg from lifting while the leg behind it swings: neighbours swing together and the wave breaks.",
-        // 20 mm/s, the slow wave: there, without rule 1, ipsilateral neighbours swing together
-        // within a few seconds (10 times in 20 s from the default start). At 40–50 mm/s rule 3
-        // alone keeps the order most of the time (0–2 times in 20 s, seeds 4000–4009), so the
-        // experiment shows little there.
+        caption: "Without rule 1 nothing stops a leg from lifting while the leg behind it swings but its load: legs are held on the ground past their thPEP until the others can carry the body, and the wave turns ragged.",
+        // 20 mm/s, the slow wave: there, without rule 1, legs are held in stance by their
+        // load (the load condition of lift-off, `LoadGate`) within a few seconds, about 16
+        // times in 20 s (seeds 3000–3019), and never with rule 1 on. Without the load
+        // condition ipsilateral neighbours would swing together instead. At 40–50 mm/s rule
+        // 3 alone keeps the order most of the time, so the experiment shows less there.
         scenario: || {
             let mut s = walk(20.0);
             s.coordination.rule1.enabled = false;
