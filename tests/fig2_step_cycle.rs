@@ -40,9 +40,11 @@ fn pep_equals_thpep_and_turning_points_lie_beyond_the_thresholds() {
     }
 
     // With the coordination off, thPEP stays put and every lift-off is the tarsus running
-    // into it: the gap is at most one step's travel.
+    // into it: the gap is at most one step's travel. (The load condition of lift-off, off
+    // here, would hold some legs past it: independent clocks often lift together.)
     let mut single = s.clone();
     single.coordination.enable_only(&[]);
+    single.step.load_gate.enabled = false;
     let single = record(&single);
     let alone = events(&single, EventKind::LiftOff);
     assert!(alone.len() > 60);
