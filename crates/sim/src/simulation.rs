@@ -655,10 +655,12 @@ impl Simulation {
                 .thresholds(i, &own, &self.neighbours, signals, at);
         // The load condition of lift-off (`LoadGate`): whether the other stance tarsi carry
         // the body now and over the next return stroke. Evaluated only when the leg would lift.
+        // Only a leg in its power stroke on the ground can lift.
         let gate = self.scenario.step.load_gate;
+        let gated = gate.enabled && self.legs[i].contact && self.legs[i].stroke == Stroke::Power;
         let mut stance = [(0.0, 0.0); 6];
         let mut n_stance = 0;
-        if gate.enabled {
+        if gated {
             for (j, l) in self.legs.iter().enumerate() {
                 if j != i && l.contact {
                     stance[n_stance] = (l.world.x, l.world.y);
@@ -666,11 +668,13 @@ impl Simulation {
                 }
             }
         }
-        let com = self.centre_of_mass();
+        let com_x = self.scenario.body.centre_of_mass_x;
+        let (frame, pose) = (&self.frame, self.pose);
         let may_lift = |horizon: f64| {
-            if !gate.enabled {
+            if !gated {
                 return true;
             }
+            let com = frame.moved_to(pose).to_world(DVec3::new(com_x, 0.0, 0.0));
             let mut hull = [(0.0, 0.0); 6];
             let n = body::convex_hull(&stance[..n_stance], &mut hull);
             let ahead = (com.x + v * horizon, com.y);
