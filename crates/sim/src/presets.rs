@@ -180,7 +180,7 @@ pub const PRESETS: &[Preset] = &[
     Preset {
         id: "rule1-off",
         name: "Experiment: rule 1 off",
-        caption: "Without rule 1 nothing stops a leg from lifting while the leg behind it swings but its load: legs are held on the ground past their thPEP until the others can carry the body, and the wave turns ragged.",
+        caption: "Without rule 1 nothing stops a leg from lifting while the leg behind it swings but its load: legs are held on the ground past their thPEP until the others can carry the body.",
         // 20 mm/s, the slow wave: there, without rule 1, legs are held in stance by their
         // load (the load condition of lift-off, `LoadGate`) within a few seconds, about 16
         // times in 20 s (seeds 3000–3019), and never with rule 1 on. Without the load
