@@ -4,7 +4,9 @@
 //!    its neighbours' signals (rules 1–4), then its step generator advances: state switches at
 //!    thPEP / thAEP, the filtered references, the new tarsus position in the body frame, and the
 //!    reach strategies. A leg reads the signals of the legs before it as they are *after* their
-//!    update in this step (a Gauss–Seidel sweep, as in sequential Walknet code). This fixed
+//!    update in this step (a Gauss–Seidel sweep, as in sequential Walknet code). A leg lifts
+//!    only if the other stance tarsi carry the body meanwhile (the load condition,
+//!    [`crate::step_generator::LoadGate`]); until then it goes on pushing. This fixed
 //!    order is the only asymmetry between left and right: it is what lets a perfectly
 //!    symmetric start (contralateral neighbours at the same x) break its symmetry.
 //! 2. **walk**: the body advances at the commanded speed.
