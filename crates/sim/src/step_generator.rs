@@ -127,7 +127,22 @@ pub struct StepParams {
 /// carry the body for the next `horizon` seconds: the centre of mass, now and where the
 /// walking body will have carried it by then, projects inside their polygon by at least
 /// `margin`. Until it may, the leg goes on pushing (past thPEP, then dragged at full
-/// extension), as a leg waiting for a swinging neighbour does.
+/// extension), as a leg waiting for a swinging neighbour does. At full extension only the
+/// present centre of mass is tested (no horizon): two front legs held at full extension could
+/// otherwise wait for each other for ever (random starts at 90–100 mm/s stalled so).
+///
+/// An addition to the 1992 model, which names load and leaves it out ("The role of load in
+/// modifying this criterion will not be considered here (Bässler, 1977; Cruse, 1983; Dean,
+/// 1991a)"): on by default because without it static support is lost for moments in the
+/// tripod at 100 mm/s and after a few random starts, and two random starts (tuning seeds 6017,
+/// 5017) settle into a lasting abnormal pattern. `enabled: false` gives the paper's legs.
+/// With all rules on it rarely acts (seeds 3000–3019, 20 s: once at 10 mm/s, 31 times at
+/// 100 mm/s, never at 20–80 mm/s); with rule 1 off it holds legs hundreds of times
+/// (`tests/rules.rs`).
+/// - `margin` 1.5 mm: chosen on the recovery from arbitrary starts, seeds 4000–4059,
+///   5000–5059 and 6000–6059 at every 5 mm/s (abnormal starts of 3,600: 2 at 0.5 mm, 1 at
+///   1.0 mm, none at 1.5 mm).
+/// - `horizon` 0.13 s: the longest return stroke of the range (not tuned).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct LoadGate {
