@@ -14,19 +14,22 @@ fn speeds() -> impl Iterator<Item = f64> {
         .take_while(|v| *v <= SPEED_RANGE.1)
 }
 
-/// Once walking (every leg has made two steps from the start posture), at least three legs
-/// are always on the ground, and the body's height stays within a quarter of its nominal
-/// height, at every speed.
+/// Once walking (every leg has made its first step from the start posture), at least three
+/// legs are always on the ground, and the body's height stays within a quarter of its
+/// nominal height, at every speed.
 ///
-/// Two steps, not one: the start posture is a moment of the slow walk (`DEFAULT_START`),
-/// and at the top of the range the change from it into the tripod takes the second step.
+/// One step: before the load condition of lift-off (`LoadGate`), the change from the start
+/// posture (a moment of the slow walk, `DEFAULT_START`) into the tripod took the second step
+/// at 100 mm/s, and 8 of the tuning seeds 4000–4049 had a moment with two legs down in it; with
+/// the load condition none of them has one after the first step, at 80, 90 or 100 mm/s, nor
+/// loses support at any time.
 #[test]
 fn always_three_legs_down_and_body_height_within_a_quarter_of_nominal() {
     for v in speeds() {
         let s = walk(v, 20.0);
         let trace = record(&s);
         let nominal = s.body.nominal_height();
-        let walking = after_steps(&trace, 2).unwrap();
+        let walking = after_steps(&trace, 1).unwrap();
         for sample in trace.samples.iter().filter(|x| x.t >= walking) {
             assert!(
                 sample.contacts() >= 3,
@@ -53,7 +56,7 @@ fn always_three_legs_down_and_body_height_within_a_quarter_of_nominal() {
 const MIN_MARGIN: f64 = 0.5;
 
 /// From the default start with 20 seeds of the legs' variability (seeds 0–19; the tuning saw
-/// 1000–1002 and 4000–6059 only), once every leg has stepped twice, the centre of mass
+/// 1000–1002 and 4000–6059 only), once every leg has made its first step, the centre of mass
 /// stays inside the support polygon at every time step (no `SupportLost` event, no sample
 /// unsupported) with at least `MIN_MARGIN` to spare, at every 10 mm/s of the range. Prints the
 /// worst margin per speed.
@@ -66,7 +69,7 @@ fn once_walking_the_centre_of_mass_stays_inside_the_support_polygon_at_every_spe
             let mut s = walk(v, 20.0);
             s.seed = seed;
             let trace = record(&s);
-            let walking = after_steps(&trace, 2).unwrap();
+            let walking = after_steps(&trace, 1).unwrap();
             let m = GaitMetrics::compute(&trace, walking);
             worst = worst.min(m.min_stability_margin);
             if m.support_losses > 0
