@@ -119,7 +119,7 @@ pub struct StepParams {
 
 /// The load condition of lift-off. In the animal a leg that carries load does not begin its
 /// return stroke: load signalled by the campaniform sensilla inhibits the start of the return
-/// stroke (Bässler 1977; Dean 1991; Cruse 1985b), and Walknet gates the return stroke on
+/// stroke (Bässler 1977; Dean 1991a; Cruse 1985a), and Walknet gates the return stroke on
 /// ground contact and load (Cruse et al. 1998). In the paper's model a leg's lift-off is
 /// already conditional (at full extension it lifts only if no neighbour swings); this is a
 /// condition of that kind, in the model's quasi-static terms: a stance leg may begin its
