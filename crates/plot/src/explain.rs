@@ -57,6 +57,9 @@ pub struct Why {
     /// What the rules do not account for, mm: the leg's own step-to-step scatter (see
     /// `Scenario::variability`) and thPEP kept L/6 behind thAEP.
     pub rest: f64,
+    /// For a lift-off: when the leg's load first held it in stance in this power stroke
+    /// (`EventKind::LoadHeld`: the other legs could not yet carry the body), s.
+    pub load_held: Option<f64>,
 }
 
 impl Why {
@@ -123,6 +126,12 @@ impl fmt::Display for Why {
                 f.write_str(" No rule moved it.")?;
             }
         }
+        if let Some(t) = self.load_held {
+            write!(
+                f,
+                " Its load held it on the ground from {t:.2} s: until then the other legs could not carry the body."
+            )?;
+        }
         Ok(())
     }
 }
@@ -184,7 +193,18 @@ pub fn why(
         parts[k] = end.shifts[k];
     }
     let rest = end.threshold - unshifted - parts.iter().sum::<f64>();
+    let load_held = match sw {
+        Switch::LiftOff => events[..at]
+            .iter()
+            .rev()
+            .filter(|e| e.leg == leg)
+            .take_while(|e| e.kind != EventKind::TouchDown)
+            .find(|e| e.kind == EventKind::LoadHeld)
+            .map(|e| e.t),
+        Switch::TouchDown => None,
+    };
     Some(Why {
+        load_held,
         leg,
         switch: sw,
         t: event.t,
@@ -202,6 +222,45 @@ pub fn why(
 mod tests {
     use super::*;
     use carausius_sim::{Scenario, Trace};
+
+    #[test]
+    fn a_lift_off_held_back_by_load_says_so() {
+        // Rule 1 off: legs are held in stance by their load (see `tests/rules.rs`).
+        let mut s = Scenario {
+            speed: 80.0,
+            ..Scenario::default()
+        };
+        s.coordination.rule1.enabled = false;
+        let trace = run(&s);
+        let held: Vec<_> = trace
+            .events
+            .iter()
+            .filter(|e| e.kind == EventKind::LoadHeld)
+            .collect();
+        assert!(!held.is_empty());
+        for h in held {
+            let lift = trace
+                .events
+                .iter()
+                .find(|e| {
+                    e.leg == h.leg
+                        && e.t >= h.t
+                        && matches!(e.kind, EventKind::LiftOff | EventKind::ExtendedLiftOff)
+                })
+                .expect("a held leg lifts later");
+            let w = why(&trace.events, &s.step, lift.leg, lift.t, 0.001).unwrap();
+            assert_eq!(w.load_held, Some(h.t), "{w:?}");
+            assert!(w.to_string().contains("Its load held it"), "{w}");
+        }
+        // Rule 1 on at 40 mm/s the load never holds a leg: no lift-off says so.
+        let s = Scenario::default();
+        let trace = run(&s);
+        for e in &trace.events {
+            if let Some(w) = why(&trace.events, &s.step, e.leg, e.t, 0.001) {
+                assert_eq!(w.load_held, None);
+            }
+        }
+    }
 
     fn run(s: &Scenario) -> Trace {
         let mut s = s.clone();
