@@ -196,7 +196,7 @@ fn csv_header() -> String {
     for leg in carausius_sim::LegId::ALL {
         h.push_str(&format!(",phase_{leg}"));
     }
-    h.push_str(",steps_to_recovery,time_unsupported,support_losses,error\n");
+    h.push_str(",steps_to_recovery,time_unsupported,support_losses,load_holds,error\n");
     h
 }
 
@@ -227,12 +227,12 @@ fn csv_row(i: usize, r: &Row) -> String {
             }
             let recovery = m.steps_to_recovery.map_or(String::new(), |n| n.to_string());
             line.push_str(&format!(
-                ",{recovery},{},{},\n",
-                m.time_unsupported, m.support_losses
+                ",{recovery},{},{},{},\n",
+                m.time_unsupported, m.support_losses, m.load_holds
             ));
         }
         Err(e) => {
-            line.push_str(&",".repeat(17));
+            line.push_str(&",".repeat(18));
             line.push_str(&format!(",{}\n", quote(e)));
         }
     }
