@@ -4,7 +4,9 @@
 //!    its neighbours' signals (rules 1–4), then its step generator advances: state switches at
 //!    thPEP / thAEP, the filtered references, the new tarsus position in the body frame, and the
 //!    reach strategies. A leg reads the signals of the legs before it as they are *after* their
-//!    update in this step (a Gauss–Seidel sweep, as in sequential Walknet code). This fixed
+//!    update in this step (a Gauss–Seidel sweep, as in sequential Walknet code). A leg lifts
+//!    only if the other stance tarsi carry the body meanwhile (the load condition,
+//!    [`crate::step_generator::LoadGate`]); until then it goes on pushing. This fixed
 //!    order is the only asymmetry between left and right: it is what lets a perfectly
 //!    symmetric start (contralateral neighbours at the same x) break its symmetry.
 //! 2. **walk**: the body advances at the commanded speed.
@@ -55,6 +57,8 @@ pub struct LegState {
     pub since_lift_off: f64,
     /// Fully extended in stance and waiting for a neighbour: dragged along the ground.
     pub dragging: bool,
+    /// Held in stance by its load in this power stroke ([`EventKind::LoadHeld`]).
+    pub load_held: bool,
     /// Held by a perturbation this step.
     pub held: bool,
     /// This step's random offsets of thPEP and thAEP (step-to-step variability), mm.
@@ -86,6 +90,11 @@ pub enum EventKind {
     SupportLost,
     /// The centre of mass is back inside the support polygon; fields as for `SupportLost`.
     SupportRegained,
+    /// The leg would begin its return stroke (it reached thPEP, or full extension), but its
+    /// load holds it in stance: the other tarsi would not carry the body
+    /// ([`crate::step_generator::LoadGate`]). Once per power stroke; `threshold` is the thPEP
+    /// in force.
+    LoadHeld,
 }
 
 /// One event of one leg.
@@ -255,6 +264,7 @@ impl Simulation {
                 since_touchdown: 1e3,
                 since_lift_off: 1e3,
                 dragging: false,
+                load_held: false,
                 held: false,
                 pep_noise: vary * s.step.pep_scatter * gauss(&mut noise[l.index()]),
                 aep_noise: vary * s.step.aep_scatter * gauss(&mut noise[l.index()]),
@@ -645,6 +655,36 @@ impl Simulation {
             self.scenario
                 .coordination
                 .thresholds(i, &own, &self.neighbours, signals, at);
+        // The load condition of lift-off (`LoadGate`): whether the other stance tarsi carry
+        // the body now and over the next return stroke. Evaluated only when the leg would lift.
+        // Only a leg in its power stroke on the ground can lift.
+        let gate = self.scenario.step.load_gate;
+        let gated = gate.enabled && self.legs[i].contact && self.legs[i].stroke == Stroke::Power;
+        let mut stance = [(0.0, 0.0); 6];
+        let mut n_stance = 0;
+        if gated {
+            for (j, l) in self.legs.iter().enumerate() {
+                if j != i && l.contact {
+                    stance[n_stance] = (l.world.x, l.world.y);
+                    n_stance += 1;
+                }
+            }
+        }
+        let com_x = self.scenario.body.centre_of_mass_x;
+        let (frame, pose) = (&self.frame, self.pose);
+        let may_lift = |horizon: f64| {
+            if !gated {
+                return true;
+            }
+            let com = frame.moved_to(pose).to_world(DVec3::new(com_x, 0.0, 0.0));
+            let mut hull = [(0.0, 0.0); 6];
+            let n = body::convex_hull(&stance[..n_stance], &mut hull);
+            let ahead = (com.x + v * horizon, com.y);
+            min(
+                body::hull_margin((com.x, com.y), &hull[..n]),
+                body::hull_margin(ahead, &hull[..n]),
+            ) >= gate.margin
+        };
         let swing_speed = self.scenario.step.swing_speed;
         let (gain_x, gain_z) = (self.gain_x, self.gain_z);
         let dt = self.scenario.dt;
@@ -675,10 +715,12 @@ impl Simulation {
         let vx_before = leg.filters.velocity(swing_speed, v);
 
         // State switches at the thresholds.
+        let mut load_held = false;
         match leg.stroke {
             Stroke::Power if leg.pos.x <= pep => {
-                let was_down = lift_off(leg);
-                if was_down {
+                if leg.contact && !may_lift(gate.horizon) {
+                    load_held = true;
+                } else if lift_off(leg) {
                     note(EventKind::LiftOff, pep, leg.pos);
                     lifted = true;
                 }
@@ -709,6 +751,9 @@ impl Simulation {
                 // return stroke; otherwise drag along the ground until it may.
                 if neighbour_swinging {
                     leg.dragging = true;
+                } else if !may_lift(0.0) {
+                    leg.dragging = true;
+                    load_held = true;
                 } else {
                     lift_off(leg);
                     note(EventKind::ExtendedLiftOff, leg.pos.x, leg.pos);
@@ -731,6 +776,10 @@ impl Simulation {
                 }
             }
         }
+        if load_held && !leg.load_held {
+            note(EventKind::LoadHeld, pep, leg.pos);
+        }
+        leg.load_held = load_held || (leg.load_held && leg.contact);
         if vx_before < 0.0 && vx >= 0.0 {
             note(EventKind::PosteriorTurn, pep, next);
         }

@@ -112,6 +112,56 @@ pub struct StepParams {
     pub aep_scatter: f64,
     /// Standard deviation of each leg's fixed thPEP offset, mm (at variability 1).
     pub leg_scatter: f64,
+    /// The load condition of lift-off: a stance leg begins its return stroke only if the
+    /// others can carry the body meanwhile ([`LoadGate`]).
+    pub load_gate: LoadGate,
+}
+
+/// The load condition of lift-off. In the animal a leg that carries load does not begin its
+/// return stroke: load signalled by the campaniform sensilla inhibits the start of the return
+/// stroke (Bässler 1977; Dean 1991a; Cruse 1985a), and Walknet gates the return stroke on
+/// ground contact and load (Cruse et al. 1998). In the paper's model a leg's lift-off is
+/// already conditional (at full extension it lifts only if no neighbour swings); this is a
+/// condition of that kind, in the model's quasi-static terms: a stance leg may begin its
+/// return stroke (at thPEP, or at full extension) only if the tarsi that stay on the ground
+/// carry the body for the next `horizon` seconds: the centre of mass, now and where the
+/// walking body will have carried it by then, projects inside their polygon by at least
+/// `margin`. Until it may, the leg goes on pushing (past thPEP, then dragged at full
+/// extension), as a leg waiting for a swinging neighbour does. At full extension only the
+/// present centre of mass is tested (no horizon): two front legs held at full extension could
+/// otherwise wait for each other for ever (random starts at 90–100 mm/s stalled so).
+///
+/// An addition to the 1992 model, which names load and leaves it out ("The role of load in
+/// modifying this criterion will not be considered here (Bässler, 1977; Cruse, 1983; Dean,
+/// 1991a)"): on by default because without it static support is lost for moments in the
+/// tripod at 100 mm/s and after a few random starts, and two random starts (tuning seeds 6017,
+/// 5017) settle into a lasting abnormal pattern. `enabled: false` gives the paper's legs.
+/// With all rules on it rarely acts (seeds 3000–3019, 20 s: once at 10 mm/s, 31 times at
+/// 100 mm/s, never at 20–80 mm/s); with rule 1 off it holds legs hundreds of times
+/// (`tests/rules.rs`).
+/// - `margin` 1.5 mm: chosen on the recovery from arbitrary starts, seeds 4000–4059,
+///   5000–5059 and 6000–6059 at every 5 mm/s (abnormal starts of 3,600: 2 at 0.5 mm, 1 at
+///   1.0 mm, none at 1.5 mm).
+/// - `horizon` 0.13 s: the longest return stroke of the range (not tuned).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct LoadGate {
+    pub enabled: bool,
+    /// The least margin the remaining polygon must leave the centre of mass, mm.
+    pub margin: f64,
+    /// How far ahead the remaining legs must carry the body, s: about one return stroke
+    /// (0.1–0.125 s over the range, see [`StepParams`]).
+    pub horizon: f64,
+}
+
+impl Default for LoadGate {
+    fn default() -> Self {
+        LoadGate {
+            enabled: true,
+            margin: 1.5,
+            horizon: 0.13,
+        }
+    }
 }
 
 impl Default for StepParams {
@@ -141,6 +191,7 @@ impl Default for StepParams {
             pep_scatter: 1.0,
             aep_scatter: 0.5,
             leg_scatter: 0.5,
+            load_gate: LoadGate::default(),
         }
     }
 }
