@@ -70,9 +70,14 @@ pub struct ScenarioArgs {
     /// Coordination rules that stay on: a comma-separated subset of 1,2,3,4, or none.
     #[arg(long, value_name = "1,2,3,4|none", value_parser = rules)]
     pub rules: Option<RuleSet>,
+    /// The load condition of lift-off ("load holds lift-off"): on (the default) or off, the
+    /// paper's own legs. An addition to the 1992 paper: a leg lifts off only when the others
+    /// carry the body (Bässler 1977; Dean 1991).
+    #[arg(long, value_name = "on|off", value_parser = load)]
+    pub load: Option<bool>,
     /// An intervention at a simulated time: T:KEY=VALUE with the link's keys, e.g. 10:s=80,
     /// 8:off=1,1c (these paths off from then), 9:on=1c, 6.4:h=R2:0.5 (hold R2 for 0.5 s),
-    /// 5:g2=0.5 (repeatable; added to the timeline of a link).
+    /// 5:g2=0.5, 7:load=off (repeatable; added to the timeline of a link).
     #[arg(long, value_name = "T:KEY=VALUE", value_parser = at, allow_negative_numbers = true)]
     pub at: Vec<Intervention>,
 }
@@ -142,6 +147,9 @@ impl ScenarioArgs {
         }
         if let Some(RuleSet(rules)) = &self.rules {
             s.coordination.enable_only(rules);
+        }
+        if let Some(on) = self.load {
+            s.step.load_gate.enabled = on;
         }
         s.timeline.extend(self.at.iter().copied());
         s.timeline.sort_by(|a, b| a.t.total_cmp(&b.t));
@@ -236,6 +244,11 @@ pub fn terrain(s: &str) -> Result<Terrain, String> {
     Ok(t)
 }
 
+/// `on` or `off`, read as the link reads its `load` key.
+pub fn load(s: &str) -> Result<bool, String> {
+    controls::LOAD.parse(s)
+}
+
 pub fn rules(s: &str) -> Result<RuleSet, String> {
     let s = s.trim();
     if s == "none" {
@@ -279,5 +292,8 @@ mod tests {
         assert!(at("-1:s=80").unwrap_err().contains("t must be"));
         assert!(at("6.4:h=R2:0.5").is_ok());
         assert!(start("contra").is_ok() && start("sideways").is_err());
+        assert_eq!(load("off"), Ok(false));
+        assert!(load("no").unwrap_err().contains("on or off"));
+        assert!(at("7:load=off").is_ok() && at("7:load=no").is_err());
     }
 }

@@ -94,6 +94,50 @@ fn summary_prints_gait_metrics_as_json_and_flags_change_the_run() {
 }
 
 #[test]
+fn the_load_flag_switches_the_load_condition_and_is_in_the_link_and_the_help() {
+    // Rule 1 off at 20 mm/s: legs are held by their load (the rule1-off preset's test asserts
+    // holds within 10 s on seeds 0–19), and with the load condition off none are.
+    let holds = |load: &str| {
+        let o = carausius(&[
+            "run",
+            "--speed",
+            "20",
+            "--duration",
+            "12",
+            "--rules",
+            "2,3,4",
+            "--load",
+            load,
+            "--summary",
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        let m: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        m["load_holds"].as_u64().unwrap()
+    };
+    assert!(holds("on") > 0);
+    assert_eq!(holds("off"), 0);
+    let link = carausius(&["link", "--speed", "20", "--rules", "2,3,4", "--load", "off"]);
+    assert_eq!(
+        String::from_utf8_lossy(&link.stdout).trim(),
+        "#v2&s=20&off=1&load=off"
+    );
+    let link = carausius(&["link", "--load", "on", "--at", "3:load=off"]);
+    assert_eq!(
+        String::from_utf8_lossy(&link.stdout).trim(),
+        "#v2&at=3:load=off"
+    );
+    let help = carausius(&["run", "--help"]);
+    let help = String::from_utf8_lossy(&help.stdout);
+    assert!(
+        help.contains("--load <on|off>") && help.contains("Bässler 1977"),
+        "{help}"
+    );
+    let bad = carausius(&["run", "--load", "maybe"]);
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(stderr(&bad).contains("--load") && stderr(&bad).contains("on or off"));
+}
+
+#[test]
 fn scenario_files_are_read_and_flags_override_them() {
     let dir = temp_dir("scenario");
     let file = dir.join("s.json");
@@ -159,6 +203,7 @@ fn bad_input_gives_one_line_naming_the_flag_and_exit_2() {
         (&["run", "--terrain", "lava"], "--terrain"),
         (&["run", "--rules", "1,7"], "--rules"),
         (&["run", "--start", "sideways"], "--start"),
+        (&["run", "--load", "maybe"], "--load"),
         (&["run", "--sample", "0"], "--sample"),
         (&["run", "--scenario", "/nonexistent/x.json"], "--scenario"),
         (&["run", "--bogus"], "--bogus"),

@@ -68,9 +68,10 @@ impl Session {
             .filter(|i| i.t >= t0 && i.t <= self.sim().t)
         {
             let (kind, leg) = match i.change {
-                Change::Off { .. } | Change::On { .. } | Change::Gain { .. } => {
-                    (MarkKind::RuleChange, None)
-                }
+                Change::Off { .. }
+                | Change::On { .. }
+                | Change::Gain { .. }
+                | Change::Load { .. } => (MarkKind::RuleChange, None),
                 Change::Hold { leg, .. } => (MarkKind::Hold, Some(leg)),
                 Change::Speed { .. } => continue,
             };

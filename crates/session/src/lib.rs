@@ -6,10 +6,11 @@
 //! takes [`Command`]s (what a user does) and is advanced by elapsed time; whoever shows it (the
 //! page, a test) turns input into commands and the session's state into pixels.
 //!
-//! Every change a user makes to a running walk (speed, a rule path, a gain, a held leg) is an
-//! intervention on the experiment's timeline ([`carausius_sim::Change`]); start posture, seed and
-//! terrain restart the walk from the settings in force. So [`Session::link`] always describes
-//! the run on screen, and a session opened from it replays that run bit for bit.
+//! Every change a user makes to a running walk (speed, a rule path, a gain, the load condition,
+//! a held leg) is an intervention on the experiment's timeline ([`carausius_sim::Change`]);
+//! start posture, seed and terrain restart the walk from the settings in force. So
+//! [`Session::link`] always describes the run on screen, and a session opened from it replays
+//! that run bit for bit.
 //!
 //! The run kept (at least the last [`HISTORY`] seconds) can be gone back through
 //! ([`history`]): [`Command::Scrub`] shows a past moment, bit for bit as it was, and every view
@@ -68,6 +69,10 @@ pub enum Command {
     /// Switches rule path `path` (an index into [`PATHS`]) on or off from now on.
     SetRule {
         path: usize,
+        on: bool,
+    },
+    /// Switches the load condition of lift-off ([`controls::LOAD`]) on or off from now on.
+    SetLoad {
         on: bool,
     },
     /// The gain of rule path `path` from now on.
@@ -244,6 +249,7 @@ impl Session {
                 // A change to the walk while viewing the past is made at the moment shown.
                 Command::SetSpeed { .. }
                 | Command::SetRule { .. }
+                | Command::SetLoad { .. }
                 | Command::SetGain { .. }
                 | Command::Hold { .. } => self.go_on(),
                 Command::Step => {
@@ -269,6 +275,9 @@ impl Session {
                         Change::Off { paths }
                     });
                 }
+            }
+            Command::SetLoad { on } => {
+                self.intervene(Change::Load { on });
             }
             Command::SetGain { path, gain } => {
                 if path < PATHS.len() {

@@ -289,6 +289,49 @@ pub const RATE: Control = Control {
     reason: "",
 };
 
+/// A setting a user can switch on or off (a number is a [`Control`]). Its default is in the
+/// scenario's own type.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Switch {
+    /// The field of the scenario, by its path.
+    pub field: &'static str,
+    /// The key in links, in `--at` and on the CLI (`KEY=on`, `KEY=off`).
+    pub key: &'static str,
+    /// What the page and the CLI call it.
+    pub label: &'static str,
+    /// What it is, for the page's tooltip and the CLI's help.
+    pub title: &'static str,
+}
+
+impl Switch {
+    /// The word for a state: `on` or `off`.
+    pub fn word(on: bool) -> &'static str {
+        if on { "on" } else { "off" }
+    }
+
+    /// Reads `on` or `off` (also `true`/`false`, `1`/`0`), with a message naming the switch.
+    pub fn parse(&self, text: &str) -> Result<bool, String> {
+        match text.trim() {
+            "on" | "true" | "1" => Ok(true),
+            "off" | "false" | "0" => Ok(false),
+            _ => Err(format!("{} ({}) must be on or off", self.key, self.label)),
+        }
+    }
+}
+
+/// The load condition of lift-off ([`crate::step_generator::LoadGate`], on by default): an
+/// addition to the 1992 paper. Off, the legs are the paper's own.
+pub const LOAD: Switch = Switch {
+    field: "step.load_gate.enabled",
+    key: "load",
+    label: "load holds lift-off",
+    title: "an addition to the 1992 paper: a leg lifts off only when the others carry the body \
+        (Bässler 1977; Dean 1991)",
+};
+
+/// Every switch, for lists and tests.
+pub const SWITCHES: [&Switch; 1] = [&LOAD];
+
 /// Every control, for lists and tests.
 pub const ALL: [&Control; 16] = [
     &SPEED,
@@ -329,5 +372,21 @@ mod tests {
         assert!(SPEED.parse("NaN").is_err());
         assert_eq!(SPEED.clamp(f64::NAN), 0.0);
         assert_eq!(HOLD_DURATION.clamp(99.0), 60.0);
+    }
+
+    #[test]
+    fn a_switch_reads_on_and_off_and_names_itself_otherwise() {
+        assert_eq!(LOAD.parse("off"), Ok(false));
+        assert_eq!(LOAD.parse(" on"), Ok(true));
+        assert_eq!(LOAD.parse("false"), Ok(false));
+        assert_eq!(
+            LOAD.parse("maybe").unwrap_err(),
+            "load (load holds lift-off) must be on or off"
+        );
+        assert_eq!(Switch::word(false), "off");
+        let keys: Vec<&str> = ALL.iter().map(|c| c.key).collect();
+        for s in SWITCHES {
+            assert!(!keys.contains(&s.key), "{} is a control's key", s.key);
+        }
     }
 }

@@ -17,7 +17,8 @@
 //! | `off` | rule paths switched off (of those on by default) | `off=1,4` |
 //! | `on` | rule paths switched on (of those off by default) | `on=1c` |
 //! | `g1` … `g4`, `g1c` … `g3c` | rule path gains (step lengths) | `g2=0.5` |
-//! | `at` | an intervention (see [`Intervention`]) | `at=12.5:s=80`, `at=20:off=4`, `at=21:on=1c`, `at=6.4:h=R2:0.5` |
+//! | `load` | the load condition of lift-off ([`controls::LOAD`], on by default) | `load=off` |
+//! | `at` | an intervention (see [`Intervention`]) | `at=12.5:s=80`, `at=20:off=4`, `at=21:on=1c`, `at=6.4:h=R2:0.5`, `at=8:load=off` |
 //! | any other field, by its path | e.g. `step.swing_speed=150`, `step.plans.0.aep=30` |
 //!
 //! Version 1 (no timeline, `st=contra`) still opens: a v1 link meant the defaults of its time,
@@ -30,6 +31,7 @@
 use serde::Deserialize;
 use serde_json::Value;
 
+use crate::controls::{self, Switch};
 use crate::coordination::PATHS;
 use crate::scenario::{Hold, Intervention, Scenario, SpeedPoint, StartPosture};
 use crate::terrain::Terrain;
@@ -75,6 +77,7 @@ const SHORT: [&str; 9] = [
 fn has_short_key(path: &str) -> bool {
     let under = |p: &str| path == p || path.starts_with(&format!("{p}."));
     SHORT.iter().any(|p| under(p))
+        || controls::SWITCHES.iter().any(|s| path == s.field)
         || PATHS
             .iter()
             .any(|(_, p)| under(&format!("coordination.{p}")))
@@ -211,6 +214,10 @@ pub fn encode(s: &Scenario) -> String {
     if !on.is_empty() {
         parts.push(format!("on={}", on.join(",")));
     }
+    let load = s.step.load_gate.enabled;
+    if load != d.step.load_gate.enabled {
+        parts.push(format!("{}={}", controls::LOAD.key, Switch::word(load)));
+    }
     let (sv, dv) = (
         serde_json::to_value(s).expect("scenarios serialise"),
         serde_json::to_value(&d).expect("scenarios serialise"),
@@ -327,6 +334,10 @@ pub fn decode(link: &str) -> Decoded {
                     }
                 }
             }
+            k if k == controls::LOAD.key => match controls::LOAD.parse(&value) {
+                Ok(on) => s.step.load_gate.enabled = on,
+                Err(_) => warnings.push(bad("not on or off")),
+            },
             "at" => match value.parse::<Intervention>() {
                 Ok(e) => s.timeline.push(e),
                 Err(why) => warnings.push(format!("at={value:.40}: {why}; ignored")),
@@ -510,6 +521,42 @@ mod tests {
         let d = decode(&link);
         assert!(d.warnings.is_empty(), "{link}: {:?}", d.warnings);
         assert_eq!(d.scenario, s, "{link}");
+    }
+
+    #[test]
+    fn the_load_condition_has_its_own_key_written_only_when_off() {
+        let mut s = Scenario::default();
+        s.step.load_gate.enabled = false;
+        s.coordination.rule1.enabled = false;
+        s.timeline.push(Intervention {
+            t: 8.0,
+            change: crate::Change::Load { on: true },
+        });
+        let link = encode(&s);
+        assert_eq!(link, "v2&off=1&load=off&at=8:load=on");
+        let d = decode(&link);
+        assert!(d.warnings.is_empty(), "{:?}", d.warnings);
+        assert_eq!(d.scenario, s);
+        // The default (on) is not written; `load=on` and the field's path still read.
+        assert_eq!(decode("v2&load=on").scenario, Scenario::default());
+        assert_eq!(
+            decode("v2&step.load_gate.enabled=false")
+                .scenario
+                .step
+                .load_gate,
+            s.step.load_gate
+        );
+        // A bad value: a warning naming the key, and the default kept.
+        let d = decode("v2&load=maybe&s=30");
+        assert!(d.scenario.step.load_gate.enabled);
+        assert_eq!(d.scenario.speed, 30.0);
+        assert_eq!(
+            d.warnings,
+            vec!["load=maybe: not on or off; the default is used".to_string()]
+        );
+        let d = decode("v2&at=3:load=1x");
+        assert!(d.scenario.timeline.is_empty());
+        assert!(d.warnings[0].contains("load"), "{:?}", d.warnings);
     }
 
     #[test]

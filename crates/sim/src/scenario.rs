@@ -173,7 +173,7 @@ impl std::str::FromStr for StartPosture {
 /// A live change of the experiment (an intervention). Its text form is the link's
 /// `KEY=VALUE`: `s=80` (speed, mm/s), `off=1,1c` / `on=1c` (rule paths switched off / on from
 /// now on, the others as they are), `g2=0.5` (a rule path's gain), `h=R2:0.5` (hold a leg for
-/// 0.5 s from now).
+/// 0.5 s from now), `load=off` / `load=on` (the load condition of lift-off, [`controls::LOAD`]).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(
     tag = "kind",
@@ -192,6 +192,8 @@ pub enum Change {
     Gain { path: usize, gain: f64 },
     /// Hold a leg for `duration` s from now (as [`Hold`]).
     Hold { leg: LegId, duration: f64 },
+    /// The load condition of lift-off ([`controls::LOAD`]) on or off from now on.
+    Load { on: bool },
 }
 
 /// The form [`Change`] is read from (see [`crate::tagged`]).
@@ -205,6 +207,7 @@ struct ChangeJson {
     gain: Option<f64>,
     leg: Option<LegId>,
     duration: Option<f64>,
+    on: Option<bool>,
 }
 
 #[derive(Deserialize)]
@@ -215,6 +218,7 @@ enum ChangeKind {
     On,
     Gain,
     Hold,
+    Load,
 }
 
 impl TryFrom<ChangeJson> for Change {
@@ -229,6 +233,7 @@ impl TryFrom<ChangeJson> for Change {
             ("gain", j.gain.is_some()),
             ("leg", j.leg.is_some()),
             ("duration", j.duration.is_some()),
+            ("on", j.on.is_some()),
         ];
         Ok(match j.kind {
             ChangeKind::Speed => {
@@ -263,6 +268,12 @@ impl TryFrom<ChangeJson> for Change {
                     duration: need("hold", "duration", j.duration)?,
                 }
             }
+            ChangeKind::Load => {
+                only("load", &["on"], &given)?;
+                Change::Load {
+                    on: need("load", "on", j.on)?,
+                }
+            }
         })
     }
 }
@@ -292,6 +303,9 @@ impl std::fmt::Display for Change {
             Change::Hold { leg, duration } => {
                 write!(f, "{}={leg}:{duration}", controls::HOLD_DURATION.key)
             }
+            Change::Load { on } => {
+                write!(f, "{}={}", controls::LOAD.key, controls::Switch::word(on))
+            }
         }
     }
 }
@@ -300,7 +314,7 @@ impl std::str::FromStr for Change {
     type Err = String;
 
     fn from_str(text: &str) -> Result<Change, String> {
-        let form = "a change is s=SPEED, off=PATH,…, on=PATH,…, gPATH=GAIN or h=LEG:DURATION (PATH one of 1 1c 2 2c 3 3c 4)";
+        let form = "a change is s=SPEED, off=PATH,…, on=PATH,…, gPATH=GAIN, h=LEG:DURATION or load=on|off (PATH one of 1 1c 2 2c 3 3c 4)";
         let (key, value) = text.trim().split_once('=').ok_or(form)?;
         let number = |v: &str| {
             v.trim()
@@ -333,6 +347,9 @@ impl std::str::FromStr for Change {
                     duration: number(duration)?,
                 })
             }
+            k if k == controls::LOAD.key => Ok(Change::Load {
+                on: controls::LOAD.parse(value)?,
+            }),
             k => match k.strip_prefix('g').and_then(path) {
                 Some(path) => Ok(Change::Gain {
                     path,
@@ -766,7 +783,7 @@ impl Scenario {
                     HOLD_DURATION.range,
                     HOLD_DURATION.unit,
                 )?,
-                Change::Off { .. } | Change::On { .. } => {}
+                Change::Off { .. } | Change::On { .. } | Change::Load { .. } => {}
             }
         }
         ControlFlow::Continue(())
@@ -879,9 +896,12 @@ mod tests {
                     leg: LegId::R2,
                     duration: 0.6,
                 },
+                Change::Load { on: false },
             ],
             &[
                 (r#"{"kind":"speed","speed":80,"gain":1}"#, "no field `gain`"),
+                (r#"{"kind":"load","on":true,"speed":3}"#, "no field `speed`"),
+                (r#"{"kind":"load"}"#, "missing field `on`"),
                 (
                     r#"{"kind":"gain","path":1,"gain":1,"leg":"R2"}"#,
                     "no field `leg`",

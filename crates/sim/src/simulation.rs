@@ -337,15 +337,18 @@ impl Simulation {
     }
 
     /// The settings in force now as a fresh experiment, without a timeline ("restart from
-    /// these settings"): speed and rules as they are now, holds and everything else as given.
+    /// these settings"): speed, rules and the load condition as they are now, holds and
+    /// everything else as given.
     pub fn settings_as_start(&self) -> Scenario {
         let now = &self.scenario;
-        Scenario {
+        let mut s = Scenario {
             speed: now.speed,
             speed_schedule: now.speed_schedule.clone(),
             coordination: now.coordination.clone(),
             ..self.experiment.without_timeline()
-        }
+        };
+        s.step.load_gate.enabled = now.step.load_gate.enabled;
+        s
     }
 
     /// A live change, from now on: it is added to the experiment's timeline at the current
@@ -428,6 +431,7 @@ impl Simulation {
                     start: self.t,
                     duration,
                 }),
+                Change::Load { on } => s.step.load_gate.enabled = on,
             }
         }
     }
