@@ -200,3 +200,43 @@ fn commands_have_a_text_form_for_lessons() {
         }
     );
 }
+
+#[test]
+fn the_load_switch_is_a_change_that_the_link_replays_and_reset_keeps() {
+    use carausius_sim::EventKind;
+    // Rule 1 off at 20 mm/s: legs are held by their load (`tests/rules.rs`) until the load
+    // condition is switched off at 6 s; after that none is.
+    let script = [
+        (0.0, Command::SetSpeed { speed: 20.0 }),
+        (0.0, Command::SetRule { path: 0, on: false }),
+        (6.0, Command::SetLoad { on: false }),
+    ];
+    let mut live = Session::new();
+    play(&mut live, &script, 12.0);
+    assert!(!live.settings().step.load_gate.enabled);
+    let link = live.link();
+    assert!(link.contains(":load=off"), "{link}");
+    let holds = |s: &Session, after: bool| {
+        s.history()
+            .events
+            .iter()
+            .filter(|e| e.kind == EventKind::LoadHeld && (e.t > 6.02) == after)
+            .count()
+    };
+    assert!(holds(&live, false) > 0, "held before the switch");
+    assert_eq!(holds(&live, true), 0, "none held after it");
+
+    let mut fresh = Session::from_link(&link);
+    assert!(fresh.warnings().is_empty(), "{:?}", fresh.warnings());
+    fresh.run_to(live.sim().t);
+    assert_eq!(fresh.settings(), live.settings());
+    assert_eq!(digest_since(&fresh, 0.0), digest_since(&live, 0.0));
+
+    // Reset restarts from the settings in force: the load condition stays off.
+    live.apply(Command::Reset);
+    assert_eq!(live.link(), "v2&s=20&off=1&load=off");
+    live.apply(Command::SetLoad { on: true });
+    assert!(live.settings().step.load_gate.enabled);
+    let c: Command = serde_json::from_str(r#"{"command":"set_load","on":false}"#).unwrap();
+    assert_eq!(c, Command::SetLoad { on: false });
+}
