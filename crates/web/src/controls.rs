@@ -20,6 +20,9 @@ pub const RULES: [(&str, &str); 7] = [
     ("rule4", "gain-rule4"),
 ];
 
+/// The checkbox of the load condition of lift-off ([`controls::LOAD`]), next to the rules'.
+pub const LOAD: &str = "load";
+
 /// The numeric inputs and their controls.
 const NUMBERS: [(&str, &Control); 6] = [
     ("speed", &controls::SPEED),
@@ -58,6 +61,11 @@ pub fn init(doc: &Document) {
     for ((_, gain), p) in RULES.iter().zip(defaults.paths()) {
         set_attributes(doc, gain, &controls::GAIN, p.gain);
     }
+    // The load switch's name and tooltip, from its one home.
+    set_text(doc, "load-name", controls::LOAD.label);
+    if let Some(label) = doc.get_element_by_id("load-label") {
+        let _ = label.set_attribute("title", controls::LOAD.title);
+    }
 }
 
 /// The number in input `id`; NaN when it is empty or not a number (the session says so and
@@ -81,6 +89,9 @@ pub fn command(doc: &Document, session: &Session, id: &str) -> Option<Command> {
         });
     }
     Some(match id {
+        LOAD => Command::SetLoad {
+            on: checked(doc, id),
+        },
         "speed" => Command::SetSpeed {
             speed: value(doc, id),
         },
@@ -156,6 +167,7 @@ pub fn show(doc: &Document, session: &Session) {
         set_checked(doc, on, p.enabled);
         set_number(doc, gain, p.gain);
     }
+    set_checked(doc, LOAD, now.step.load_gate.enabled);
     let start = match now.start {
         StartPosture::Explicit { .. } => StartPosture::Default,
         ref s => s.clone(),

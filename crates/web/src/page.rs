@@ -58,6 +58,7 @@ fn wire_controls(app: &Shared) {
     for id in controls::RULES.iter().flat_map(|(on, gain)| [*on, *gain]) {
         on_input(app, id, "change");
     }
+    on_input(app, controls::LOAD, "change");
     for id in controls::RESTARTING {
         on_input(app, id, "change");
     }
