@@ -201,3 +201,28 @@ fn the_step_pattern_in_words_names_the_gait_and_every_leg() {
     }
     assert!(tripods > 0, "the fast walks are tripods");
 }
+
+/// The paper's lesson's step on rule 1 with the load condition off shows what its text says:
+/// A (every rule) keeps its wave, B (rule 1 off) lifts neighbours of one side together and
+/// loses its support for moments, from the moment to watch on.
+#[test]
+fn rule_1_with_the_load_condition_off_shows_neighbours_swinging_together() {
+    let paper = lesson::find("paper").expect("the paper's lesson");
+    let step = paper
+        .steps
+        .iter()
+        .find(|s| s.b.as_deref().is_some_and(|b| b.contains("load=off")))
+        .expect("a step with the load condition off");
+    let mut a = Session::new();
+    let mut b = None;
+    step.set_up(&mut a, &mut b);
+    let mut b = b.expect("a comparison");
+    assert!(!a.settings().step.load_gate.enabled && !b.settings().step.load_gate.enabled);
+    play_both(&mut a, &mut b, step.watch_at + 4.0);
+    let (ma, mb) = (a.metrics().unwrap(), b.metrics().unwrap());
+    assert_eq!(ma.ipsilateral_overlaps, 0, "A: {ma:?}");
+    assert_eq!(ma.support_losses, 0, "A: {ma:?}");
+    assert!(mb.ipsilateral_overlaps > 0, "B: {mb:?}");
+    assert!(mb.support_losses > 0, "B: {mb:?}");
+    assert_eq!(mb.load_holds, 0);
+}
