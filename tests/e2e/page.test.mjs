@@ -205,6 +205,37 @@ test('switching rule 1 off changes the pattern', async () => {
   } finally { await browser.close(); }
 });
 
+test('the load switch: next to the rules, reached by keyboard, a live change the link records', async () => {
+  // Rule 1 off at 20 mm/s: legs are held by their load until the load condition is switched
+  // off at 6 s; then none is, and neighbours of one side swing together. The same run,
+  // natively: crates/session/tests/session.rs, the_load_switch_is_a_change_….
+  const { browser, page, errors, state, runTo, pause } = await open('webgl', '', '#v2&s=20&off=1');
+  try {
+    assert.equal(await page.isChecked('#load'), true, 'on by default');
+    assert.equal(await page.textContent('#load-name'), 'load holds lift-off');
+    assert.match(await page.getAttribute('#load-label', 'title'), /an addition to the 1992 paper/);
+    await pause();
+    await runTo(6);
+    assert.ok((await state()).metrics.load_holds > 0, 'rule 1 off: legs held by their load');
+    await page.focus('#load');
+    await page.keyboard.press(' ');
+    await until(page, () => window.wasmBindings.carausius_state().link.includes('load=off'));
+    assert.equal((await state()).link, 'v2&s=20&off=1&at=6:load=off');
+    await runTo(12);
+    const m = (await state()).metrics;
+    assert.equal(m.load_holds, 0, 'none held since');
+    assert.ok(m.ipsilateral_overlaps > 0, `neighbours swing together: ${m.ipsilateral_overlaps}`);
+    assert.equal(await page.isChecked('#load'), false);
+    assert.deepEqual(errors, []);
+  } finally { await browser.close(); }
+  const off = await open('webgl', '', '#v2&s=20&off=1&load=off');
+  try {
+    assert.equal(await off.page.isChecked('#load'), false, 'a link with load=off opens with the switch off');
+    assert.equal(await off.page.isHidden('#warning'), true);
+    assert.deepEqual(off.errors, []);
+  } finally { await off.browser.close(); }
+});
+
 test('a click on a leg in the 3D view holds that leg', async () => {
   const { browser, page, errors, state, at, pause, runTo } = await open('webgpu');
   try {

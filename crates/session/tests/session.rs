@@ -205,27 +205,35 @@ fn commands_have_a_text_form_for_lessons() {
 fn the_load_switch_is_a_change_that_the_link_replays_and_reset_keeps() {
     use carausius_sim::EventKind;
     // Rule 1 off at 20 mm/s: legs are held by their load (`tests/rules.rs`) until the load
-    // condition is switched off at 6 s; after that none is.
-    let script = [
-        (0.0, Command::SetSpeed { speed: 20.0 }),
-        (0.0, Command::SetRule { path: 0, on: false }),
-        (6.0, Command::SetLoad { on: false }),
-    ];
-    let mut live = Session::new();
-    play(&mut live, &script, 12.0);
+    // condition is switched off at 6 s; after that none is, and neighbours of one side swing
+    // together (as the page's e2e test `the load switch …` expects, made the same way).
+    let mut live = Session::from_link("v2&s=20&off=1");
+    live.run_to(6.0);
+    assert!(
+        live.metrics().unwrap().load_holds > 0,
+        "held before the switch"
+    );
+    live.apply(Command::SetLoad { on: false });
+    assert_eq!(live.link(), "v2&s=20&off=1&at=6:load=off");
+    live.run_to(12.0);
     assert!(!live.settings().step.load_gate.enabled);
-    let link = live.link();
-    assert!(link.contains(":load=off"), "{link}");
-    let holds = |s: &Session, after: bool| {
-        s.history()
-            .events
-            .iter()
-            .filter(|e| e.kind == EventKind::LoadHeld && (e.t > 6.02) == after)
-            .count()
-    };
-    assert!(holds(&live, false) > 0, "held before the switch");
-    assert_eq!(holds(&live, true), 0, "none held after it");
+    let m = live.metrics().unwrap();
+    assert_eq!(
+        m.load_holds,
+        0,
+        "none held in the last {} s",
+        carausius_session::WINDOW
+    );
+    assert!(m.ipsilateral_overlaps > 0, "{m:?}");
+    let held_after = live
+        .history()
+        .events
+        .iter()
+        .filter(|e| e.kind == EventKind::LoadHeld && e.t >= 6.0)
+        .count();
+    assert_eq!(held_after, 0);
 
+    let link = live.link();
     let mut fresh = Session::from_link(&link);
     assert!(fresh.warnings().is_empty(), "{:?}", fresh.warnings());
     fresh.run_to(live.sim().t);
