@@ -218,6 +218,9 @@ fn rule_1_with_the_load_condition_off_shows_neighbours_swinging_together() {
     step.set_up(&mut a, &mut b);
     let mut b = b.expect("a comparison");
     assert!(!a.settings().step.load_gate.enabled && !b.settings().step.load_gate.enabled);
+    // The page's e2e lesson test reads the links back as the step writes them.
+    assert_eq!(Some(a.link()), step.link);
+    assert_eq!(Some(b.link()), step.b);
     play_both(&mut a, &mut b, step.watch_at + 4.0);
     let (ma, mb) = (a.metrics().unwrap(), b.metrics().unwrap());
     assert_eq!(ma.ipsilateral_overlaps, 0, "A: {ma:?}");
