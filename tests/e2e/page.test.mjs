@@ -184,8 +184,9 @@ test('presets: Fig. 3a walks in a tripod, Fig. 4b slower in a tetrapod', async (
 });
 
 test('switching rule 1 off changes the pattern', async () => {
-  // At 20 mm/s, the slow wave of the rule 1 experiment: there rule 1 is what keeps neighbours
-  // from swinging together (at 40-50 mm/s rule 3 alone keeps the order most of the time).
+  // At 20 mm/s, the slow wave of the rule 1 experiment: without rule 1 a leg would lift while
+  // the leg behind it swings; the load condition of lift-off holds it down instead (its measure,
+  // as in tests/rules.rs: load holds), or neighbours swing together, or the phases move.
   const { browser, page, errors, state, runTo, pause } = await open('webgpu', '', '#v2&s=20');
   try {
     // Paused, and the metrics read at set simulated times: 8 s with every rule, and 8 s after
@@ -194,13 +195,17 @@ test('switching rule 1 off changes the pattern', async () => {
     await runTo(8);
     const before = (await state()).metrics;
     assert.equal(before.ipsilateral_overlaps, 0);
+    assert.equal(before.load_holds, 0);
     await page.uncheck('#rule1');
     await page.uncheck('#rule1-contra');
     await runTo(16);
     const afterOff = (await state()).metrics;
     const phases = (m) => m.legs.map((l) => l.phase);
     const moved = Math.max(...phases(afterOff).map((p, i) => Math.min(Math.abs(p - phases(before)[i]), 1 - Math.abs(p - phases(before)[i]))));
-    assert.ok(afterOff.ipsilateral_overlaps > 0 || moved > 0.1, `pattern changed: overlaps ${afterOff.ipsilateral_overlaps}, phase shift ${moved}`);
+    assert.ok(
+      afterOff.load_holds > 0 || afterOff.ipsilateral_overlaps > 0 || moved > 0.1,
+      `pattern changed: load holds ${afterOff.load_holds}, overlaps ${afterOff.ipsilateral_overlaps}, phase shift ${moved}`,
+    );
     assert.deepEqual(errors, []);
   } finally { await browser.close(); }
 });
