@@ -664,21 +664,23 @@ impl Simulation {
         // Only a leg in its power stroke on the ground can lift.
         let gate = self.scenario.step.load_gate;
         let gated = gate.enabled && self.legs[i].contact && self.legs[i].stroke == Stroke::Power;
-        let mut stance = [(0.0, 0.0); 6];
-        let mut n_stance = 0;
-        if gated {
-            for (j, l) in self.legs.iter().enumerate() {
-                if j != i && l.contact {
-                    stance[n_stance] = (l.world.x, l.world.y);
-                    n_stance += 1;
-                }
-            }
-        }
         let com_x = self.scenario.body.centre_of_mass_x;
         let (frame, pose) = (&self.frame, self.pose);
+        // This leg, and the others as they stand in this step (read only when it would lift).
+        let (before, rest) = self.legs.split_at_mut(i);
+        let (leg, after) = rest
+            .split_first_mut()
+            .expect("leg index within the six legs");
+        let (before, after) = (&*before, &*after);
         let may_lift = |horizon: f64| {
             if !gated {
                 return true;
+            }
+            let mut stance = [(0.0, 0.0); 6];
+            let mut n_stance = 0;
+            for l in before.iter().chain(after).filter(|l| l.contact) {
+                stance[n_stance] = (l.world.x, l.world.y);
+                n_stance += 1;
             }
             let com = frame.moved_to(pose).to_world(DVec3::new(com_x, 0.0, 0.0));
             let mut hull = [(0.0, 0.0); 6];
@@ -694,7 +696,6 @@ impl Simulation {
         let dt = self.scenario.dt;
         let neighbour_swinging = self.neighbours.all(i) & swinging != 0;
         let kin = &self.kinematics[i];
-        let leg = &mut self.legs[i];
         // Events of this leg in this step, with the tarsus position at the moment they happen
         // (at most three: a state switch and a turn, or a lift-off at full extension).
         // Kept in three plain arrays: a tuple array's padding made its set-up slow.
