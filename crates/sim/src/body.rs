@@ -247,7 +247,17 @@ pub fn convex_hull(points: &[(f64, f64)], out: &mut [(f64, f64); 6]) -> usize {
     let n = points.len().min(6);
     p[..n].copy_from_slice(&points[..n]);
     let p = &mut p[..n];
-    p.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
+    // By x, then y: an insertion sort, for six points as fast as the standard sort and a few
+    // hundred bytes of the page's download instead of about 1.7 KB (BENCHMARKS.md).
+    let after =
+        |a: &(f64, f64), b: &(f64, f64)| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)).is_gt();
+    for k in 1..n {
+        let mut j = k;
+        while j > 0 && after(&p[j - 1], &p[j]) {
+            p.swap(j - 1, j);
+            j -= 1;
+        }
+    }
     if n < 3 {
         out[..n].copy_from_slice(p);
         return n;

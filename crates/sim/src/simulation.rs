@@ -668,9 +668,8 @@ impl Simulation {
         let (frame, pose) = (&self.frame, self.pose);
         // This leg, and the others as they stand in this step (read only when it would lift).
         let (before, rest) = self.legs.split_at_mut(i);
-        let (leg, after) = rest
-            .split_first_mut()
-            .expect("leg index within the six legs");
+        let (leg, after) = rest.split_at_mut(1);
+        let leg = &mut leg[0];
         let (before, after) = (&*before, &*after);
         let may_lift = |horizon: f64| {
             if !gated {
