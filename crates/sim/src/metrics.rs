@@ -459,16 +459,12 @@ mod tests {
         let tcs = tcs(&all_swings, from, to);
         let time_unsupported =
             window.iter().filter(|s| !s.supported).count() as f64 * trace.sample_interval;
-        let support_losses = trace
-            .events
-            .iter()
-            .filter(|e| e.kind == EventKind::SupportLost && e.t >= from)
-            .count();
-        let load_holds = trace
-            .events
-            .iter()
-            .filter(|e| e.kind == EventKind::LoadHeld && e.t >= from)
-            .count();
+        let count = |kind| {
+            let events = trace.events.iter();
+            events.filter(|e| e.kind == kind && e.t >= from).count()
+        };
+        let support_losses = count(EventKind::SupportLost);
+        let load_holds = count(EventKind::LoadHeld);
         let mut m = GaitMetrics {
             contralateral_phase_error: contralateral_phase_error(&lifts, from),
             phase_scatter: phase_scatter(&cycles),

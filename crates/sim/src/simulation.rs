@@ -722,7 +722,7 @@ impl Simulation {
         let mut load_held = false;
         match leg.stroke {
             Stroke::Power if leg.pos.x <= pep => {
-                if leg.contact && !may_lift(gate.horizon) {
+                if !may_lift(gate.horizon) {
                     load_held = true;
                 } else if lift_off(leg) {
                     note(EventKind::LiftOff, pep, leg.pos);
