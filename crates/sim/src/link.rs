@@ -19,7 +19,13 @@
 //! | `g1` … `g4`, `g1c` … `g3c` | rule path gains (step lengths) | `g2=0.5` |
 //! | `load` | the load condition of lift-off ([`controls::LOAD`], on by default) | `load=off` |
 //! | `at` | an intervention (see [`Intervention`]) | `at=12.5:s=80`, `at=20:off=4`, `at=21:on=1c`, `at=6.4:h=R2:0.5`, `at=8:load=off` |
-//! | any other field, by its path | e.g. `step.swing_speed=150`, `step.plans.0.aep=30` |
+//! | any other field, by its path | e.g. `step.swing_speed=150`, `step.plans.0.aep=30`, `coordination.graph.ipsilateral.0.1=L3` |
+//!
+//! A field by its path is a number, `true`/`false`, a seed or a leg; a list of the neighbour
+//! graph is written leg by leg, or whole in its JSON form when it has another length than the
+//! default's (`coordination.graph.contralateral=[["L1","R1"]]`, escaped). The codec reads and
+//! writes these fields directly (`fields`), not through the scenario's JSON form: that took a
+//! second copy of the scenario's serde code into the page, about 45 KB of its download.
 //!
 //! Version 1 (no timeline, `st=contra`) still opens: a v1 link meant the defaults of its time,
 //! so it is read over [`v1_defaults`].
@@ -28,11 +34,9 @@
 //! gives a warning naming the field and what was done (default used, value clamped), and a
 //! valid scenario.
 
-use serde::Deserialize;
-use serde_json::Value;
-
 use crate::controls::{self, Switch};
 use crate::coordination::PATHS;
+use crate::geometry::LegId;
 use crate::scenario::{Hold, Intervention, Scenario, SpeedPoint, StartPosture};
 use crate::terrain::Terrain;
 
@@ -132,35 +136,6 @@ fn unescape(s: &str) -> String {
     String::from_utf8_lossy(&out).into_owned()
 }
 
-/// Flattens JSON into (path, leaf) pairs; arrays whose length differs from the default's are
-/// kept whole.
-fn flatten(prefix: &str, v: &Value, default: Option<&Value>, out: &mut Vec<(String, Value)>) {
-    match (v, default) {
-        (Value::Object(m), d) => {
-            for (k, x) in m {
-                let p = if prefix.is_empty() {
-                    k.clone()
-                } else {
-                    format!("{prefix}.{k}")
-                };
-                flatten(&p, x, d.and_then(|d| d.get(k)), out);
-            }
-        }
-        (Value::Array(a), Some(Value::Array(d))) if a.len() == d.len() => {
-            for (i, x) in a.iter().enumerate() {
-                flatten(&format!("{prefix}.{i}"), x, d.get(i), out);
-            }
-        }
-        _ => out.push((prefix.to_string(), v.clone())),
-    }
-}
-
-fn leaves(v: &Value, default: &Value) -> Vec<(String, Value)> {
-    let mut out = Vec::new();
-    flatten("", v, Some(default), &mut out);
-    out
-}
-
 /// The link of `s`: a fragment without the `#`.
 pub fn encode(s: &Scenario) -> String {
     let d = Scenario::default();
@@ -218,24 +193,7 @@ pub fn encode(s: &Scenario) -> String {
     if load != d.step.load_gate.enabled {
         parts.push(format!("{}={}", controls::LOAD.key, Switch::word(load)));
     }
-    let (sv, dv) = (
-        serde_json::to_value(s).expect("scenarios serialise"),
-        serde_json::to_value(&d).expect("scenarios serialise"),
-    );
-    let defaults: std::collections::BTreeMap<String, Value> =
-        leaves(&dv, &dv).into_iter().collect();
-    for (path, v) in leaves(&sv, &dv) {
-        if has_short_key(&path) {
-            continue;
-        }
-        if defaults.get(&path) != Some(&v) {
-            let text = match &v {
-                Value::String(x) => x.clone(),
-                other => other.to_string(),
-            };
-            parts.push(format!("{path}={}", escape(&text)));
-        }
-    }
+    parts.extend(by_path(s, &d));
     // Interventions last, in time order; their text needs no escaping.
     for e in &s.timeline {
         parts.push(format!("at={e}"));
@@ -351,28 +309,24 @@ pub fn decode(link: &str) -> Decoded {
             _ => generic.push((key, value)),
         }
     }
-    // Fields by path: set each in the scenario's JSON, keeping only those that fit its type.
-    if !generic.is_empty() {
-        let mut json = serde_json::to_value(&s).expect("scenarios serialise");
-        for (path, value) in generic {
-            let parsed = leaf_value(&value);
-            let old = match slot(&mut json, &path) {
-                Err(why) => {
-                    warnings.push(format!("{path:.60}: {why}; ignored"));
-                    continue;
-                }
-                Ok(at) => std::mem::replace(at, parsed),
-            };
-            if let Err(e) = Scenario::deserialize(&json) {
-                warnings.push(format!(
-                    "{path:.60}={value:.40}: wrong type ({e}); the default is used"
-                ));
-                if let Ok(at) = slot(&mut json, &path) {
-                    *at = old;
-                }
+    // Fields by path, after the short keys (so that a path has the last word).
+    for (path, value) in generic {
+        let mut set = None;
+        fields(&mut s, &mut |p, field| {
+            if p == path {
+                set = Some(field.set(&value));
             }
+        });
+        match set {
+            None if has_short_key(&path) => warnings.push(format!(
+                "{path:.60}: not a field by path (its short key sets it); ignored"
+            )),
+            None => warnings.push(format!("{path:.60}: no such field; ignored")),
+            Some(Err(what)) => warnings.push(format!(
+                "{path:.60}={value:.40}: {what}; the default is used"
+            )),
+            Some(Ok(())) => {}
         }
-        s = Scenario::deserialize(&json).unwrap_or_default();
     }
     crate::order::sort_by(&mut s.timeline, |a, b| a.t.total_cmp(&b.t));
     warnings.extend(s.clamp());
@@ -383,31 +337,6 @@ pub fn decode(link: &str) -> Decoded {
     Decoded {
         scenario: s,
         warnings,
-    }
-}
-
-/// A value written by path: a number (parsed exactly), true or false, a JSON list or object,
-/// or else a string.
-fn leaf_value(text: &str) -> Value {
-    if let Some(n) = text
-        .parse::<f64>()
-        .ok()
-        .filter(|v| v.is_finite())
-        .and_then(serde_json::Number::from_f64)
-    {
-        // Whole numbers stay integers, so that integer fields (seeds) read them.
-        return match text.parse::<u64>() {
-            Ok(u) => Value::from(u),
-            Err(_) => Value::Number(n),
-        };
-    }
-    match text {
-        "true" => Value::Bool(true),
-        "false" => Value::Bool(false),
-        _ if text.starts_with('[') || text.starts_with('{') => {
-            serde_json::from_str(text).unwrap_or_else(|_| Value::String(text.to_string()))
-        }
-        _ => Value::String(text.to_string()),
     }
 }
 
@@ -437,26 +366,224 @@ fn parse_holds(v: &str) -> Option<Vec<Hold>> {
         .collect()
 }
 
-/// The leaf at a dotted path that exists in `json`.
-fn slot<'a>(json: &'a mut Value, path: &str) -> Result<&'a mut Value, String> {
-    let mut at = json;
-    for part in path.split('.') {
-        at = match at {
-            Value::Object(m) => m
-                .get_mut(part)
-                .ok_or_else(|| format!("no field {part:.30}"))?,
-            Value::Array(a) => {
-                let i: usize = part
-                    .parse()
-                    .map_err(|_| format!("{part:.30} is not an index"))?;
-                let len = a.len();
-                a.get_mut(i)
-                    .ok_or_else(|| format!("index {i} beyond {len}"))?
+/// A field that a link writes by its path, the path of the field in the scenario's JSON form
+/// (`step.plans.0.aep`, `coordination.graph.ipsilateral.1.0`).
+enum Field<'a> {
+    Number(&'a mut f64),
+    /// `true` or `false`.
+    Flag(&'a mut bool),
+    Whole(&'a mut u64),
+    Leg(&'a mut LegId),
+    /// A list of the neighbour graph, in its JSON form (`[["L1","R1"],["L2","R2"]]`): written
+    /// whole when it has another length than the default's, else leg by leg.
+    Pairs(&'a mut Vec<(LegId, LegId)>),
+}
+
+impl Field<'_> {
+    /// The value as the link writes it.
+    fn text(&self) -> String {
+        match self {
+            Field::Number(v) => num(**v),
+            Field::Flag(v) => v.to_string(),
+            Field::Whole(v) => v.to_string(),
+            Field::Leg(l) => l.name().to_string(),
+            Field::Pairs(list) => {
+                let pairs: Vec<String> = list
+                    .iter()
+                    .map(|(a, b)| format!("[\"{a}\",\"{b}\"]"))
+                    .collect();
+                format!("[{}]", pairs.join(","))
             }
-            _ => return Err(format!("no field {part:.30}")),
-        };
+        }
     }
-    Ok(at)
+
+    /// Sets the value read from `text` (as exactly as the JSON form reads it), or says what
+    /// it should have been.
+    fn set(self, text: &str) -> Result<(), &'static str> {
+        match self {
+            Field::Number(v) => {
+                *v = text
+                    .parse()
+                    .ok()
+                    .filter(|v: &f64| v.is_finite())
+                    .ok_or("not a number")?;
+            }
+            Field::Flag(v) => *v = text.parse().map_err(|_| "not true or false")?,
+            Field::Whole(v) => *v = text.parse().map_err(|_| "not a whole number")?,
+            Field::Leg(l) => {
+                *l = LegId::ALL
+                    .into_iter()
+                    .find(|l| l.name() == text)
+                    .ok_or("not a leg (L1 … R3)")?;
+            }
+            Field::Pairs(list) => {
+                *list = Some(text)
+                    .filter(|t| t.starts_with('['))
+                    .and_then(|t| serde_json::from_str(t).ok())
+                    .ok_or("not a list of leg pairs ([[\"L1\",\"L2\"],…])")?;
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Calls `f` with every field of `s` that a link can write by its path (those with a short
+/// key too), in the order of the scenario's types. `tests::the_paths_are_those_of_the_json_form`
+/// holds this list to the fields of the JSON form.
+fn fields(s: &mut Scenario, f: &mut dyn FnMut(&str, Field<'_>)) {
+    use Field::Number as N;
+    for (name, v) in [
+        ("speed", &mut s.speed),
+        ("duration", &mut s.duration),
+        ("dt", &mut s.dt),
+        ("variability", &mut s.variability),
+    ] {
+        f(name, N(v));
+    }
+    f("seed", Field::Whole(&mut s.seed));
+    let c = &mut s.coordination;
+    for ((_, name), p) in PATHS.iter().zip(c.paths_mut()) {
+        f(
+            &format!("coordination.{name}.enabled"),
+            Field::Flag(&mut p.enabled),
+        );
+        f(&format!("coordination.{name}.gain"), N(&mut p.gain));
+    }
+    for (name, v) in [
+        ("rule1_tail", &mut c.rule1_tail),
+        ("rule2_delay", &mut c.rule2_delay),
+        ("rule2_duration", &mut c.rule2_duration),
+        ("rule2_contra_lag", &mut c.rule2_contra_lag),
+        ("rule2_contra_from", &mut c.rule2_contra_from),
+        ("rule3_onset_slow", &mut c.rule3_onset_slow),
+        ("rule3_onset_fast", &mut c.rule3_onset_fast),
+        ("rule3_contra_onset", &mut c.rule3_contra_onset),
+        ("fast_speed", &mut c.fast_speed),
+        ("min_stance", &mut c.min_stance),
+    ] {
+        f(&format!("coordination.{name}"), N(v));
+    }
+    let g = &mut c.graph;
+    for (name, list) in [
+        ("ipsilateral", &mut g.ipsilateral),
+        ("contralateral", &mut g.contralateral),
+    ] {
+        let path = format!("coordination.graph.{name}");
+        f(&path, Field::Pairs(list));
+        for (i, (a, b)) in list.iter_mut().enumerate() {
+            f(&format!("{path}.{i}.0"), Field::Leg(a));
+            f(&format!("{path}.{i}.1"), Field::Leg(b));
+        }
+    }
+    let st = &mut s.step;
+    for (i, p) in st.plans.iter_mut().enumerate() {
+        for (name, v) in [
+            ("lateral", &mut p.lateral),
+            ("aep", &mut p.aep),
+            ("pep", &mut p.pep),
+        ] {
+            f(&format!("step.plans.{i}.{name}"), N(v));
+        }
+    }
+    for (name, v) in [
+        ("swing_speed", &mut st.swing_speed),
+        ("tau_x", &mut st.tau_x),
+        ("tau_z", &mut st.tau_z),
+        ("swing_height", &mut st.swing_height),
+        ("pep_scatter", &mut st.pep_scatter),
+        ("aep_scatter", &mut st.aep_scatter),
+        ("leg_scatter", &mut st.leg_scatter),
+        ("load_gate.margin", &mut st.load_gate.margin),
+        ("load_gate.horizon", &mut st.load_gate.horizon),
+    ] {
+        f(&format!("step.{name}"), N(v));
+    }
+    f(controls::LOAD.field, Field::Flag(&mut st.load_gate.enabled));
+    let b = &mut s.body;
+    for (name, v) in [
+        ("rest_length", &mut b.rest_length),
+        ("weight", &mut b.weight),
+        ("centre_of_mass_x", &mut b.centre_of_mass_x),
+        ("settling_time", &mut b.settling_time),
+        ("tilt_regularisation", &mut b.tilt_regularisation),
+    ] {
+        f(&format!("body.{name}"), N(v));
+    }
+    let g = &mut s.geometry;
+    for (i, l) in g.legs.iter_mut().enumerate() {
+        for (name, v) in [
+            ("insertion_x", &mut l.insertion_x),
+            ("insertion_y", &mut l.insertion_y),
+            ("coxa", &mut l.coxa),
+            ("femur", &mut l.femur),
+            ("tibia", &mut l.tibia),
+            ("azimuth", &mut l.azimuth),
+            ("tilt", &mut l.tilt),
+            ("zero_offset", &mut l.zero_offset),
+        ] {
+            f(&format!("geometry.legs.{i}.{name}"), N(v));
+        }
+    }
+    for (i, l) in g.limits.iter_mut().enumerate() {
+        for (name, [lo, hi]) in [
+            ("alpha", &mut l.alpha),
+            ("beta", &mut l.beta),
+            ("gamma", &mut l.gamma),
+        ] {
+            f(&format!("geometry.limits.{i}.{name}.0"), N(lo));
+            f(&format!("geometry.limits.{i}.{name}.1"), N(hi));
+        }
+    }
+    let m = &mut g.body;
+    for (name, v) in [
+        ("head", &mut m.head),
+        ("prothorax", &mut m.prothorax),
+        ("mesothorax", &mut m.mesothorax),
+        ("metathorax", &mut m.metathorax),
+        ("abdomen", &mut m.abdomen),
+        ("radius", &mut m.radius),
+    ] {
+        f(&format!("geometry.body.{name}"), N(v));
+    }
+}
+
+/// The fields of `s` by path: the text the link writes and, for a list, its length.
+fn texts(s: &Scenario) -> Vec<(String, String, Option<usize>)> {
+    let mut out = Vec::new();
+    fields(&mut s.clone(), &mut |path, field| {
+        let len = match &field {
+            Field::Pairs(list) => Some(list.len()),
+            _ => None,
+        };
+        out.push((path.to_string(), field.text(), len));
+    });
+    out
+}
+
+/// The `path=value` parts of the fields without a short key that differ from the default `d`:
+/// a list whole if it has another length than the default's, else leg by leg.
+fn by_path(s: &Scenario, d: &Scenario) -> Vec<String> {
+    let defaults = texts(d);
+    let mut parts = Vec::new();
+    let mut whole: Vec<String> = Vec::new();
+    for (path, text, len) in texts(s) {
+        let default = defaults.iter().find(|(p, ..)| *p == path);
+        let in_whole = whole.iter().any(|w| path.starts_with(&format!("{w}.")));
+        if has_short_key(&path) || in_whole {
+            continue;
+        }
+        match (default, len) {
+            (Some((_, _, dlen)), Some(_)) if *dlen != len => {
+                parts.push(format!("{path}={}", escape(&text)));
+                whole.push(path);
+            }
+            (Some((_, dtext, None)), None) if *dtext != text => {
+                parts.push(format!("{path}={}", escape(&text)));
+            }
+            _ => {}
+        }
+    }
+    parts
 }
 
 #[cfg(test)]
@@ -521,6 +648,104 @@ mod tests {
         let d = decode(&link);
         assert!(d.warnings.is_empty(), "{link}: {:?}", d.warnings);
         assert_eq!(d.scenario, s, "{link}");
+    }
+
+    #[test]
+    fn the_paths_are_those_of_the_json_form() {
+        // The leaves of the scenario's JSON form, but for the fields only their short keys
+        // write (whose parts are not fields by path).
+        fn leaves(path: String, v: &serde_json::Value, out: &mut Vec<String>) {
+            let at = |k: &dyn std::fmt::Display| match path.as_str() {
+                "" => k.to_string(),
+                p => format!("{p}.{k}"),
+            };
+            match v {
+                serde_json::Value::Object(m) => m.iter().for_each(|(k, x)| leaves(at(k), x, out)),
+                serde_json::Value::Array(a) => a
+                    .iter()
+                    .enumerate()
+                    .for_each(|(i, x)| leaves(at(&i), x, out)),
+                _ => out.push(path),
+            }
+        }
+        let json = serde_json::to_value(Scenario::default()).unwrap();
+        let mut want = Vec::new();
+        leaves(String::new(), &json, &mut want);
+        let whole = ["terrain", "start", "holds", "speed_schedule", "timeline"];
+        want.retain(|p| {
+            !whole
+                .iter()
+                .any(|w| p == w || p.starts_with(&format!("{w}.")))
+        });
+        let mut got = Vec::new();
+        fields(&mut Scenario::default(), &mut |path, field| {
+            // Each field is of its type in the JSON form, and its text reads back.
+            let v = json
+                .pointer(&format!("/{}", path.replace('.', "/")))
+                .unwrap();
+            let kind = match &field {
+                Field::Number(_) => v.is_f64(),
+                Field::Flag(_) => v.is_boolean(),
+                Field::Whole(_) => v.is_u64(),
+                Field::Leg(_) => v.is_string(),
+                Field::Pairs(_) => v.is_array(),
+            };
+            assert!(kind, "{path}: {v}");
+            if !matches!(field, Field::Pairs(_)) {
+                got.push(path.to_string());
+            }
+        });
+        want.sort();
+        got.sort();
+        assert_eq!(got, want);
+    }
+
+    #[test]
+    fn a_list_of_the_graph_is_written_leg_by_leg_or_whole() {
+        let mut s = Scenario::default();
+        s.coordination.graph.ipsilateral[1].1 = crate::LegId::R3;
+        assert_eq!(encode(&s), "v2&coordination.graph.ipsilateral.1.1=R3");
+        s.coordination.graph.contralateral.pop();
+        let link = encode(&s);
+        assert_eq!(
+            link,
+            "v2&coordination.graph.ipsilateral.1.1=R3\
+             &coordination.graph.contralateral=[[%22L1%22,%22R1%22],[%22L2%22,%22R2%22]]"
+        );
+        assert_eq!(
+            decode(&link),
+            Decoded {
+                scenario: s,
+                warnings: vec![]
+            }
+        );
+        // Links as they were written through the JSON form: numbers with a point.
+        let d = decode("v2&step.swing_speed=150.0&body.weight=0.0&seed=7&variability=0.5");
+        assert!(d.warnings.is_empty(), "{:?}", d.warnings);
+        assert_eq!(
+            (d.scenario.step.swing_speed, d.scenario.body.weight),
+            (150.0, 0.0)
+        );
+        assert_eq!((d.scenario.seed, d.scenario.variability), (7, 0.5));
+        // Values of the wrong kind (the seed's short key first), and parts of the fields with
+        // short keys.
+        let d = decode(
+            "v2&coordination.graph.ipsilateral=[[%22L1%22]]&coordination.graph.ipsilateral.0.1=l2\
+             &step.swing_speed=true&step.load_gate.enabled=1&seed=2.5&terrain.x0=3&step.plans.3.aep=1",
+        );
+        assert_eq!(d.scenario, Scenario::default());
+        assert_eq!(
+            d.warnings,
+            [
+                "seed=2.5: not a whole number; the default is used",
+                "coordination.graph.ipsilateral=[[\"L1\"]]: not a list of leg pairs ([[\"L1\",\"L2\"],…]); the default is used",
+                "coordination.graph.ipsilateral.0.1=l2: not a leg (L1 … R3); the default is used",
+                "step.swing_speed=true: not a number; the default is used",
+                "step.load_gate.enabled=1: not true or false; the default is used",
+                "terrain.x0: not a field by path (its short key sets it); ignored",
+                "step.plans.3.aep: no such field; ignored",
+            ]
+        );
     }
 
     #[test]
