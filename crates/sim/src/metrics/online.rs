@@ -475,7 +475,18 @@ impl GaitAccumulator {
             }
             true
         });
-        edges.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
+        // By time, ends before starts: an insertion sort, for the few edges of a sample as fast
+        // as the standard sort and about 1.7 KB less of the page's download (BENCHMARKS.md).
+        // Edges that compare equal are equal, so the order is the standard sort's.
+        let after =
+            |x: &(f64, i32), y: &(f64, i32)| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)).is_gt();
+        for k in 1..edges.len() {
+            let mut j = k;
+            while j > 0 && after(&edges[j - 1], &edges[j]) {
+                edges.swap(j - 1, j);
+                j -= 1;
+            }
+        }
         for &(t, d) in &edges {
             self.hist[self.in_swing.clamp(0, 6) as usize] += t - self.swept_to;
             self.swept_to = t;
