@@ -79,12 +79,15 @@ const SHORT: [&str; 9] = [
 
 /// True for the fields the short keys cover.
 fn has_short_key(path: &str) -> bool {
-    let under = |p: &str| path == p || path.starts_with(&format!("{p}."));
-    SHORT.iter().any(|p| under(p))
+    let under = |path: &str, p: &str| {
+        path.strip_prefix(p)
+            .is_some_and(|rest| rest.is_empty() || rest.starts_with('.'))
+    };
+    SHORT.iter().any(|p| under(path, p))
         || controls::SWITCHES.iter().any(|s| path == s.field)
-        || PATHS
-            .iter()
-            .any(|(_, p)| under(&format!("coordination.{p}")))
+        || path
+            .strip_prefix("coordination.")
+            .is_some_and(|rule| PATHS.iter().any(|(_, p)| under(rule, p)))
 }
 
 fn num(v: f64) -> String {
@@ -430,7 +433,16 @@ impl Field<'_> {
 /// Calls `f` with every field of `s` that a link can write by its path (those with a short
 /// key too), in the order of the scenario's types. `tests::the_paths_are_those_of_the_json_form`
 /// holds this list to the fields of the JSON form.
-fn fields(s: &mut Scenario, f: &mut dyn FnMut(&str, Field<'_>)) {
+fn fields(s: &mut Scenario, visit: &mut dyn FnMut(&str, Field<'_>)) {
+    // Each path is put together in one buffer, without an allocation per field (a decode
+    // walks the fields once for each field by path, an encode twice).
+    let mut path = String::new();
+    let mut f = |parts: &[&str], field: Field<'_>| {
+        path.clear();
+        parts.iter().for_each(|p| path.push_str(p));
+        visit(&path, field);
+    };
+    const INDEX: [&str; 3] = ["0", "1", "2"];
     use Field::Number as N;
     for (name, v) in [
         ("speed", &mut s.speed),
@@ -438,16 +450,16 @@ fn fields(s: &mut Scenario, f: &mut dyn FnMut(&str, Field<'_>)) {
         ("dt", &mut s.dt),
         ("variability", &mut s.variability),
     ] {
-        f(name, N(v));
+        f(&[name], N(v));
     }
-    f("seed", Field::Whole(&mut s.seed));
+    f(&["seed"], Field::Whole(&mut s.seed));
     let c = &mut s.coordination;
     for ((_, name), p) in PATHS.iter().zip(c.paths_mut()) {
         f(
-            &format!("coordination.{name}.enabled"),
+            &["coordination.", name, ".enabled"],
             Field::Flag(&mut p.enabled),
         );
-        f(&format!("coordination.{name}.gain"), N(&mut p.gain));
+        f(&["coordination.", name, ".gain"], N(&mut p.gain));
     }
     for (name, v) in [
         ("rule1_tail", &mut c.rule1_tail),
@@ -461,28 +473,28 @@ fn fields(s: &mut Scenario, f: &mut dyn FnMut(&str, Field<'_>)) {
         ("fast_speed", &mut c.fast_speed),
         ("min_stance", &mut c.min_stance),
     ] {
-        f(&format!("coordination.{name}"), N(v));
+        f(&["coordination.", name], N(v));
     }
     let g = &mut c.graph;
     for (name, list) in [
         ("ipsilateral", &mut g.ipsilateral),
         ("contralateral", &mut g.contralateral),
     ] {
-        let path = format!("coordination.graph.{name}");
-        f(&path, Field::Pairs(list));
+        f(&["coordination.graph.", name], Field::Pairs(list));
         for (i, (a, b)) in list.iter_mut().enumerate() {
-            f(&format!("{path}.{i}.0"), Field::Leg(a));
-            f(&format!("{path}.{i}.1"), Field::Leg(b));
+            let i = i.to_string();
+            f(&["coordination.graph.", name, ".", &i, ".0"], Field::Leg(a));
+            f(&["coordination.graph.", name, ".", &i, ".1"], Field::Leg(b));
         }
     }
     let st = &mut s.step;
-    for (i, p) in st.plans.iter_mut().enumerate() {
+    for (i, p) in INDEX.iter().zip(&mut st.plans) {
         for (name, v) in [
             ("lateral", &mut p.lateral),
             ("aep", &mut p.aep),
             ("pep", &mut p.pep),
         ] {
-            f(&format!("step.plans.{i}.{name}"), N(v));
+            f(&["step.plans.", i, ".", name], N(v));
         }
     }
     for (name, v) in [
@@ -496,9 +508,12 @@ fn fields(s: &mut Scenario, f: &mut dyn FnMut(&str, Field<'_>)) {
         ("load_gate.margin", &mut st.load_gate.margin),
         ("load_gate.horizon", &mut st.load_gate.horizon),
     ] {
-        f(&format!("step.{name}"), N(v));
+        f(&["step.", name], N(v));
     }
-    f(controls::LOAD.field, Field::Flag(&mut st.load_gate.enabled));
+    f(
+        &[controls::LOAD.field],
+        Field::Flag(&mut st.load_gate.enabled),
+    );
     let b = &mut s.body;
     for (name, v) in [
         ("rest_length", &mut b.rest_length),
@@ -507,10 +522,10 @@ fn fields(s: &mut Scenario, f: &mut dyn FnMut(&str, Field<'_>)) {
         ("settling_time", &mut b.settling_time),
         ("tilt_regularisation", &mut b.tilt_regularisation),
     ] {
-        f(&format!("body.{name}"), N(v));
+        f(&["body.", name], N(v));
     }
     let g = &mut s.geometry;
-    for (i, l) in g.legs.iter_mut().enumerate() {
+    for (i, l) in INDEX.iter().zip(&mut g.legs) {
         for (name, v) in [
             ("insertion_x", &mut l.insertion_x),
             ("insertion_y", &mut l.insertion_y),
@@ -521,17 +536,17 @@ fn fields(s: &mut Scenario, f: &mut dyn FnMut(&str, Field<'_>)) {
             ("tilt", &mut l.tilt),
             ("zero_offset", &mut l.zero_offset),
         ] {
-            f(&format!("geometry.legs.{i}.{name}"), N(v));
+            f(&["geometry.legs.", i, ".", name], N(v));
         }
     }
-    for (i, l) in g.limits.iter_mut().enumerate() {
+    for (i, l) in INDEX.iter().zip(&mut g.limits) {
         for (name, [lo, hi]) in [
             ("alpha", &mut l.alpha),
             ("beta", &mut l.beta),
             ("gamma", &mut l.gamma),
         ] {
-            f(&format!("geometry.limits.{i}.{name}.0"), N(lo));
-            f(&format!("geometry.limits.{i}.{name}.1"), N(hi));
+            f(&["geometry.limits.", i, ".", name, ".0"], N(lo));
+            f(&["geometry.limits.", i, ".", name, ".1"], N(hi));
         }
     }
     let m = &mut g.body;
@@ -543,7 +558,7 @@ fn fields(s: &mut Scenario, f: &mut dyn FnMut(&str, Field<'_>)) {
         ("abdomen", &mut m.abdomen),
         ("radius", &mut m.radius),
     ] {
-        f(&format!("geometry.body.{name}"), N(v));
+        f(&["geometry.body.", name], N(v));
     }
 }
 
