@@ -23,7 +23,8 @@
 //!
 //! A field by its path is a number, `true`/`false`, a seed or a leg; a list of the neighbour
 //! graph is written leg by leg, or whole in its JSON form when it has another length than the
-//! default's (`coordination.graph.contralateral=[["L1","R1"]]`, escaped). The codec reads and
+//! default's (`coordination.graph.contralateral=[["L1","R1"]]`, escaped). The parts of the
+//! fields with a short key (`terrain.x0`, `holds.0.start`) are not fields by path. The codec reads and
 //! writes these fields directly (`fields`), not through the scenario's JSON form: that took a
 //! second copy of the scenario's serde code into the page, about 45 KB of its download.
 //!
