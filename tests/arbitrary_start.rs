@@ -58,7 +58,7 @@ struct Errors {
 /// default start itself strays past 0.1 in single cycles. On the tuning seeds 4000–4059,
 /// 5000–5059 and 6000–6059 (default start, every 5 mm/s, against the pattern of the
 /// scenario's default seed), 16 of 3,600 default starts have a cycle past 0.1 in this very
-/// window (0.335 at 5 mm/s, seed 4058; up to 3 of 60 at 10 mm/s) and, three periods later,
+/// window (0.335 at 5 mm/s, seed 4058; up to 3 of 60 at 10 mm/s) and, six periods later,
 /// up to 10 of 60 at 10–20 mm/s; the window mean passes 0.1 for 3 of 3,600. A per-cycle
 /// criterion measures that noise, not recovery. For the same reason the pattern is that of
 /// the default start with the same seed (`normal`): the seed draws each leg's own step
