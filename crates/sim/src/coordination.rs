@@ -252,13 +252,22 @@ impl Default for Coordination {
     }
 }
 
-/// The parts of the rules that depend on the walking speed (see [`Coordination::at_speed`]).
+/// The parts of the rules that are the same for every receiver in a time step (see
+/// [`Coordination::at_speed`]): those that depend on the walking speed, and the values every
+/// receiver's thresholds would otherwise compute again (six legs, one time step: the same bits).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct AtSpeed {
     /// Onset of ipsilateral rule 3, progress through the sender's stance.
     pub rule3_onset: f64,
     /// Start of contralateral rule 2's excitation after the sender's touchdown, s.
     pub rule2_contra_delay: f64,
+    /// Each path's gain, 0 where it is off ([`RulePath::value`]), in the order of [`PATHS`].
+    gains: [f64; 7],
+    /// Ends of rule 2's windows after the sender's touchdown (ipsilateral, contralateral), s.
+    rule2_ends: [f64; 2],
+    /// The stretches of progress rule 3's drive rises over, 1 − onset (at least 1e-9):
+    /// ipsilateral, contralateral.
+    rule3_spans: [f64; 2],
 }
 
 /// A rule path is said to act on its receiver while its shift exceeds this, mm (what the
@@ -335,17 +344,31 @@ impl Coordination {
         self.rule2_delay + later.clamp(0.0, 1.0)
     }
 
-    /// The parts of the rules that depend on the walking speed `v`.
+    /// The parts of the rules that are the same for every receiver at walking speed `v`.
     pub fn at_speed(&self, v: f64) -> AtSpeed {
+        self.with(self.rule3_onset(v), self.rule2_contra_delay(v))
+    }
+
+    /// [`AtSpeed`] with these values of ipsilateral rule 3's onset and contralateral rule 2's
+    /// delay.
+    fn with(&self, rule3_onset: f64, rule2_contra_delay: f64) -> AtSpeed {
+        let span = |onset: f64| max(1.0 - onset, 1e-9);
         AtSpeed {
-            rule3_onset: self.rule3_onset(v),
-            rule2_contra_delay: self.rule2_contra_delay(v),
+            rule3_onset,
+            rule2_contra_delay,
+            gains: self.paths().map(RulePath::value),
+            rule2_ends: [
+                self.rule2_delay + self.rule2_duration,
+                rule2_contra_delay + self.rule2_duration,
+            ],
+            rule3_spans: [span(rule3_onset), span(self.rule3_contra_onset)],
         }
     }
 
     /// The receiver's shifted thresholds (thAEP, thPEP), from its plan and its neighbours'
     /// signals, and each rule path's share of the shift in mm, in the order of [`PATHS`]
-    /// (rule 4: its shift of thAEP; the others: of thPEP, before the L/6 limit).
+    /// (rule 4: its shift of thAEP; the others: of thPEP, before the L/6 limit). `at` is this
+    /// coordination's [`Coordination::at_speed`] (it carries the paths' gains).
     pub fn thresholds(
         &self,
         receiver: usize,
@@ -355,31 +378,31 @@ impl Coordination {
         at: &AtSpeed,
     ) -> (f64, f64, [f64; 7]) {
         let l = plan.length();
+        let g = &at.gains;
         let mut shifts = [0.0; 7];
         // The senders of a bit mask, lowest first (a plain loop: this is the hot path).
         let mut mask = neighbours.caudal[receiver];
         while mask != 0 {
             let sig = &signals[mask.trailing_zeros() as usize];
             mask &= mask - 1;
-            shifts[0] -= self.rule1.value() * l * self.rule1_inhibition(sig);
-            shifts[2] += self.rule2_ipsi.value() * l * self.rule2_window(sig, self.rule2_delay);
+            shifts[0] -= g[0] * l * self.rule1_inhibition(sig);
+            shifts[2] += g[2] * l * rule2_window(sig, self.rule2_delay, at.rule2_ends[0]);
         }
         let mut mask = neighbours.contra[receiver];
         while mask != 0 {
             let sig = &signals[mask.trailing_zeros() as usize];
             mask &= mask - 1;
-            shifts[1] -= self.rule1_contra.value() * l * self.rule1_inhibition(sig);
-            shifts[3] +=
-                self.rule2_contra.value() * l * self.rule2_window(sig, at.rule2_contra_delay);
-            shifts[5] += self.rule3_contra.value() * l * rule3_drive(sig, self.rule3_contra_onset);
+            shifts[1] -= g[1] * l * self.rule1_inhibition(sig);
+            shifts[3] += g[3] * l * rule2_window(sig, at.rule2_contra_delay, at.rule2_ends[1]);
+            shifts[5] += g[5] * l * rule3_drive(sig, self.rule3_contra_onset, at.rule3_spans[1]);
         }
         let mut mask = neighbours.rostral[receiver];
         while mask != 0 {
             let sig = &signals[mask.trailing_zeros() as usize];
             mask &= mask - 1;
-            shifts[4] += self.rule3_ipsi.value() * l * rule3_drive(sig, at.rule3_onset);
+            shifts[4] += g[4] * l * rule3_drive(sig, at.rule3_onset, at.rule3_spans[0]);
             // Rule 4, targeting: aim where the rostral leg stands, or last stood.
-            shifts[6] = (self.rule4.value() * (sig.foothold - sig.pep)).clamp(-l / 4.0, l / 4.0);
+            shifts[6] = (g[6] * (sig.foothold - sig.pep)).clamp(-l / 4.0, l / 4.0);
         }
         let pep_shift: f64 = shifts[..6].iter().sum();
         let aep = plan.aep + shifts[6];
@@ -398,15 +421,16 @@ impl Coordination {
             0.0
         }
     }
+}
 
-    /// 1 inside rule 2's excitation window after the sender's touchdown, else 0.
-    fn rule2_window(&self, sig: &Signal, delay: f64) -> f64 {
-        let t = sig.since_touchdown;
-        if !sig.swinging && t >= delay && t < delay + self.rule2_duration {
-            1.0
-        } else {
-            0.0
-        }
+/// 1 inside rule 2's excitation window after the sender's touchdown, from `delay` to `end`,
+/// else 0.
+fn rule2_window(sig: &Signal, delay: f64, end: f64) -> f64 {
+    let t = sig.since_touchdown;
+    if !sig.swinging && t >= delay && t < end {
+        1.0
+    } else {
+        0.0
     }
 }
 
@@ -430,12 +454,13 @@ pub fn stance_progress(x: f64, th_aep: f64, th_pep: f64) -> f64 {
 }
 
 /// Rule 3's drive from a sender, graded with its position (Dean's model): 0 until its power
-/// stroke has progressed past the onset, then rising linearly to 1 at its thPEP.
-fn rule3_drive(sig: &Signal, onset: f64) -> f64 {
+/// stroke has progressed past the onset, then rising linearly to 1 at its thPEP (`span`:
+/// 1 − onset, at least 1e-9).
+fn rule3_drive(sig: &Signal, onset: f64, span: f64) -> f64 {
     if sig.swinging {
         0.0
     } else {
-        ((sig.progress - onset) / max(1.0 - onset, 1e-9)).clamp(0.0, 1.0)
+        ((sig.progress - onset) / span).clamp(0.0, 1.0)
     }
 }
 
@@ -447,10 +472,8 @@ mod tests {
 
     /// Rule 3's onset `onset`, contralateral rule 2 as ipsilateral.
     fn at(onset: f64) -> AtSpeed {
-        AtSpeed {
-            rule3_onset: onset,
-            rule2_contra_delay: Coordination::default().rule2_delay,
-        }
+        let c = Coordination::default();
+        c.with(onset, c.rule2_delay)
     }
 
     fn standing(x: f64) -> Signal {
@@ -480,7 +503,8 @@ mod tests {
         assert!(pep_inhibited < pep_free - 10.0);
         let mut off = c.clone();
         off.rule1.enabled = false;
-        let (_, pep_off, _) = off.thresholds(LegId::L2.index(), &plan, &n, &s, &at(0.9));
+        let at_off = off.with(0.9, off.rule2_delay);
+        let (_, pep_off, _) = off.thresholds(LegId::L2.index(), &plan, &n, &s, &at_off);
         assert_eq!(pep_off, pep_free);
     }
 
