@@ -134,8 +134,6 @@ pub struct Signal {
     pub swinging: bool,
     /// Time since its last touchdown, s (large when it has not touched down yet).
     pub since_touchdown: f64,
-    /// Tarsus x, body frame.
-    pub x: f64,
     /// Progress through its own power stroke, from 0 at its thAEP to 1 at its thPEP, both
     /// as now in force (see [`stance_progress`]).
     pub progress: f64,
@@ -480,7 +478,6 @@ mod tests {
         Signal {
             swinging: false,
             since_touchdown: 1.0,
-            x,
             progress: 0.5,
             pep: -8.0,
             foothold: x,
@@ -552,7 +549,6 @@ mod tests {
         s[LegId::L1.index()].foothold = -4.0;
         let standing_shift = c.thresholds(LegId::L2.index(), &plan, &n, &s, &at(0.4)).2[6];
         s[LegId::L1.index()].swinging = true;
-        s[LegId::L1.index()].x = 20.0;
         let swinging_shift = c.thresholds(LegId::L2.index(), &plan, &n, &s, &at(0.4)).2[6];
         assert_eq!(standing_shift, swinging_shift);
         assert!((standing_shift - c.rule4.gain * 4.0).abs() < 1e-9);

@@ -545,7 +545,6 @@ impl Simulation {
         Signal {
             swinging: !leg.contact,
             since_touchdown: leg.since_touchdown,
-            x: leg.pos.x,
             progress: crate::coordination::stance_progress(leg.pos.x, leg.th_aep, leg.th_pep),
             pep: plan.pep,
             foothold: leg.foothold,
@@ -588,8 +587,12 @@ impl Simulation {
         let mut signals = [Signal::default(); 6];
         let mut swinging = 0u8;
         for (i, s) in signals.iter_mut().enumerate() {
-            *s = self.signal(i);
-            swinging |= (s.swinging as u8) << i;
+            // Leg 0 steps first: its signal from before the step would be read only by a leg
+            // of its own neighbours (no graph of the paper's), so it is taken after its step.
+            if i > 0 || self.neighbours.all(0) & 1 != 0 {
+                *s = self.signal(i);
+            }
+            swinging |= (!self.legs[i].contact as u8) << i;
         }
         // 1. coordinate and step
         for i in 0..6 {
