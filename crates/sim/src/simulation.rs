@@ -668,31 +668,11 @@ impl Simulation {
         let gate = self.scenario.step.load_gate;
         let gated = gate.enabled && self.legs[i].contact && self.legs[i].stroke == Stroke::Power;
         let com_x = self.scenario.body.centre_of_mass_x;
-        let (frame, pose) = (&self.frame, self.pose);
         // This leg, and the others as they stand in this step (read only when it would lift).
         let (before, rest) = self.legs.split_at_mut(i);
         let (leg, after) = rest.split_at_mut(1);
         let leg = &mut leg[0];
-        let (before, after) = (&*before, &*after);
-        let may_lift = |horizon: f64| {
-            if !gated {
-                return true;
-            }
-            let mut stance = [(0.0, 0.0); 6];
-            let mut n_stance = 0;
-            for l in before.iter().chain(after).filter(|l| l.contact) {
-                stance[n_stance] = (l.world.x, l.world.y);
-                n_stance += 1;
-            }
-            let com = frame.moved_to(pose).to_world(DVec3::new(com_x, 0.0, 0.0));
-            let mut hull = [(0.0, 0.0); 6];
-            let n = body::convex_hull(&stance[..n_stance], &mut hull);
-            let ahead = (com.x + v * horizon, com.y);
-            min(
-                body::hull_margin((com.x, com.y), &hull[..n]),
-                body::hull_margin(ahead, &hull[..n]),
-            ) >= gate.margin
-        };
+        let others = [&*before, &*after];
         let swing_speed = self.scenario.step.swing_speed;
         let (gain_x, gain_z) = (self.gain_x, self.gain_z);
         let dt = self.scenario.dt;
@@ -725,7 +705,8 @@ impl Simulation {
         let mut load_held = false;
         match leg.stroke {
             Stroke::Power if leg.pos.x <= pep => {
-                if !may_lift(gate.horizon) {
+                let frame = self.frame.moved_to(self.pose);
+                if gated && !carried(others, &frame, com_x, v * gate.horizon, gate.margin) {
                     load_held = true;
                 } else if lift_off(leg) {
                     note(EventKind::LiftOff, pep, leg.pos);
@@ -758,7 +739,15 @@ impl Simulation {
                 // return stroke; otherwise drag along the ground until it may.
                 if neighbour_swinging {
                     leg.dragging = true;
-                } else if !may_lift(0.0) {
+                } else if gated
+                    && !carried(
+                        others,
+                        &self.frame.moved_to(self.pose),
+                        com_x,
+                        0.0,
+                        gate.margin,
+                    )
+                {
                     leg.dragging = true;
                     load_held = true;
                 } else {
@@ -998,6 +987,26 @@ fn ground_under(terrain: &Terrain, frame: &Frame, p: DVec3) -> f64 {
     }
     let w = frame.to_world(p);
     terrain.height(w.x, w.y)
+}
+
+/// The load condition of lift-off ([`crate::step_generator::LoadGate`]) for a leg that would
+/// lift: whether the tarsi on the ground of the other legs (`others`) carry the body, its
+/// centre of mass (body x `com_x` in `frame`) at least `margin` inside their polygon, now and
+/// `ahead` mm further on.
+fn carried(others: [&[LegState]; 2], frame: &Frame, com_x: f64, ahead: f64, margin: f64) -> bool {
+    let mut stance = [(0.0, 0.0); 6];
+    let mut n_stance = 0;
+    for l in others[0].iter().chain(others[1]).filter(|l| l.contact) {
+        stance[n_stance] = (l.world.x, l.world.y);
+        n_stance += 1;
+    }
+    let com = frame.to_world(DVec3::new(com_x, 0.0, 0.0));
+    let mut hull = [(0.0, 0.0); 6];
+    let n = body::convex_hull(&stance[..n_stance], &mut hull);
+    min(
+        body::hull_margin((com.x, com.y), &hull[..n]),
+        body::hull_margin((com.x + ahead, com.y), &hull[..n]),
+    ) >= margin
 }
 
 /// A standard normal deviate, approximated by the sum of four uniform ones (Irwin–Hall;
