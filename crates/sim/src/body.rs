@@ -136,9 +136,8 @@ pub struct Support {
 /// carries nothing) and the balance is found again without it. With fewer than three loaded
 /// legs the centre of mass lies outside the support and there is no standing pose.
 pub fn equilibrium(params: &BodyParams, supports: &[Support]) -> Option<(f64, f64, f64)> {
-    let mut loaded = [false; 6];
     let n = supports.len().min(6);
-    loaded[..n].fill(true);
+    let mut loaded: [bool; 6] = std::array::from_fn(|i| i < n);
     let mut n_loaded = n;
     loop {
         if n_loaded < 3 {

@@ -803,13 +803,15 @@ impl Simulation {
         let terrain = &self.scenario.terrain;
         let mut supports = [Support::default(); 6];
         let mut n = 0;
-        for leg in self.legs.iter().filter(|l| l.contact) {
-            supports[n] = Support {
-                x: leg.pos.x,
-                y: leg.pos.y,
-                ground: ground_under(terrain, &frame, leg.pos),
-            };
-            n += 1;
+        for leg in &self.legs {
+            if leg.contact {
+                supports[n] = Support {
+                    x: leg.pos.x,
+                    y: leg.pos.y,
+                    ground: ground_under(terrain, &frame, leg.pos),
+                };
+                n += 1;
+            }
         }
         // Without static support (the centre of mass outside the polygon of the tarsi, stage 5
         // of the last step) the body sinks towards the ground (see the module's doc); it stops
@@ -833,8 +835,10 @@ impl Simulation {
         self.frame = self.frame.moved_to(self.pose);
         let frame = self.frame;
         let terrain = &self.scenario.terrain;
-        for leg in self.legs.iter_mut().filter(|l| l.contact) {
-            place_on_ground(terrain, &frame, leg);
+        for leg in &mut self.legs {
+            if leg.contact {
+                place_on_ground(terrain, &frame, leg);
+            }
         }
     }
 
