@@ -440,6 +440,7 @@ impl GaitAccumulator {
 
     /// Strokes done by a sample at `t` count in the window.
     fn release(&mut self, t: f64) {
+        let mut waiting = false;
         while let Some(&(leg, s)) = self.unreleased.front() {
             if s.touchdown > t {
                 break;
@@ -449,10 +450,15 @@ impl GaitAccumulator {
                 self.legs[leg.index()].swing.add(s.duration());
                 if let Some(t) = TRIPODS.iter().position(|g| g[1] == leg) {
                     self.waiting[t].push_back(s);
+                    waiting = true;
                 }
             }
         }
-        self.resolve();
+        // The waiting strokes were resolved as far as they can be when the last stroke came
+        // (`complete`); only a stroke new among them can change that.
+        if waiting {
+            self.resolve();
+        }
     }
 
     /// Sweeps the legs-in-swing histogram over the edges before `until`, or over all edges
