@@ -491,9 +491,14 @@ impl Simulation {
     pub fn stability_margin(&self) -> f64 {
         let mut pts = [(0.0, 0.0); 6];
         let mut n = 0;
-        for leg in self.legs.iter().filter(|l| l.contact) {
-            pts[n] = (leg.world.x, leg.world.y);
-            n += 1;
+        // Hind legs first, front legs last: the polygon's sort by x then finds the points
+        // nearly in order (the polygon is the same in any order).
+        for i in [2, 5, 1, 4, 0, 3] {
+            let leg = &self.legs[i];
+            if leg.contact {
+                pts[n] = (leg.world.x, leg.world.y);
+                n += 1;
+            }
         }
         let c = self.centre_of_mass();
         body::stability_margin((c.x, c.y), &pts[..n])
