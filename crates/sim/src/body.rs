@@ -172,11 +172,17 @@ fn balance(params: &BodyParams, supports: &[Support], loaded: &[bool; 6]) -> Opt
     for (s, _) in supports.iter().zip(loaded).filter(|(_, l)| **l) {
         let v = [1.0, s.x, s.y];
         let free = params.rest_length + s.ground;
+        // The upper triangle: A is symmetric (vᵢvⱼ = vⱼvᵢ, summed in the same order).
         for i in 0..3 {
-            for j in 0..3 {
+            for j in i..3 {
                 a[i][j] += v[i] * v[j];
             }
             b[i] += v[i] * free;
+        }
+    }
+    for i in 1..3 {
+        for j in 0..i {
+            a[i][j] = a[j][i];
         }
     }
     b[0] -= params.weight;
