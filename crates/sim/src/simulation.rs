@@ -157,6 +157,9 @@ pub struct Simulation {
     /// Each rule path's current shift of each leg's threshold, mm (see [`Self::rule_shifts`];
     /// kept here rather than in [`LegState`], which a step copies).
     shifts: [[f64; 7]; 6],
+    /// The rules' parts of the walking speed they were last taken at (a cache: taken again
+    /// when the speed changes, or the rules; NaN: not yet taken).
+    at_speed: (f64, AtSpeed),
     /// Each leg's own stream of step-to-step variability, from the scenario's seed.
     noise: [SplitMix64; 6],
     /// Each leg's fixed thPEP offset (its own step length), mm.
@@ -295,6 +298,7 @@ impl Simulation {
             experiment: scenario.clone(),
             next_event: 0,
             shifts: [[0.0; 7]; 6],
+            at_speed: (f64::NAN, scenario.coordination.at_speed(0.0)),
             noise,
             leg_offset,
             supported: true,
@@ -414,6 +418,7 @@ impl Simulation {
                     s.speed_schedule.clear();
                 }
                 Change::Off { paths } | Change::On { paths } => {
+                    self.at_speed.0 = f64::NAN;
                     let on = matches!(e.change, Change::On { .. });
                     for (p, marked) in s.coordination.paths_mut().into_iter().zip(paths) {
                         if marked {
@@ -422,6 +427,7 @@ impl Simulation {
                     }
                 }
                 Change::Gain { path, gain } => {
+                    self.at_speed.0 = f64::NAN;
                     if let Some(p) = s.coordination.paths_mut().into_iter().nth(path) {
                         p.gain = gain;
                     }
@@ -588,7 +594,10 @@ impl Simulation {
         self.n_events = 0;
         let dt = self.scenario.dt;
         let v = self.speed();
-        let at = self.scenario.coordination.at_speed(v);
+        if v != self.at_speed.0 {
+            self.at_speed = (v, self.scenario.coordination.at_speed(v));
+        }
+        let at = self.at_speed.1;
         let mut signals = [Signal::default(); 6];
         let mut swinging = 0u8;
         for (i, s) in signals.iter_mut().enumerate() {
