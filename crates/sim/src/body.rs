@@ -180,11 +180,7 @@ fn balance(params: &BodyParams, supports: &[Support], loaded: &[bool; 6]) -> Opt
             b[i] += v[i] * free;
         }
     }
-    for i in 1..3 {
-        for j in 0..i {
-            a[i][j] = a[j][i];
-        }
-    }
+    (a[1][0], a[2][0], a[2][1]) = (a[0][1], a[0][2], a[1][2]);
     b[0] -= params.weight;
     b[1] -= params.weight * params.centre_of_mass_x;
     a[1][1] += params.tilt_regularisation;
