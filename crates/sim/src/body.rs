@@ -136,9 +136,8 @@ pub struct Support {
 /// carries nothing) and the balance is found again without it. With fewer than three loaded
 /// legs the centre of mass lies outside the support and there is no standing pose.
 pub fn equilibrium(params: &BodyParams, supports: &[Support]) -> Option<(f64, f64, f64)> {
-    let mut loaded = [false; 6];
     let n = supports.len().min(6);
-    loaded[..n].fill(true);
+    let mut loaded: [bool; 6] = std::array::from_fn(|i| i < n);
     let mut n_loaded = n;
     loop {
         if n_loaded < 3 {
@@ -173,13 +172,15 @@ fn balance(params: &BodyParams, supports: &[Support], loaded: &[bool; 6]) -> Opt
     for (s, _) in supports.iter().zip(loaded).filter(|(_, l)| **l) {
         let v = [1.0, s.x, s.y];
         let free = params.rest_length + s.ground;
+        // The upper triangle: A is symmetric (vᵢvⱼ = vⱼvᵢ, summed in the same order).
         for i in 0..3 {
-            for j in 0..3 {
+            for j in i..3 {
                 a[i][j] += v[i] * v[j];
             }
             b[i] += v[i] * free;
         }
     }
+    (a[1][0], a[2][0], a[2][1]) = (a[0][1], a[0][2], a[1][2]);
     b[0] -= params.weight;
     b[1] -= params.weight * params.centre_of_mass_x;
     a[1][1] += params.tilt_regularisation;

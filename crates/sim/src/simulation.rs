@@ -157,6 +157,9 @@ pub struct Simulation {
     /// Each rule path's current shift of each leg's threshold, mm (see [`Self::rule_shifts`];
     /// kept here rather than in [`LegState`], which a step copies).
     shifts: [[f64; 7]; 6],
+    /// The rules' parts of the walking speed they were last taken at (a cache: taken again
+    /// when the speed changes, or the rules; NaN: not yet taken).
+    at_speed: (f64, AtSpeed),
     /// Each leg's own stream of step-to-step variability, from the scenario's seed.
     noise: [SplitMix64; 6],
     /// Each leg's fixed thPEP offset (its own step length), mm.
@@ -295,6 +298,7 @@ impl Simulation {
             experiment: scenario.clone(),
             next_event: 0,
             shifts: [[0.0; 7]; 6],
+            at_speed: (f64::NAN, scenario.coordination.at_speed(0.0)),
             noise,
             leg_offset,
             supported: true,
@@ -414,6 +418,7 @@ impl Simulation {
                     s.speed_schedule.clear();
                 }
                 Change::Off { paths } | Change::On { paths } => {
+                    self.at_speed.0 = f64::NAN;
                     let on = matches!(e.change, Change::On { .. });
                     for (p, marked) in s.coordination.paths_mut().into_iter().zip(paths) {
                         if marked {
@@ -422,6 +427,7 @@ impl Simulation {
                     }
                 }
                 Change::Gain { path, gain } => {
+                    self.at_speed.0 = f64::NAN;
                     if let Some(p) = s.coordination.paths_mut().into_iter().nth(path) {
                         p.gain = gain;
                     }
@@ -491,9 +497,14 @@ impl Simulation {
     pub fn stability_margin(&self) -> f64 {
         let mut pts = [(0.0, 0.0); 6];
         let mut n = 0;
-        for leg in self.legs.iter().filter(|l| l.contact) {
-            pts[n] = (leg.world.x, leg.world.y);
-            n += 1;
+        // Hind legs first, front legs last: the polygon's sort by x then finds the points
+        // nearly in order (the polygon is the same in any order).
+        for i in [2, 5, 1, 4, 0, 3] {
+            let leg = &self.legs[i];
+            if leg.contact {
+                pts[n] = (leg.world.x, leg.world.y);
+                n += 1;
+            }
         }
         let c = self.centre_of_mass();
         body::stability_margin((c.x, c.y), &pts[..n])
@@ -545,7 +556,6 @@ impl Simulation {
         Signal {
             swinging: !leg.contact,
             since_touchdown: leg.since_touchdown,
-            x: leg.pos.x,
             progress: crate::coordination::stance_progress(leg.pos.x, leg.th_aep, leg.th_pep),
             pep: plan.pep,
             foothold: leg.foothold,
@@ -584,12 +594,19 @@ impl Simulation {
         self.n_events = 0;
         let dt = self.scenario.dt;
         let v = self.speed();
-        let at = self.scenario.coordination.at_speed(v);
+        if v != self.at_speed.0 {
+            self.at_speed = (v, self.scenario.coordination.at_speed(v));
+        }
+        let at = self.at_speed.1;
         let mut signals = [Signal::default(); 6];
         let mut swinging = 0u8;
         for (i, s) in signals.iter_mut().enumerate() {
-            *s = self.signal(i);
-            swinging |= (s.swinging as u8) << i;
+            // Leg 0 steps first: its signal from before the step would be read only by a leg
+            // of its own neighbours (no graph of the paper's), so it is taken after its step.
+            if i > 0 || self.neighbours.all(0) & 1 != 0 {
+                *s = self.signal(i);
+            }
+            swinging |= (!self.legs[i].contact as u8) << i;
         }
         // 1. coordinate and step
         for i in 0..6 {
@@ -665,31 +682,11 @@ impl Simulation {
         let gate = self.scenario.step.load_gate;
         let gated = gate.enabled && self.legs[i].contact && self.legs[i].stroke == Stroke::Power;
         let com_x = self.scenario.body.centre_of_mass_x;
-        let (frame, pose) = (&self.frame, self.pose);
         // This leg, and the others as they stand in this step (read only when it would lift).
         let (before, rest) = self.legs.split_at_mut(i);
         let (leg, after) = rest.split_at_mut(1);
         let leg = &mut leg[0];
-        let (before, after) = (&*before, &*after);
-        let may_lift = |horizon: f64| {
-            if !gated {
-                return true;
-            }
-            let mut stance = [(0.0, 0.0); 6];
-            let mut n_stance = 0;
-            for l in before.iter().chain(after).filter(|l| l.contact) {
-                stance[n_stance] = (l.world.x, l.world.y);
-                n_stance += 1;
-            }
-            let com = frame.moved_to(pose).to_world(DVec3::new(com_x, 0.0, 0.0));
-            let mut hull = [(0.0, 0.0); 6];
-            let n = body::convex_hull(&stance[..n_stance], &mut hull);
-            let ahead = (com.x + v * horizon, com.y);
-            min(
-                body::hull_margin((com.x, com.y), &hull[..n]),
-                body::hull_margin(ahead, &hull[..n]),
-            ) >= gate.margin
-        };
+        let others = [&*before, &*after];
         let swing_speed = self.scenario.step.swing_speed;
         let (gain_x, gain_z) = (self.gain_x, self.gain_z);
         let dt = self.scenario.dt;
@@ -722,7 +719,8 @@ impl Simulation {
         let mut load_held = false;
         match leg.stroke {
             Stroke::Power if leg.pos.x <= pep => {
-                if !may_lift(gate.horizon) {
+                let frame = self.frame.moved_to(self.pose);
+                if gated && !carried(others, &frame, com_x, v * gate.horizon, gate.margin) {
                     load_held = true;
                 } else if lift_off(leg) {
                     note(EventKind::LiftOff, pep, leg.pos);
@@ -755,7 +753,15 @@ impl Simulation {
                 // return stroke; otherwise drag along the ground until it may.
                 if neighbour_swinging {
                     leg.dragging = true;
-                } else if !may_lift(0.0) {
+                } else if gated
+                    && !carried(
+                        others,
+                        &self.frame.moved_to(self.pose),
+                        com_x,
+                        0.0,
+                        gate.margin,
+                    )
+                {
                     leg.dragging = true;
                     load_held = true;
                 } else {
@@ -811,13 +817,15 @@ impl Simulation {
         let terrain = &self.scenario.terrain;
         let mut supports = [Support::default(); 6];
         let mut n = 0;
-        for leg in self.legs.iter().filter(|l| l.contact) {
-            supports[n] = Support {
-                x: leg.pos.x,
-                y: leg.pos.y,
-                ground: ground_under(terrain, &frame, leg.pos),
-            };
-            n += 1;
+        for leg in &self.legs {
+            if leg.contact {
+                supports[n] = Support {
+                    x: leg.pos.x,
+                    y: leg.pos.y,
+                    ground: ground_under(terrain, &frame, leg.pos),
+                };
+                n += 1;
+            }
         }
         // Without static support (the centre of mass outside the polygon of the tarsi, stage 5
         // of the last step) the body sinks towards the ground (see the module's doc); it stops
@@ -841,8 +849,10 @@ impl Simulation {
         self.frame = self.frame.moved_to(self.pose);
         let frame = self.frame;
         let terrain = &self.scenario.terrain;
-        for leg in self.legs.iter_mut().filter(|l| l.contact) {
-            place_on_ground(terrain, &frame, leg);
+        for leg in &mut self.legs {
+            if leg.contact {
+                place_on_ground(terrain, &frame, leg);
+            }
         }
     }
 
@@ -995,6 +1005,26 @@ fn ground_under(terrain: &Terrain, frame: &Frame, p: DVec3) -> f64 {
     }
     let w = frame.to_world(p);
     terrain.height(w.x, w.y)
+}
+
+/// The load condition of lift-off ([`crate::step_generator::LoadGate`]) for a leg that would
+/// lift: whether the tarsi on the ground of the other legs (`others`) carry the body, its
+/// centre of mass (body x `com_x` in `frame`) at least `margin` inside their polygon, now and
+/// `ahead` mm further on.
+fn carried(others: [&[LegState]; 2], frame: &Frame, com_x: f64, ahead: f64, margin: f64) -> bool {
+    let mut stance = [(0.0, 0.0); 6];
+    let mut n_stance = 0;
+    for l in others[0].iter().chain(others[1]).filter(|l| l.contact) {
+        stance[n_stance] = (l.world.x, l.world.y);
+        n_stance += 1;
+    }
+    let com = frame.to_world(DVec3::new(com_x, 0.0, 0.0));
+    let mut hull = [(0.0, 0.0); 6];
+    let n = body::convex_hull(&stance[..n_stance], &mut hull);
+    min(
+        body::hull_margin((com.x, com.y), &hull[..n]),
+        body::hull_margin((com.x + ahead, com.y), &hull[..n]),
+    ) >= margin
 }
 
 /// A standard normal deviate, approximated by the sum of four uniform ones (Irwin–Hall;
