@@ -313,16 +313,21 @@ pub fn decode(link: &str) -> Decoded {
             _ => generic.push((key, value)),
         }
     }
-    // Fields by path, after the short keys (so that a path has the last word).
-    for (path, value) in generic {
-        let mut set = None;
-        fields(&mut s, &mut |p, field| {
-            if p == path {
-                set = Some(field.set(&value));
+    // Fields by path, after the short keys (so that a path has the last word), all in one walk
+    // over the scenario's fields; each in the link's order where several name one field.
+    let mut set: Vec<Option<Result<(), &str>>> = vec![None; generic.len()];
+    if !generic.is_empty() {
+        fields(&mut s, &mut |p, mut field| {
+            for ((path, value), set) in generic.iter().zip(&mut set) {
+                if path == p {
+                    *set = Some(field.set(value));
+                }
             }
         });
+    }
+    for ((path, value), set) in generic.iter().zip(set) {
         match set {
-            None if has_short_key(&path) => warnings.push(format!(
+            None if has_short_key(path) => warnings.push(format!(
                 "{path:.60}: not a field by path (its short key sets it); ignored"
             )),
             None => warnings.push(format!("{path:.60}: no such field; ignored")),
@@ -403,25 +408,25 @@ impl Field<'_> {
 
     /// Sets the value read from `text` (as exactly as the JSON form reads it), or says what
     /// it should have been.
-    fn set(self, text: &str) -> Result<(), &'static str> {
+    fn set(&mut self, text: &str) -> Result<(), &'static str> {
         match self {
             Field::Number(v) => {
-                *v = text
+                **v = text
                     .parse()
                     .ok()
                     .filter(|v: &f64| v.is_finite())
                     .ok_or("not a number")?;
             }
-            Field::Flag(v) => *v = text.parse().map_err(|_| "not true or false")?,
-            Field::Whole(v) => *v = text.parse().map_err(|_| "not a whole number")?,
+            Field::Flag(v) => **v = text.parse().map_err(|_| "not true or false")?,
+            Field::Whole(v) => **v = text.parse().map_err(|_| "not a whole number")?,
             Field::Leg(l) => {
-                *l = LegId::ALL
+                **l = LegId::ALL
                     .into_iter()
                     .find(|l| l.name() == text)
                     .ok_or("not a leg (L1 … R3)")?;
             }
             Field::Pairs(list) => {
-                *list = Some(text)
+                **list = Some(text)
                     .filter(|t| t.starts_with('['))
                     .and_then(|t| serde_json::from_str(t).ok())
                     .ok_or("not a list of leg pairs ([[\"L1\",\"L2\"],…])")?;
@@ -436,7 +441,7 @@ impl Field<'_> {
 /// holds this list to the fields of the JSON form.
 fn fields(s: &mut Scenario, visit: &mut dyn FnMut(&str, Field<'_>)) {
     // Each path is put together in one buffer, without an allocation per field (a decode
-    // walks the fields once for each field by path, an encode twice).
+    // walks the fields once, an encode twice).
     let mut path = String::new();
     let mut f = |parts: &[&str], field: Field<'_>| {
         path.clear();
