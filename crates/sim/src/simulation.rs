@@ -158,7 +158,7 @@ pub struct Simulation {
     /// kept here rather than in [`LegState`], which a step copies).
     shifts: [[f64; 7]; 6],
     /// The rules' parts of the walking speed they were last taken at (a cache: taken again
-    /// when the speed changes, or the rules; NaN: not yet taken).
+    /// when the speed changes and after any intervention; NaN: not yet taken).
     at_speed: (f64, AtSpeed),
     /// Each leg's own stream of step-to-step variability, from the scenario's seed.
     noise: [SplitMix64; 6],
@@ -411,6 +411,8 @@ impl Simulation {
                 break;
             }
             self.next_event += 1;
+            // Any change may alter what the rules' speed parts are taken from: taken again.
+            self.at_speed.0 = f64::NAN;
             let s = &mut self.scenario;
             match e.change {
                 Change::Speed { speed } => {
@@ -418,7 +420,6 @@ impl Simulation {
                     s.speed_schedule.clear();
                 }
                 Change::Off { paths } | Change::On { paths } => {
-                    self.at_speed.0 = f64::NAN;
                     let on = matches!(e.change, Change::On { .. });
                     for (p, marked) in s.coordination.paths_mut().into_iter().zip(paths) {
                         if marked {
@@ -427,7 +428,6 @@ impl Simulation {
                     }
                 }
                 Change::Gain { path, gain } => {
-                    self.at_speed.0 = f64::NAN;
                     if let Some(p) = s.coordination.paths_mut().into_iter().nth(path) {
                         p.gain = gain;
                     }
