@@ -1,12 +1,21 @@
 //! A run's memory does not grow with its length: `carausius run` streams the CSV and measures
 //! the gait as it goes. Its own test binary, so that the peak resident size of this process's
 //! children (getrusage) is that of the runs below and no other test's.
+//!
+//! A process's peak resident size varies from one run to the next by up to a tenth of what this
+//! one needs (3.5–3.9 MB for the same run on the machine that wrote this: the pages of the binary
+//! and its libraries that happen to be mapped), as much as the test's bound. So the short runs go
+//! several times, and their peak is the largest of them, at the top of that noise: a long run
+//! that needs no more memory cannot pass it by more than the noise's last few percent.
 
 #![cfg(unix)]
 
 use std::process::Command;
 
 use nix::sys::resource::{UsageWho, getrusage};
+
+/// Short runs of each kind: the largest peak of ten is near the top of the noise.
+const SHORT_REPEATS: usize = 5;
 
 /// Peak resident size of every child waited for so far, KB.
 fn children_peak_kb() -> i64 {
@@ -15,10 +24,14 @@ fn children_peak_kb() -> i64 {
         .max_rss()
 }
 
-/// Runs the binary to its end and returns the children's peak resident size after it.
-fn run(args: &[&str]) -> i64 {
+/// Runs the binary for `duration` s, with or without the CSV, to its end.
+fn run(duration: &str, csv: bool) {
+    let mut args = vec!["run", "--duration", duration, "--summary"];
+    if csv {
+        args.extend(["--csv", "/dev/null", "--sample", "0.01"]);
+    }
     let out = Command::new(env!("CARGO_BIN_EXE_carausius"))
-        .args(args)
+        .args(&args)
         .output()
         .expect("the binary runs");
     assert!(
@@ -26,27 +39,25 @@ fn run(args: &[&str]) -> i64 {
         "{args:?}: {}",
         String::from_utf8_lossy(&out.stderr)
     );
-    children_peak_kb()
 }
 
 #[test]
 fn an_hour_walked_takes_no_more_memory_than_ten_minutes() {
-    // The shorter run first: after it the peak is its own, after the longer one the larger of
-    // the two, so a longer run that needed more memory shows.
-    for csv in [None, Some("/dev/null")] {
-        let peak = |duration: &str| {
-            let mut args = vec!["run", "--duration", duration, "--summary"];
-            if let Some(path) = csv {
-                args.extend(["--csv", path, "--sample", "0.01"]);
-            }
-            run(&args)
-        };
-        let (short, long) = (peak("600"), peak("3600"));
-        eprintln!("peak resident size, CSV {csv:?}: 600 s {short} KB, 3600 s {long} KB");
+    // The short runs first: after them the peak is theirs; after each long run it is the larger
+    // of theirs and its own, so a long run that needed more memory shows.
+    for _ in 0..SHORT_REPEATS {
+        run("600", false);
+        run("600", true);
+    }
+    let short = children_peak_kb();
+    for csv in [false, true] {
+        run("3600", csv);
+        let long = children_peak_kb();
+        eprintln!("peak resident size: 600 s runs {short} KB, 3600 s (CSV {csv}) {long} KB");
         assert!(
             long as f64 <= 1.1 * short as f64,
-            "CSV {csv:?}: 3600 s needed {long} KB, 600 s {short} KB (more than 10 % more)"
+            "CSV {csv}: 3600 s needed {long} KB, 600 s {short} KB (more than 10 % more)"
         );
-        assert!(long < 32 * 1024, "CSV {csv:?}: 3600 s needed {long} KB");
+        assert!(long < 32 * 1024, "CSV {csv}: 3600 s needed {long} KB");
     }
 }
