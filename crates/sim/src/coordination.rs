@@ -364,9 +364,9 @@ impl Coordination {
     }
 
     /// The receiver's shifted thresholds (thAEP, thPEP), from its plan and its neighbours'
-    /// signals, and each rule path's share of the shift in mm, in the order of [`PATHS`]
-    /// (rule 4: its shift of thAEP; the others: of thPEP, before the L/6 limit). `at` is this
-    /// coordination's [`Coordination::at_speed`] (it carries the paths' gains).
+    /// signals; `shifts` gets each rule path's share of the shift in mm, in the order of
+    /// [`PATHS`] (rule 4: its shift of thAEP; the others: of thPEP, before the L/6 limit).
+    /// `at` is this coordination's [`Coordination::at_speed`] (it carries the paths' gains).
     pub fn thresholds(
         &self,
         receiver: usize,
@@ -374,9 +374,11 @@ impl Coordination {
         neighbours: &Neighbours,
         signals: &[Signal; 6],
         at: &AtSpeed,
-    ) -> (f64, f64, [f64; 7]) {
+        shifts: &mut [f64; 7],
+    ) -> (f64, f64) {
         let l = plan.length();
         let g = &at.gains;
+        let out = shifts;
         let mut shifts = [0.0; 7];
         // The senders of a bit mask, lowest first (a plain loop: this is the hot path).
         let mut mask = neighbours.caudal[receiver];
@@ -405,7 +407,8 @@ impl Coordination {
         let pep_shift: f64 = shifts[..6].iter().sum();
         let aep = plan.aep + shifts[6];
         let pep = min(plan.pep + pep_shift, aep - self.min_stance * l);
-        (aep, pep, shifts)
+        *out = shifts;
+        (aep, pep)
     }
 
     /// Rule 1's inhibition from a sender: 1 during its return stroke, decaying linearly to 0
@@ -474,6 +477,19 @@ mod tests {
         c.with(onset, c.rule2_delay)
     }
 
+    /// The shifted thresholds of L2 and its rule paths' shifts.
+    fn thresholds(
+        c: &Coordination,
+        plan: &StepPlan,
+        n: &Neighbours,
+        s: &[Signal; 6],
+        at: &AtSpeed,
+    ) -> (f64, f64, [f64; 7]) {
+        let mut shifts = [f64::NAN; 7];
+        let (aep, pep) = c.thresholds(LegId::L2.index(), plan, n, s, at, &mut shifts);
+        (aep, pep, shifts)
+    }
+
     fn standing(x: f64) -> Signal {
         Signal {
             swinging: false,
@@ -494,14 +510,14 @@ mod tests {
             pep: -8.0,
         };
         let mut s = [standing(0.0); 6];
-        let (_, pep_free, _) = c.thresholds(LegId::L2.index(), &plan, &n, &s, &at(0.9));
+        let (_, pep_free, _) = thresholds(&c, &plan, &n, &s, &at(0.9));
         s[LegId::L3.index()].swinging = true;
-        let (_, pep_inhibited, _) = c.thresholds(LegId::L2.index(), &plan, &n, &s, &at(0.9));
+        let (_, pep_inhibited, _) = thresholds(&c, &plan, &n, &s, &at(0.9));
         assert!(pep_inhibited < pep_free - 10.0);
         let mut off = c.clone();
         off.rule1.enabled = false;
         let at_off = off.with(0.9, off.rule2_delay);
-        let (_, pep_off, _) = off.thresholds(LegId::L2.index(), &plan, &n, &s, &at_off);
+        let (_, pep_off, _) = thresholds(&off, &plan, &n, &s, &at_off);
         assert_eq!(pep_off, pep_free);
     }
 
@@ -518,7 +534,7 @@ mod tests {
         s[LegId::L3.index()].since_touchdown = 0.02;
         s[LegId::R2.index()].since_touchdown = 0.02;
         s[LegId::R2.index()].progress = 1.0;
-        let (aep, pep, _) = c.thresholds(LegId::L2.index(), &plan, &n, &s, &at(0.5));
+        let (aep, pep, _) = thresholds(&c, &plan, &n, &s, &at(0.5));
         assert!(pep > plan.pep);
         assert!(pep <= aep - plan.length() / 6.0 + 1e-12);
     }
@@ -535,7 +551,7 @@ mod tests {
         let shift3 = |progress: f64| {
             let mut s = [standing(0.0); 6];
             s[LegId::L1.index()].progress = progress;
-            c.thresholds(LegId::L2.index(), &plan, &n, &s, &at(0.4)).2[4]
+            thresholds(&c, &plan, &n, &s, &at(0.4)).2[4]
         };
         assert_eq!(shift3(0.3), 0.0, "nothing before the onset");
         assert!(0.0 < shift3(0.6) && shift3(0.6) < shift3(0.9), "graded");
@@ -547,9 +563,9 @@ mod tests {
         // Rule 4 while the sender swings: the target stays where it last stood.
         let mut s = [standing(0.0); 6];
         s[LegId::L1.index()].foothold = -4.0;
-        let standing_shift = c.thresholds(LegId::L2.index(), &plan, &n, &s, &at(0.4)).2[6];
+        let standing_shift = thresholds(&c, &plan, &n, &s, &at(0.4)).2[6];
         s[LegId::L1.index()].swinging = true;
-        let swinging_shift = c.thresholds(LegId::L2.index(), &plan, &n, &s, &at(0.4)).2[6];
+        let swinging_shift = thresholds(&c, &plan, &n, &s, &at(0.4)).2[6];
         assert_eq!(standing_shift, swinging_shift);
         assert!((standing_shift - c.rule4.gain * 4.0).abs() < 1e-9);
     }

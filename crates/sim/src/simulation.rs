@@ -157,6 +157,10 @@ pub struct Simulation {
     /// Each rule path's current shift of each leg's threshold, mm (see [`Self::rule_shifts`];
     /// kept here rather than in [`LegState`], which a step copies).
     shifts: [[f64; 7]; 6],
+    /// Each leg's signal as its last step left it (a cache: its stroke and its time since
+    /// touchdown are taken afresh at each step; its progress, thresholds and foothold change
+    /// only in its own step).
+    signals: [Signal; 6],
     /// The rules' parts of the walking speed they were last taken at (a cache: taken again
     /// when the speed changes and after any intervention; NaN: not yet taken).
     at_speed: (f64, AtSpeed),
@@ -298,6 +302,7 @@ impl Simulation {
             experiment: scenario.clone(),
             next_event: 0,
             shifts: [[0.0; 7]; 6],
+            signals: [Signal::default(); 6],
             at_speed: (f64::NAN, scenario.coordination.at_speed(0.0)),
             noise,
             leg_offset,
@@ -319,6 +324,7 @@ impl Simulation {
         }
         sim.update_margin();
         sim.supported = sim.margin >= 0.0;
+        sim.signals = std::array::from_fn(|i| sim.signal(i));
         Ok(sim)
     }
 
@@ -598,15 +604,15 @@ impl Simulation {
             self.at_speed = (v, self.scenario.coordination.at_speed(v));
         }
         let at = self.at_speed.1;
-        let mut signals = [Signal::default(); 6];
+        // The signals as the legs' last steps left them, with what changed since (touchdowns
+        // and time): the same as taken afresh from the legs.
+        let mut signals = self.signals;
         let mut swinging = 0u8;
         for (i, s) in signals.iter_mut().enumerate() {
-            // Leg 0 steps first: its signal from before the step would be read only by a leg
-            // of its own neighbours (no graph of the paper's), so it is taken after its step.
-            if i > 0 || self.neighbours.all(0) & 1 != 0 {
-                *s = self.signal(i);
-            }
-            swinging |= (!self.legs[i].contact as u8) << i;
+            let leg = &self.legs[i];
+            s.swinging = !leg.contact;
+            s.since_touchdown = leg.since_touchdown;
+            swinging |= (s.swinging as u8) << i;
         }
         // 1. coordinate and step
         for i in 0..6 {
@@ -618,6 +624,7 @@ impl Simulation {
             signals[i] = self.signal(i);
             swinging = (swinging & !(1 << i)) | ((signals[i].swinging as u8) << i);
         }
+        self.signals = signals;
         // 2. walk
         self.pose.x += v * dt;
         // 3. balance
@@ -672,10 +679,14 @@ impl Simulation {
             pep: plan.pep + self.leg_offset[i] + self.legs[i].pep_noise,
             ..plan
         };
-        let (aep, pep, shifts) =
-            self.scenario
-                .coordination
-                .thresholds(i, &own, &self.neighbours, signals, at);
+        let (aep, pep) = self.scenario.coordination.thresholds(
+            i,
+            &own,
+            &self.neighbours,
+            signals,
+            at,
+            &mut self.shifts[i],
+        );
         // The load condition of lift-off (`LoadGate`): whether the other stance tarsi carry
         // the body now and over the next return stroke. Evaluated only when the leg would lift.
         // Only a leg in its power stroke on the ground can lift.
@@ -711,7 +722,6 @@ impl Simulation {
         let mut lifted = false;
         leg.th_aep = aep;
         leg.th_pep = pep;
-        self.shifts[i] = shifts;
         leg.dragging = false;
         let vx_before = leg.filters.velocity(swing_speed, v);
 
