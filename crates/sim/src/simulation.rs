@@ -859,9 +859,18 @@ impl Simulation {
         self.frame = self.frame.moved_to(self.pose);
         let frame = self.frame;
         let terrain = &self.scenario.terrain;
-        for leg in &mut self.legs {
-            if leg.contact {
-                place_on_ground(terrain, &frame, leg);
+        if let Terrain::Flat = terrain {
+            // The same as `place_on_ground`, without its call for each leg.
+            for leg in &mut self.legs {
+                if leg.contact {
+                    place_on_flat(&frame, leg);
+                }
+            }
+        } else {
+            for leg in &mut self.legs {
+                if leg.contact {
+                    place_on_ground(terrain, &frame, leg);
+                }
             }
         }
     }
@@ -991,6 +1000,7 @@ fn place_on_ground(terrain: &Terrain, frame: &Frame, leg: &mut LegState) {
 
 /// [`place_on_ground`] on flat ground (height 0 everywhere), the same steps without reading the
 /// ground: one round finds z, and the world position is transformed once rather than twice.
+#[inline(always)]
 fn place_on_flat(frame: &Frame, leg: &mut LegState) {
     let z = frame.body_z_at(leg.pos.x, leg.pos.y, 0.0);
     // As `place_on_ground`: an equal z (0.0 and -0.0 included) leaves the position as it is.
