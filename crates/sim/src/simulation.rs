@@ -606,10 +606,8 @@ impl Simulation {
         let at = self.at_speed.1;
         // The signals as the legs' last steps left them, with what changed since (touchdowns
         // and time): the same as taken afresh from the legs.
-        let mut signals = self.signals;
         let mut swinging = 0u8;
-        for (i, s) in signals.iter_mut().enumerate() {
-            let leg = &self.legs[i];
+        for (i, (s, leg)) in self.signals.iter_mut().zip(&self.legs).enumerate() {
             s.swinging = !leg.contact;
             s.since_touchdown = leg.since_touchdown;
             swinging |= (s.swinging as u8) << i;
@@ -619,12 +617,11 @@ impl Simulation {
             let held = self.is_held(i, self.t);
             self.legs[i].held = held;
             if !held {
-                self.step_leg(i, v, &signals, swinging, &at);
+                self.step_leg(i, v, swinging, &at);
             }
-            signals[i] = self.signal(i);
-            swinging = (swinging & !(1 << i)) | ((signals[i].swinging as u8) << i);
+            self.signals[i] = self.signal(i);
+            swinging = (swinging & !(1 << i)) | ((self.signals[i].swinging as u8) << i);
         }
-        self.signals = signals;
         // 2. walk
         self.pose.x += v * dt;
         // 3. balance
@@ -669,8 +666,8 @@ impl Simulation {
     /// Stage 1 for one leg: thresholds from the neighbours, state switches, filters, movement
     /// in the body frame and the reach strategies.
     /// `swinging`: the legs in their return stroke, a bit mask over `LegId::index` (as in
-    /// `signals`).
-    fn step_leg(&mut self, i: usize, v: f64, signals: &[Signal; 6], swinging: u8, at: &AtSpeed) {
+    /// the signals).
+    fn step_leg(&mut self, i: usize, v: f64, swinging: u8, at: &AtSpeed) {
         let leg_id = LegId::from_index(i);
         let plan = *self.scenario.step.plan(leg_id.segment());
         // This leg's own plan for this step: its fixed offset and this step's scatter.
@@ -683,7 +680,7 @@ impl Simulation {
             i,
             &own,
             &self.neighbours,
-            signals,
+            &self.signals,
             at,
             &mut self.shifts[i],
         );
