@@ -120,6 +120,16 @@ pub struct StepEvent {
 
 const MAX_EVENTS: usize = 36;
 
+/// One leg's events of a time step, as [`Simulation::step_leg`] notes them before they are
+/// pushed (at most three: a state switch and a turn, or a lift-off at full extension): kind,
+/// threshold and tarsus position. Three plain arrays (a tuple array's padding made its set-up
+/// slow), set up once per time step for the six legs.
+struct LegEvents {
+    kinds: [EventKind; 3],
+    thresholds: [f64; 3],
+    places: [DVec3; 3],
+}
+
 /// Speed of the downward search of a tarsus whose descent ended above the ground, mm/s.
 const SEARCH_SPEED: f64 = 50.0;
 
@@ -603,7 +613,6 @@ impl Simulation {
         if v != self.at_speed.0 {
             self.at_speed = (v, self.scenario.coordination.at_speed(v));
         }
-        let at = self.at_speed.1;
         // The signals as the legs' last steps left them, with what changed since (touchdowns
         // and time): the same as taken afresh from the legs.
         let mut swinging = 0u8;
@@ -613,11 +622,16 @@ impl Simulation {
             swinging |= (s.swinging as u8) << i;
         }
         // 1. coordinate and step
+        let mut events = LegEvents {
+            kinds: [EventKind::LiftOff; 3],
+            thresholds: [0.0; 3],
+            places: [DVec3::ZERO; 3],
+        };
         for i in 0..6 {
             let held = self.is_held(i, self.t);
             self.legs[i].held = held;
             if !held {
-                self.step_leg(i, v, swinging, &at);
+                self.step_leg(i, v, swinging, &mut events);
             }
             self.signals[i] = self.signal(i);
             swinging = (swinging & !(1 << i)) | ((self.signals[i].swinging as u8) << i);
@@ -667,7 +681,7 @@ impl Simulation {
     /// in the body frame and the reach strategies.
     /// `swinging`: the legs in their return stroke, a bit mask over `LegId::index` (as in
     /// the signals).
-    fn step_leg(&mut self, i: usize, v: f64, swinging: u8, at: &AtSpeed) {
+    fn step_leg(&mut self, i: usize, v: f64, swinging: u8, events: &mut LegEvents) {
         let leg_id = LegId::from_index(i);
         let plan = *self.scenario.step.plan(leg_id.segment());
         // This leg's own plan for this step: its fixed offset and this step's scatter.
@@ -681,7 +695,7 @@ impl Simulation {
             &own,
             &self.neighbours,
             &self.signals,
-            at,
+            &self.at_speed.1,
             &mut self.shifts[i],
         );
         // The load condition of lift-off (`LoadGate`): whether the other stance tarsi carry
@@ -700,12 +714,12 @@ impl Simulation {
         let dt = self.scenario.dt;
         let neighbour_swinging = self.neighbours.all(i) & swinging != 0;
         let kin = &self.kinematics[i];
-        // Events of this leg in this step, with the tarsus position at the moment they happen
-        // (at most three: a state switch and a turn, or a lift-off at full extension).
-        // Kept in three plain arrays: a tuple array's padding made its set-up slow.
-        let mut kinds = [EventKind::LiftOff; 3];
-        let mut thresholds = [0.0; 3];
-        let mut places = [DVec3::ZERO; 3];
+        // Events of this leg in this step, with the tarsus position at the moment they happen.
+        let LegEvents {
+            kinds,
+            thresholds,
+            places,
+        } = events;
         let mut n_events = 0;
         let mut note = |kind, threshold, at| {
             if n_events < kinds.len() {
