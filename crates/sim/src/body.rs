@@ -81,8 +81,8 @@ pub struct Frame {
 
 impl Frame {
     pub fn new(pose: Pose) -> Self {
-        let (sp, cp) = sincos(pose.pitch);
-        let (sr, cr) = sincos(pose.roll);
+        let (sp, cp) = libm::sincos(pose.pitch);
+        let (sr, cr) = libm::sincos(pose.roll);
         Frame {
             pose,
             sp,
@@ -117,43 +117,6 @@ impl Frame {
     pub fn body_z_at(&self, x: f64, y: f64, world_z: f64) -> f64 {
         ((world_z - self.pose.height - x * self.sp) / self.cp - y * self.sr) / self.cr
     }
-}
-
-/// `libm::sincos(x)`, bit for bit, with the path of the body's angles (|x| up to about π/4)
-/// inlined: libm 0.2.16's kernels `k_sin(x, 0, 0)` and `k_cos(x, 0)` (FreeBSD's `__sin`,
-/// `__cos`) in their order of operations, `x · x` taken once for both, and `k_cos`'s
-/// correction term `z·r − x·0` as `z·r` (`z·r` is a positive normal number on this path, so
-/// subtracting ±0 leaves it as it is). Any other angle goes to libm. The pose needs two pairs
-/// per time step; through the call they were about 3 % of a long run (BENCHMARKS.md).
-#[inline]
-fn sincos(x: f64) -> (f64, f64) {
-    let ix = (x.to_bits() >> 32) as u32 & 0x7fff_ffff;
-    // 2^-27·√2 ≤ |x| ≤ π/4 (libm: smaller |x| gives (x, 1), larger ones reduce the argument).
-    if !(0x3e46_a09e..=0x3fe9_21fb).contains(&ix) {
-        return libm::sincos(x);
-    }
-    const S1: f64 = -1.666_666_666_666_663_243_48e-1;
-    const S2: f64 = 8.333_333_333_322_489_461_24e-3;
-    const S3: f64 = -1.984_126_982_985_794_931_34e-4;
-    const S4: f64 = 2.755_731_370_707_006_767_89e-6;
-    const S5: f64 = -2.505_076_025_340_686_341_95e-8;
-    const S6: f64 = 1.589_690_995_211_550_102_21e-10;
-    const C1: f64 = 4.166_666_666_666_660_190_37e-2;
-    const C2: f64 = -1.388_888_888_887_410_957_49e-3;
-    const C3: f64 = 2.480_158_728_947_672_941_78e-5;
-    const C4: f64 = -2.755_731_435_139_066_330_35e-7;
-    const C5: f64 = 2.087_572_321_298_174_827_90e-9;
-    const C6: f64 = -1.135_964_755_778_819_482_65e-11;
-    let z = x * x;
-    let w = z * z;
-    let r = S2 + z * (S3 + z * S4) + z * w * (S5 + z * S6);
-    let v = z * x;
-    let sin = x + v * (S1 + z * r);
-    let r = z * (C1 + z * (C2 + z * C3)) + w * w * (C4 + z * (C5 + z * C6));
-    let hz = 0.5 * z;
-    let w = 1.0 - hz;
-    let cos = w + (((1.0 - w) - hz) + z * r);
-    (sin, cos)
 }
 
 /// A stance leg as the equilibrium sees it: body-frame tarsus (x, y) and the ground height
@@ -390,46 +353,6 @@ mod tests {
         });
         assert_eq!(equilibrium(&p, &ahead), None);
         assert_eq!(equilibrium(&p, &s[..2]), None);
-    }
-
-    #[test]
-    fn sincos_is_libms_bit_for_bit() {
-        let mut xs = vec![
-            0.0,
-            -0.0,
-            1e-300,
-            f64::MIN_POSITIVE,
-            5e-324,
-            1e-9,
-            2e-8,
-            1.0536712127723509e-8,
-            0.35,
-            std::f64::consts::FRAC_PI_4,
-            0.785_398_2,
-            0.7853981,
-            1.0,
-            3.0,
-            1e6,
-            f64::INFINITY,
-            f64::NAN,
-        ];
-        // Every scale of the body's angles and past π/4, by fine steps.
-        let mut x = 1e-10;
-        while x < 2.0 {
-            xs.push(x);
-            x *= 1.000_37;
-        }
-        for i in 0..20_000 {
-            xs.push(i as f64 * 4e-5);
-        }
-        for x in xs {
-            for x in [x, -x] {
-                let (s, c) = sincos(x);
-                let (ls, lc) = libm::sincos(x);
-                assert_eq!(s.to_bits(), ls.to_bits(), "sin {x:e}");
-                assert_eq!(c.to_bits(), lc.to_bits(), "cos {x:e}");
-            }
-        }
     }
 
     #[test]
