@@ -157,14 +157,14 @@ impl GaitAccumulator {
 
     /// The events of one time step (all at one time, after the samples before it).
     pub fn events<'a>(&mut self, events: impl IntoIterator<Item = &'a StepEvent>) {
+        let mut events = events.into_iter().peekable();
+        if events.peek().is_none() {
+            // Most steps have no events; nothing changed since the last pruning.
+            return;
+        }
         let mut buf = std::mem::take(&mut self.buf);
         buf.clear();
         buf.extend(events);
-        if buf.is_empty() {
-            // Most steps have no events; nothing changed since the last pruning.
-            self.buf = buf;
-            return;
-        }
         let is_lift =
             |e: &StepEvent| matches!(e.kind, EventKind::LiftOff | EventKind::ExtendedLiftOff);
         // The reference leg's lift-off opens a new cycle before the other legs' lift-offs of the
