@@ -189,6 +189,7 @@ impl GaitAccumulator {
     pub fn sample(&mut self, s: &Sample) {
         self.now = self.now.max(s.t);
         self.last_sample = Some(s.t);
+        let kept = (self.unreleased.len(), self.recovery.len());
         self.release(s.t);
         if !s.supported {
             self.bad(s.t);
@@ -208,7 +209,12 @@ impl GaitAccumulator {
         }
         let open = self.legs.iter().filter_map(|l| l.open).fold(s.t, f64::min);
         self.sweep(open, None);
-        self.prune();
+        // What `prune` reads is as it left it (it ran after the last events or sample, and
+        // prunes to a fixed point) unless a stroke was released or a step count dropped here,
+        // or no leg is in a return stroke (then its bound is the time, which moved on).
+        if open == s.t || (self.unreleased.len(), self.recovery.len()) != kept {
+            self.prune();
+        }
     }
 
     /// The measures over [from, last sample].
