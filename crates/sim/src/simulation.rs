@@ -888,7 +888,8 @@ impl Simulation {
 
     /// Stage 4: swing tarsi against the surface.
     fn touch(&mut self, v: f64) {
-        let frame = self.frame();
+        // The pose as balanced (stage 3), whose frame `balance` keeps.
+        let frame = self.frame;
         let swing_speed = self.scenario.step.swing_speed;
         for i in 0..6 {
             let leg = &mut self.legs[i];
@@ -918,7 +919,8 @@ impl Simulation {
     /// The body never passes through the ground: if a point of its long axis would come within
     /// its radius of the surface, the body rests on it (it is lifted just enough).
     fn keep_body_above_ground(&mut self) {
-        let frame = self.frame();
+        // The pose as balanced (stage 3, after touch: the same), whose frame `balance` keeps.
+        let frame = self.frame;
         let terrain = &self.scenario.terrain;
         let morph = &self.scenario.geometry.body;
         let (front, back) = morph.extent();
