@@ -144,13 +144,20 @@ pub fn equilibrium(params: &BodyParams, supports: &[Support]) -> Option<(f64, f6
             return None;
         }
         let [h, pitch, roll] = balance(params, supports, &loaded)?;
+        let force = |s: &Support| params.rest_length + s.ground - h - pitch * s.x - roll * s.y;
+        // Mostly every loaded leg pushes; then so does the weakest, and this is the pose (the
+        // search below would find the same; it is needed where a leg pulls or a force is NaN).
+        let pushing = supports[..n].iter().zip(&loaded);
+        if pushing.fold(true, |all, (s, &l)| all & (!l || force(s) >= 0.0)) {
+            return Some((h, pitch, roll));
+        }
         // The loaded leg with the least force (the first of equals).
         let mut weakest: Option<(usize, f64)> = None;
         for (i, s) in supports[..n].iter().enumerate() {
             if !loaded[i] {
                 continue;
             }
-            let force = params.rest_length + s.ground - h - pitch * s.x - roll * s.y;
+            let force = force(s);
             if weakest.is_none_or(|(_, f)| force.total_cmp(&f).is_lt()) {
                 weakest = Some((i, force));
             }
