@@ -143,7 +143,13 @@ pub fn equilibrium(params: &BodyParams, supports: &[Support]) -> Option<(f64, f6
         if n_loaded < 3 {
             return None;
         }
-        let [h, pitch, roll] = balance(params, supports, &loaded)?;
+        // Every leg loaded at first: summed without the flags (the same sums).
+        let [h, pitch, roll] = if n_loaded == n {
+            balance(params, supports[..n].iter())?
+        } else {
+            let on = supports.iter().zip(&loaded).filter(|(_, l)| **l);
+            balance(params, on.map(|(s, _)| s))?
+        };
         let force = |s: &Support| params.rest_length + s.ground - h - pitch * s.x - roll * s.y;
         // Mostly every loaded leg pushes; then so does the weakest, and this is the pose (the
         // search below would find the same; it is needed where a leg pulls or a force is NaN).
@@ -173,10 +179,10 @@ pub fn equilibrium(params: &BodyParams, supports: &[Support]) -> Option<(f64, f6
 
 /// Force and moment balance over the loaded supports:
 /// Σ (L0 + gᵢ − H − θxᵢ − ρyᵢ)·(1, xᵢ, yᵢ) = (W, W·x_c, 0), written as A·(H, θ, ρ) = b.
-fn balance(params: &BodyParams, supports: &[Support], loaded: &[bool; 6]) -> Option<[f64; 3]> {
+fn balance<'a>(params: &BodyParams, loaded: impl Iterator<Item = &'a Support>) -> Option<[f64; 3]> {
     let mut a = [[0.0; 3]; 3];
     let mut b = [0.0; 3];
-    for (s, _) in supports.iter().zip(loaded).filter(|(_, l)| **l) {
+    for s in loaded {
         let v = [1.0, s.x, s.y];
         let free = params.rest_length + s.ground;
         // The upper triangle: A is symmetric (vᵢvⱼ = vⱼvᵢ, summed in the same order).
