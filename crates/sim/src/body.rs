@@ -137,7 +137,8 @@ pub struct Support {
 /// legs the centre of mass lies outside the support and there is no standing pose.
 pub fn equilibrium(params: &BodyParams, supports: &[Support]) -> Option<(f64, f64, f64)> {
     let n = supports.len().min(6);
-    let mut loaded: [bool; 6] = std::array::from_fn(|i| i < n);
+    // Only the first `n` flags are read.
+    let mut loaded = [true; 6];
     let mut n_loaded = n;
     loop {
         if n_loaded < 3 {
