@@ -10,8 +10,6 @@ scripts/install-tools.sh test >/dev/null
 echo "== native time step (divan)"
 divan=$(cargo bench -q -p carausius-sim --bench step 2>/dev/null | grep -vE "^(Timer precision|$)")
 echo "$divan"
-# Median of the flat walk at 40 mm/s, the step the page's bench takes.
-native_step=$(grep -E "├─ 40 " <<<"$divan" | head -1 | awk -F'│' '{print $4}' | xargs)
 
 echo "== the time step natively and in WebAssembly (node), one run"
 scripts/bench-step.sh
@@ -42,10 +40,9 @@ scripts/build-page.sh >/dev/null 2>&1
 (cd tests/e2e && node --test --test-name-pattern='figures' page.test.mjs >/dev/null 2>&1 || true)
 cat tests/e2e/artifacts/figures.json
 echo
-echo "== the time step, native and in WebAssembly (this run)"
+echo "== the time step, native (carausius bench-step) and in WebAssembly in Chromium, same run"
 node -e '
   const f = JSON.parse(require("fs").readFileSync("tests/e2e/artifacts/figures.json"));
-  const [v, unit] = process.argv[1].split(" "), native = Number(v) * (unit === "µs" ? 1000 : 1);
   for (const b of ["webgpu", "webgl"]) if (f[b]?.wasm_step_ns)
-    console.log(`${b}: wasm ${f[b].wasm_step_ns} ns, native ${native} ns: ${(f[b].wasm_step_ns / native).toFixed(2)} x`);
-' "$native_step"
+    console.log(`${b}: native ${f[b].native_step_ns} ns, Chromium ${f[b].wasm_step_ns} ns: ${f[b].wasm_step_ratio} x (fastest of the rounds; medians ${f[b].native_step_median_ns} and ${f[b].wasm_step_median_ns} ns)`);
+'

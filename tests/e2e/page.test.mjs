@@ -7,6 +7,7 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import fs from 'node:fs';
+import { execFileSync } from 'node:child_process';
 import path from 'node:path';
 import zlib from 'node:zlib';
 import { fileURLToPath } from 'node:url';
@@ -64,6 +65,14 @@ after(() => {
   fs.writeFileSync(path.join(artifacts, 'figures.json'), JSON.stringify(figures, null, 2));
   console.log('page figures:', JSON.stringify(figures));
 });
+
+/// The model's time step natively, `carausius bench-step` (the release CLI, built if needed; the
+/// walk and rounds of `carausius_sim::bench`, as the page's `carausius_bench_step`).
+const nativeStep = () => {
+  const root = path.join(here, '..', '..');
+  const out = execFileSync('cargo', ['run', '-q', '--release', '--locked', '-p', 'carausius-cli', '--', 'bench-step'], { cwd: root, encoding: 'utf8' });
+  return JSON.parse(out);
+};
 
 /// Waits until the page shows its run fingerprint (computed a few steps per frame).
 const hex = (p) => p.waitForFunction(() => /^[0-9a-f]{16}$/.test(document.getElementById('fingerprint').textContent), null, { timeout: patience });
@@ -263,7 +272,9 @@ test('a click on a leg in the 3D view holds that leg', async () => {
 for (const backend of ['webgpu', 'webgl']) {
   test(`${backend}: figures: size, first insect frame, frame time, heap`, async () => {
     const f = (figures[backend] = {});
-    const { browser, page, state, forward, downloads } = await open(backend);
+    // The same step natively, in this run, before the browser starts (it would draw meanwhile).
+    const before = nativeStep();
+    const { browser, page, state, forward, downloads, pause } = await open(backend);
     try {
       // What this visit downloaded of the page's code (its WebAssembly and JavaScript), gzipped.
       const code = [...new Set(downloads)].filter((p) => p.endsWith('.wasm') || p.endsWith('.js'));
@@ -280,7 +291,19 @@ for (const backend of ['webgpu', 'webgl']) {
       await until(page, () => window.wasmBindings.carausius_state().frames >= 30);
       const s = await state();
       f.first_insect_frame_ms = Math.round(s.first_insect_frame_ms);
-      f.wasm_step_ns = Number((await page.evaluate(() => window.wasmBindings.carausius_bench_step(200000))).toFixed(1));
+      // The model's step in WebAssembly, timed where the page runs it but not with the page's
+      // drawing: paused, then the rounds of `carausius_sim::bench` twice in one call, the
+      // second timed. No frame is drawn while the call runs, so by the second the software GPU
+      // (SwiftShader, on the same two cores, 0.1 s or more a frame) has finished the last frame:
+      // timed at once after pausing, the WebGPU page's median round was 2–3 × its fastest.
+      await pause();
+      const wasm = await page.evaluate(() => {
+        window.wasmBindings.carausius_bench_step();
+        return window.wasmBindings.carausius_bench_step();
+      });
+      f.wasm_step_ns = Number(wasm.fastest_ns.toFixed(1));
+      f.wasm_step_median_ns = Number(wasm.median_ns.toFixed(1));
+      assert.ok(wasm.fastest_ns > 0 && Number.isFinite(wasm.fastest_ns), `wasm step ${wasm.fastest_ns} ns`);
       f.frame_main_thread_p95_ms = Number(s.frame_ms_p95.toFixed(2));
       f.frame_mean_ms_simulate_draw3d_plot = s.frame_mean_ms.map((v) => Number(v.toFixed(2)));
       f.frames_measured = s.frames;
@@ -290,7 +313,6 @@ for (const backend of ['webgpu', 'webgl']) {
         const js = (await cdp.send('Runtime.getHeapUsage')).usedSize;
         return js + (await page.evaluate(() => window.wasmBindings.carausius_memory_bytes()));
       };
-      await page.keyboard.press(' ');
       await forward(60);
       const oneMinute = await heap();
       for (let i = 0; i < 9; i++) await forward(60);
@@ -300,6 +322,14 @@ for (const backend of ['webgpu', 'webgl']) {
       f.heap_growth = Number((tenMinutes / oneMinute).toFixed(3));
       assert.ok(tenMinutes < 1.5 * oneMinute, `the page keeps bounded windows: ${oneMinute} → ${tenMinutes} bytes`);
     } finally { await browser.close(); }
+    // The native step once more with the browser closed; the faster of the two runs is the
+    // native figure (on a shared machine a run can be twice as slow as the next).
+    const after = nativeStep();
+    const native = after.fastest_ns < before.fastest_ns ? after : before;
+    f.native_step_ns = Number(native.fastest_ns.toFixed(1));
+    f.native_step_median_ns = Number(native.median_ns.toFixed(1));
+    f.wasm_step_ratio = Number((f.wasm_step_ns / native.fastest_ns).toFixed(2));
+    console.log(`time step, 40 mm/s flat, fastest (median) round: native ${f.native_step_ns} (${f.native_step_median_ns}) ns, Chromium ${backend} ${f.wasm_step_ns} (${f.wasm_step_median_ns}) ns: ${f.wasm_step_ratio} × native`);
   });
 }
 

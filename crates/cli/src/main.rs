@@ -51,6 +51,9 @@ enum Command {
     /// Print, as JSON, the run fingerprints of every preset and of N seeded random scenarios
     /// (to compare runs across platforms).
     Fingerprints(FingerprintsArgs),
+    /// Time the model's step natively and print, as JSON, nanoseconds per step: the walk and
+    /// rounds of `carausius_sim::bench`, as the page's `carausius_bench_step` times them.
+    BenchStep,
 }
 
 #[derive(clap::Args)]
@@ -115,6 +118,7 @@ fn main() -> ExitCode {
         }),
         Command::Fingerprints(a) => fingerprints(a.random),
         Command::Sweep(a) => sweep::run(a),
+        Command::BenchStep => bench_step(),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -167,6 +171,15 @@ fn fingerprints(random: u64) -> Result<(), Failure> {
         out.insert(format!("random-{seed}"), fingerprint(&s)?.into());
     }
     println!("{}", serde_json::Value::Object(out));
+    Ok(())
+}
+
+fn bench_step() -> Result<(), Failure> {
+    let start = std::time::Instant::now();
+    let times = carausius_sim::bench::time_steps(|| start.elapsed().as_secs_f64() * 1e3)
+        .ok_or_else(|| Failure::Io("the bench walk did not start".into()))?;
+    let json = serde_json::to_string(&times).map_err(|e| Failure::Io(e.to_string()))?;
+    println!("{json}");
     Ok(())
 }
 

@@ -15,19 +15,10 @@ fn main() {
 #[cfg(target_arch = "wasm32")]
 fn main() {}
 
-/// A simulation already walking at `speed`, so the step measured is a typical one.
+/// A simulation already walking at `speed`, so the step measured is a typical one (the walk of
+/// `carausius_sim::bench`, which `carausius bench-step` and the page's bench time too).
 fn walking(speed: f64, terrain: carausius_sim::Terrain) -> carausius_sim::Simulation {
-    let s = carausius_sim::Scenario {
-        speed,
-        duration: 3600.0,
-        terrain,
-        ..carausius_sim::Scenario::default()
-    };
-    let mut sim = carausius_sim::Simulation::new(&s).unwrap();
-    for _ in 0..5000 {
-        sim.step();
-    }
-    sim
+    carausius_sim::bench::walking(speed, terrain).unwrap()
 }
 
 #[cfg(target_arch = "wasm32")]
@@ -37,7 +28,7 @@ mod wasm {
 
     #[wasm_bindgen_bench]
     fn step_flat_40(c: &mut Criterion) {
-        let mut sim = super::walking(40.0, Terrain::Flat);
+        let mut sim = super::walking(carausius_sim::bench::SPEED, Terrain::Flat);
         c.bench_function("step_flat 40", |b| b.iter(|| sim.step()));
     }
 }

@@ -660,26 +660,16 @@ pub fn carausius_memory_bytes() -> f64 {
     (core::arch::wasm32::memory_size(0) * 65536) as f64
 }
 
-/// Benchmark: nanoseconds per time step of the whole insect (six legs, all rules), the same
-/// scenario as the native `step` benchmark (40 mm/s on flat ground, after 5 s of walking).
+/// Benchmark: nanoseconds per time step of the whole insect (six legs, all rules) in rounds on
+/// the walk of `carausius_sim::bench` (40 mm/s on flat ground, after 5 s of walking), the same
+/// walk and rounds as `carausius bench-step` natively: `{fastest_ns, median_ns, rounds_ns}`, or
+/// null without a clock.
 #[wasm_bindgen]
-pub fn carausius_bench_step(steps: u32) -> f64 {
-    let s = carausius_sim::Scenario {
-        duration: 3600.0,
-        ..carausius_sim::Scenario::default()
-    };
-    let Ok(mut sim) = carausius_sim::Simulation::new(&s) else {
-        return f64::NAN;
-    };
-    for _ in 0..5000 {
-        sim.step();
-    }
+pub fn carausius_bench_step() -> JsValue {
     let Some(perf) = web_sys::window().and_then(|w| w.performance()) else {
-        return f64::NAN;
+        return JsValue::NULL;
     };
-    let t0 = perf.now();
-    for _ in 0..steps {
-        sim.step();
-    }
-    (perf.now() - t0) * 1e6 / steps.max(1) as f64
+    carausius_sim::bench::time_steps(|| perf.now())
+        .and_then(|t| serde_wasm_bindgen::to_value(&t).ok())
+        .unwrap_or(JsValue::NULL)
 }
