@@ -52,7 +52,7 @@ pub fn time_steps(mut now_ms: impl FnMut() -> f64) -> Option<StepTimes> {
         rounds_ns.push((now_ms() - t0) * 1e6 / f64::from(STEPS));
     }
     let mut sorted = rounds_ns.clone();
-    sorted.sort_by(f64::total_cmp);
+    crate::order::sort_by(&mut sorted, |a, b| a.total_cmp(b));
     Some(StepTimes {
         fastest_ns: sorted[0],
         median_ns: sorted[ROUNDS / 2],
