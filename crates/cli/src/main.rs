@@ -209,7 +209,7 @@ fn run(a: RunArgs) -> Result<(), Failure> {
         let sample = if csv.is_some() || kept.is_some() {
             Sample::of(sim)
         } else {
-            Sample::without_angles(sim)
+            Sample::for_least_margin(sim, metrics.margin_floor(sim.t))
         };
         metrics.sample(&sample);
         if let Some(csv) = &mut csv {

@@ -185,6 +185,10 @@ pub struct Simulation {
     margin: f64,
     margin_pose: Pose,
     margin_contacts: u8,
+    /// Where the centre of mass and each leg's tarsus were (world x, y) when the margin was
+    /// last computed exactly (see [`Self::stability_margin_unless_above`]).
+    margin_com: (f64, f64),
+    margin_tarsi: [(f64, f64); 6],
 }
 
 /// Why a simulation cannot start.
@@ -320,6 +324,8 @@ impl Simulation {
             margin: 0.0,
             margin_pose: Pose::default(),
             margin_contacts: 0,
+            margin_com: (0.0, 0.0),
+            margin_tarsi: [(0.0, 0.0); 6],
         };
         // Settle the body on its legs (the equilibrium depends on where the tarsi stand, which
         // depends on the pose; two rounds converge to well below a micrometre).
@@ -511,6 +517,11 @@ impl Simulation {
 
     /// Static stability margin now (see [`body::stability_margin`]).
     pub fn stability_margin(&self) -> f64 {
+        self.margin_and_centre().0
+    }
+
+    /// The stability margin now, and the centre of mass's world (x, y).
+    fn margin_and_centre(&self) -> (f64, (f64, f64)) {
         let mut pts = [(0.0, 0.0); 6];
         let mut n = 0;
         // Hind legs first, front legs last: the polygon's sort by x then finds the points
@@ -523,7 +534,39 @@ impl Simulation {
             }
         }
         let c = self.centre_of_mass();
-        body::stability_margin((c.x, c.y), &pts[..n])
+        (body::stability_margin((c.x, c.y), &pts[..n]), (c.x, c.y))
+    }
+
+    /// The stability margin now where it may be at or below `floor`; where it is surely above
+    /// both `floor` and 0, a lower bound of it that is too (a reader of the least margin gets
+    /// the same least without the polygon: the costliest part of a sample).
+    ///
+    /// The bound is from the margin as last computed exactly, with the same tarsi on the
+    /// ground: the centre of mass inside the polygon, its distance to the polygon's edge
+    /// shrinks by at most how far the centre moved plus how far the farthest tarsus moved
+    /// (every edge's support moves by at most that much), each taken as |Δx| + |Δy|, less
+    /// 1e-6 mm for the rounding of the exact margin.
+    pub fn stability_margin_unless_above(&self, floor: f64) -> f64 {
+        if self.margin > 0.0
+            && self.margin.is_finite()
+            && self.contact_mask() == self.margin_contacts
+        {
+            let c = self.centre_of_mass();
+            let (cx, cy) = self.margin_com;
+            let mut moved = (c.x - cx).abs() + (c.y - cy).abs();
+            let mut tarsi = 0.0;
+            for (leg, &(x, y)) in self.legs.iter().zip(&self.margin_tarsi) {
+                if leg.contact {
+                    tarsi = max(tarsi, (leg.world.x - x).abs() + (leg.world.y - y).abs());
+                }
+            }
+            moved += tarsi;
+            let bound = self.margin - moved - 1e-6;
+            if bound > floor && bound > 0.0 {
+                return bound;
+            }
+        }
+        self.stability_margin()
     }
 
     fn contact_mask(&self) -> u8 {
@@ -531,9 +574,10 @@ impl Simulation {
     }
 
     fn update_margin(&mut self) {
-        self.margin = self.stability_margin();
+        (self.margin, self.margin_com) = self.margin_and_centre();
         self.margin_pose = self.pose;
         self.margin_contacts = self.contact_mask();
+        self.margin_tarsi = self.legs.map(|l| (l.world.x, l.world.y));
     }
 
     /// False when the sign of the margin cannot have changed since it was last computed: the

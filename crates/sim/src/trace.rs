@@ -49,16 +49,25 @@ pub struct Sample {
 impl Sample {
     /// The insect as it is now.
     pub fn of(sim: &Simulation) -> Sample {
-        Sample::taken(sim, true)
+        Sample::taken(sim, true, f64::INFINITY)
     }
 
     /// The insect as it is now without its joint angles (left at zero): their inverse
     /// kinematics are most of a sample's cost, and the gait metrics do not read them.
     pub fn without_angles(sim: &Simulation) -> Sample {
-        Sample::taken(sim, false)
+        Sample::taken(sim, false, f64::INFINITY)
     }
 
-    fn taken(sim: &Simulation, angles: bool) -> Sample {
+    /// As [`Sample::without_angles`], for a reader that needs the stability margin only where
+    /// it may be at or below `floor` (the least margin so far, as the gait metrics read it:
+    /// [`GaitAccumulator::margin_floor`](crate::metrics::GaitAccumulator::margin_floor)):
+    /// elsewhere the sample carries a lower bound of it, above `floor`
+    /// ([`Simulation::stability_margin_unless_above`]).
+    pub fn for_least_margin(sim: &Simulation, floor: f64) -> Sample {
+        Sample::taken(sim, false, floor)
+    }
+
+    fn taken(sim: &Simulation, angles: bool, floor: f64) -> Sample {
         let legs = LegId::ALL.map(|id| {
             let l = &sim.legs[id.index()];
             let q = if angles {
@@ -83,7 +92,7 @@ impl Sample {
             pitch: sim.pose.pitch,
             roll: sim.pose.roll,
             speed: sim.speed(),
-            stability_margin: sim.stability_margin(),
+            stability_margin: sim.stability_margin_unless_above(floor),
             supported: sim.supported(),
             legs,
         }

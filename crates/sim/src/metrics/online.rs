@@ -217,6 +217,17 @@ impl GaitAccumulator {
         }
     }
 
+    /// The least stability margin a sample taken at `t` can change: where the sample's margin
+    /// is above this, only its being above is read (see [`Sample::for_least_margin`]). Before
+    /// the window no margin is read.
+    pub fn margin_floor(&self, t: f64) -> f64 {
+        if t >= self.from {
+            self.min_margin
+        } else {
+            f64::NEG_INFINITY
+        }
+    }
+
     /// The measures over [from, last sample].
     pub fn finish(mut self) -> GaitMetrics {
         let (from, to) = (self.from, self.last_sample.unwrap_or(0.0));
