@@ -113,6 +113,13 @@ impl Frame {
         DVec3::new(self.pose.x + x, y, self.pose.height + z)
     }
 
+    /// World height of the point (x, 0, 0) of the body's long axis: [`Self::to_world`]'s z,
+    /// the same bits without its terms of y and z (each adds a zero, which changes no sum
+    /// that is later taken from a nonzero radius or height).
+    pub fn axis_height(&self, x: f64) -> f64 {
+        self.pose.height + x * self.sp
+    }
+
     /// Body-frame z of the point at body (x, y, ·) whose world height is `world_z`.
     pub fn body_z_at(&self, x: f64, y: f64, world_z: f64) -> f64 {
         ((world_z - self.pose.height - x * self.sp) / self.cp - y * self.sr) / self.cr

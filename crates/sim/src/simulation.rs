@@ -974,6 +974,15 @@ impl Simulation {
         };
         // The body is a straight segment. Over ground that is flat in pieces its clearance is
         // least at an end of the body or above an edge of the ground; rough ground is sampled.
+        // On flat ground (no edges) the ends' clearances are their heights less the radius.
+        if let Terrain::Flat = terrain {
+            let clearance = |x: f64| frame.axis_height(x) - morph.radius;
+            let deficit = max(-clearance(front), -clearance(back));
+            if deficit > 0.0 {
+                self.rest_body_on_ground(deficit);
+            }
+            return;
+        }
         let mut deficit = max(-clearance(front), -clearance(back));
         let cos_pitch = frame.cos_pitch();
         for edge in terrain.edges().into_iter().flatten() {
@@ -992,14 +1001,21 @@ impl Simulation {
             }
         }
         if deficit > 0.0 {
-            self.pose.height += deficit;
-            let frame = self.frame();
-            for leg in self.legs.iter_mut() {
-                if leg.contact {
-                    place_on_ground(terrain, &frame, leg);
-                } else {
-                    leg.world = frame.to_world(leg.pos);
-                }
+            self.rest_body_on_ground(deficit);
+        }
+    }
+
+    /// The body lifted by `deficit` (its clearance over the ground), the tarsi with it: the
+    /// stance tarsi onto the ground again.
+    fn rest_body_on_ground(&mut self, deficit: f64) {
+        let terrain = &self.scenario.terrain;
+        self.pose.height += deficit;
+        let frame = self.frame();
+        for leg in self.legs.iter_mut() {
+            if leg.contact {
+                place_on_ground(terrain, &frame, leg);
+            } else {
+                leg.world = frame.to_world(leg.pos);
             }
         }
     }
