@@ -49,25 +49,49 @@ pub struct Sample {
 impl Sample {
     /// The insect as it is now.
     pub fn of(sim: &Simulation) -> Sample {
-        Sample::taken(sim, true, f64::INFINITY)
+        Sample::taken(sim, true)
     }
 
     /// The insect as it is now without its joint angles (left at zero): their inverse
     /// kinematics are most of a sample's cost, and the gait metrics do not read them.
     pub fn without_angles(sim: &Simulation) -> Sample {
-        Sample::taken(sim, false, f64::INFINITY)
+        Sample::taken(sim, false)
     }
 
-    /// As [`Sample::without_angles`], for a reader that needs the stability margin only where
-    /// it may be at or below `floor` (the least margin so far, as the gait metrics read it:
-    /// [`GaitAccumulator::margin_floor`](crate::metrics::GaitAccumulator::margin_floor)):
-    /// elsewhere the sample carries a lower bound of it, above `floor`
-    /// ([`Simulation::stability_margin_unless_above`]).
+    /// What the gait metrics read of the insect now ([`GaitAccumulator::sample`]: the time,
+    /// the body's height, support and stability margin, each tarsus's contact and world
+    /// position; the other fields are left at zero), with the stability margin only where it
+    /// may be at or below `floor`, the least margin so far
+    /// ([`GaitAccumulator::margin_floor`]): elsewhere the sample carries a lower bound of it,
+    /// above `floor` ([`Simulation::stability_margin_unless_above`]). For a run whose samples
+    /// only the metrics read: it makes a long run's samples cheaper.
+    ///
+    /// [`GaitAccumulator::sample`]: crate::metrics::GaitAccumulator::sample
+    /// [`GaitAccumulator::margin_floor`]: crate::metrics::GaitAccumulator::margin_floor
     pub fn for_least_margin(sim: &Simulation, floor: f64) -> Sample {
-        Sample::taken(sim, false, floor)
+        let legs = sim.legs.map(|l| LegSample {
+            state: 0,
+            contact: l.contact,
+            pos: [0.0; 3],
+            world: l.world.to_array(),
+            angles: [0.0; 3],
+            thresholds: [0.0; 2],
+            rule_shifts: [0.0; 7],
+        });
+        Sample {
+            t: sim.t,
+            body_x: 0.0,
+            body_z: sim.pose.height,
+            pitch: 0.0,
+            roll: 0.0,
+            speed: 0.0,
+            stability_margin: sim.stability_margin_unless_above(floor),
+            supported: sim.supported(),
+            legs,
+        }
     }
 
-    fn taken(sim: &Simulation, angles: bool, floor: f64) -> Sample {
+    fn taken(sim: &Simulation, angles: bool) -> Sample {
         let legs = LegId::ALL.map(|id| {
             let l = &sim.legs[id.index()];
             let q = if angles {
@@ -92,7 +116,7 @@ impl Sample {
             pitch: sim.pose.pitch,
             roll: sim.pose.roll,
             speed: sim.speed(),
-            stability_margin: sim.stability_margin_unless_above(floor),
+            stability_margin: sim.stability_margin(),
             supported: sim.supported(),
             legs,
         }
