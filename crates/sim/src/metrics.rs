@@ -670,4 +670,58 @@ mod tests {
             }
         }
     }
+
+    /// A run whose samples only the metrics read ([`crate::trace::Sample::for_least_margin`]:
+    /// the fields they read, the stability margin exactly only where it may be the least)
+    /// measures the same, bit for bit, as its recorded trace (every field of every sample),
+    /// over the presets and random scenarios; and the margin such a sample carries is the
+    /// exact one, or a lower bound above the floor and 0 (which some samples take).
+    #[cfg(not(target_arch = "wasm32"))]
+    #[test]
+    fn samples_for_the_metrics_measure_the_same() {
+        use crate::simulation::Simulation;
+        use crate::trace::{Sample, steps_per_sample};
+        let mut scenarios: Vec<_> = crate::presets::PRESETS
+            .iter()
+            .map(|p| (p.scenario)())
+            .collect();
+        scenarios.extend((100..112).map(crate::presets::random));
+        let mut bounds = 0;
+        for (k, s) in scenarios.iter().enumerate() {
+            let from = (s.duration / 4.0).min(5.0);
+            let recorded = GaitMetrics::compute(&Trace::record(s, 0.01).unwrap(), from);
+            let mut sim = Simulation::new(s).unwrap();
+            let every = steps_per_sample(s, 0.01);
+            let mut acc = GaitAccumulator::new(from, every as f64 * s.dt);
+            let mut take = |sim: &Simulation, acc: &mut GaitAccumulator| {
+                let floor = acc.margin_floor(sim.t);
+                let sample = Sample::for_least_margin(sim, floor);
+                let exact = sim.stability_margin();
+                let m = sample.stability_margin;
+                if m != exact {
+                    assert!(
+                        m < exact && m > floor && m > 0.0,
+                        "scenario {k}: {m} {exact}"
+                    );
+                    bounds += 1;
+                }
+                acc.sample(&sample);
+            };
+            take(&sim, &mut acc);
+            while !sim.finished() {
+                sim.step();
+                acc.events(sim.events());
+                if sim.step_index().is_multiple_of(every) {
+                    take(&sim, &mut acc);
+                }
+            }
+            let streamed = acc.finish();
+            assert_eq!(
+                format!("{streamed:?}"),
+                format!("{recorded:?}"),
+                "scenario {k}"
+            );
+        }
+        assert!(bounds > 0);
+    }
 }
