@@ -677,8 +677,13 @@ impl Simulation {
             if !held {
                 self.step_leg(i, v, swinging, &mut events);
             }
-            self.signals[i] = self.signal(i);
-            swinging = (swinging & !(1 << i)) | ((self.signals[i].swinging as u8) << i);
+            // Its signal after its step: what a step changes of it (its time since touchdown and
+            // its plan's thPEP change only outside the legs' steps).
+            let (leg, s) = (&self.legs[i], &mut self.signals[i]);
+            s.swinging = !leg.contact;
+            s.progress = crate::coordination::stance_progress(leg.pos.x, leg.th_aep, leg.th_pep);
+            s.foothold = leg.foothold;
+            swinging = (swinging & !(1 << i)) | ((s.swinging as u8) << i);
         }
         // 2. walk
         self.pose.x += v * dt;
