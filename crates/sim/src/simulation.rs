@@ -185,6 +185,10 @@ pub struct Simulation {
     margin: f64,
     margin_pose: Pose,
     margin_contacts: u8,
+    /// Where the centre of mass and each leg's tarsus were (world x, y) when the margin was
+    /// last computed exactly (see [`Self::stability_margin_unless_above`]).
+    margin_com: (f64, f64),
+    margin_tarsi: [(f64, f64); 6],
 }
 
 /// Why a simulation cannot start.
@@ -320,6 +324,8 @@ impl Simulation {
             margin: 0.0,
             margin_pose: Pose::default(),
             margin_contacts: 0,
+            margin_com: (0.0, 0.0),
+            margin_tarsi: [(0.0, 0.0); 6],
         };
         // Settle the body on its legs (the equilibrium depends on where the tarsi stand, which
         // depends on the pose; two rounds converge to well below a micrometre).
@@ -511,6 +517,11 @@ impl Simulation {
 
     /// Static stability margin now (see [`body::stability_margin`]).
     pub fn stability_margin(&self) -> f64 {
+        self.margin_and_centre().0
+    }
+
+    /// The stability margin now, and the centre of mass's world (x, y).
+    fn margin_and_centre(&self) -> (f64, (f64, f64)) {
         let mut pts = [(0.0, 0.0); 6];
         let mut n = 0;
         // Hind legs first, front legs last: the polygon's sort by x then finds the points
@@ -523,7 +534,39 @@ impl Simulation {
             }
         }
         let c = self.centre_of_mass();
-        body::stability_margin((c.x, c.y), &pts[..n])
+        (body::stability_margin((c.x, c.y), &pts[..n]), (c.x, c.y))
+    }
+
+    /// The stability margin now where it may be at or below `floor`; where it is surely above
+    /// both `floor` and 0, a lower bound of it that is too (a reader of the least margin gets
+    /// the same least without the polygon: the costliest part of a sample).
+    ///
+    /// The bound is from the margin as last computed exactly, with the same tarsi on the
+    /// ground: the centre of mass inside the polygon, its distance to the polygon's edge
+    /// shrinks by at most how far the centre moved plus how far the farthest tarsus moved
+    /// (every edge's support moves by at most that much), each taken as |Δx| + |Δy|, less
+    /// 1e-6 mm for the rounding of the exact margin.
+    pub fn stability_margin_unless_above(&self, floor: f64) -> f64 {
+        if self.margin > 0.0
+            && self.margin.is_finite()
+            && self.contact_mask() == self.margin_contacts
+        {
+            let c = self.centre_of_mass();
+            let (cx, cy) = self.margin_com;
+            let mut moved = (c.x - cx).abs() + (c.y - cy).abs();
+            let mut tarsi = 0.0;
+            for (leg, &(x, y)) in self.legs.iter().zip(&self.margin_tarsi) {
+                if leg.contact {
+                    tarsi = max(tarsi, (leg.world.x - x).abs() + (leg.world.y - y).abs());
+                }
+            }
+            moved += tarsi;
+            let bound = self.margin - moved - 1e-6;
+            if bound > floor && bound > 0.0 {
+                return bound;
+            }
+        }
+        self.stability_margin()
     }
 
     fn contact_mask(&self) -> u8 {
@@ -531,9 +574,10 @@ impl Simulation {
     }
 
     fn update_margin(&mut self) {
-        self.margin = self.stability_margin();
+        (self.margin, self.margin_com) = self.margin_and_centre();
         self.margin_pose = self.pose;
         self.margin_contacts = self.contact_mask();
+        self.margin_tarsi = self.legs.map(|l| (l.world.x, l.world.y));
     }
 
     /// False when the sign of the margin cannot have changed since it was last computed: the
@@ -633,8 +677,13 @@ impl Simulation {
             if !held {
                 self.step_leg(i, v, swinging, &mut events);
             }
-            self.signals[i] = self.signal(i);
-            swinging = (swinging & !(1 << i)) | ((self.signals[i].swinging as u8) << i);
+            // Its signal after its step: what a step changes of it (its time since touchdown and
+            // its plan's thPEP change only outside the legs' steps).
+            let (leg, s) = (&self.legs[i], &mut self.signals[i]);
+            s.swinging = !leg.contact;
+            s.progress = crate::coordination::stance_progress(leg.pos.x, leg.th_aep, leg.th_pep);
+            s.foothold = leg.foothold;
+            swinging = (swinging & !(1 << i)) | ((s.swinging as u8) << i);
         }
         // 2. walk
         self.pose.x += v * dt;
@@ -930,6 +979,15 @@ impl Simulation {
         };
         // The body is a straight segment. Over ground that is flat in pieces its clearance is
         // least at an end of the body or above an edge of the ground; rough ground is sampled.
+        // On flat ground (no edges) the ends' clearances are their heights less the radius.
+        if let Terrain::Flat = terrain {
+            let clearance = |x: f64| frame.axis_height(x) - morph.radius;
+            let deficit = max(-clearance(front), -clearance(back));
+            if deficit > 0.0 {
+                self.rest_body_on_ground(deficit);
+            }
+            return;
+        }
         let mut deficit = max(-clearance(front), -clearance(back));
         let cos_pitch = frame.cos_pitch();
         for edge in terrain.edges().into_iter().flatten() {
@@ -948,14 +1006,21 @@ impl Simulation {
             }
         }
         if deficit > 0.0 {
-            self.pose.height += deficit;
-            let frame = self.frame();
-            for leg in self.legs.iter_mut() {
-                if leg.contact {
-                    place_on_ground(terrain, &frame, leg);
-                } else {
-                    leg.world = frame.to_world(leg.pos);
-                }
+            self.rest_body_on_ground(deficit);
+        }
+    }
+
+    /// The body lifted by `deficit` (its clearance over the ground), the tarsi with it: the
+    /// stance tarsi onto the ground again.
+    fn rest_body_on_ground(&mut self, deficit: f64) {
+        let terrain = &self.scenario.terrain;
+        self.pose.height += deficit;
+        let frame = self.frame();
+        for leg in self.legs.iter_mut() {
+            if leg.contact {
+                place_on_ground(terrain, &frame, leg);
+            } else {
+                leg.world = frame.to_world(leg.pos);
             }
         }
     }

@@ -58,6 +58,39 @@ impl Sample {
         Sample::taken(sim, false)
     }
 
+    /// What the gait metrics read of the insect now ([`GaitAccumulator::sample`]: the time,
+    /// the body's height, support and stability margin, each tarsus's contact and world
+    /// position; the other fields are left at zero), with the stability margin only where it
+    /// may be at or below `floor`, the least margin so far
+    /// ([`GaitAccumulator::margin_floor`]): elsewhere the sample carries a lower bound of it,
+    /// above `floor` ([`Simulation::stability_margin_unless_above`]). For a run whose samples
+    /// only the metrics read: it makes a long run's samples cheaper.
+    ///
+    /// [`GaitAccumulator::sample`]: crate::metrics::GaitAccumulator::sample
+    /// [`GaitAccumulator::margin_floor`]: crate::metrics::GaitAccumulator::margin_floor
+    pub fn for_least_margin(sim: &Simulation, floor: f64) -> Sample {
+        let legs = sim.legs.map(|l| LegSample {
+            state: 0,
+            contact: l.contact,
+            pos: [0.0; 3],
+            world: l.world.to_array(),
+            angles: [0.0; 3],
+            thresholds: [0.0; 2],
+            rule_shifts: [0.0; 7],
+        });
+        Sample {
+            t: sim.t,
+            body_x: 0.0,
+            body_z: sim.pose.height,
+            pitch: 0.0,
+            roll: 0.0,
+            speed: 0.0,
+            stability_margin: sim.stability_margin_unless_above(floor),
+            supported: sim.supported(),
+            legs,
+        }
+    }
+
     fn taken(sim: &Simulation, angles: bool) -> Sample {
         let legs = LegId::ALL.map(|id| {
             let l = &sim.legs[id.index()];
