@@ -45,6 +45,33 @@ struct Errors {
     /// Periods after five steps until three periods have the default pattern by `window`'s
     /// criterion (0: on time), if they do before the run ends.
     periods: Option<usize>,
+    /// Each leg's phase over the window less the default pattern's (or its mirror's, the
+    /// nearer), in (−0.5, 0.5]: what kind of pattern a late start is in (see [`kind`]).
+    offsets: [f64; 6],
+}
+
+/// What kind of pattern a start with these phase offsets is in: the legs more than 0.1 off,
+/// with their signed offsets, and a name for the common kinds: the right side as a whole
+/// shifted against the left ("sides"), one leg alone off ("one leg"), or every offset within
+/// 0.15 ("near the bound").
+fn kind(offsets: &[f64; 6]) -> String {
+    let off: Vec<String> = LegId::ALL
+        .into_iter()
+        .filter(|l| offsets[l.index()].abs() > 0.1)
+        .map(|l| format!("{l:?} {:+.2}", offsets[l.index()]))
+        .collect();
+    let [_, l2, l3, r1, r2, r3] = *offsets;
+    let name = if offsets.iter().all(|d| d.abs() <= 0.15) {
+        "near the bound"
+    } else if l2.abs() <= 0.1 && l3.abs() <= 0.1 && (r2 - r1).abs() <= 0.1 && (r3 - r1).abs() <= 0.1
+    {
+        "sides"
+    } else if off.len() == 1 {
+        "one leg"
+    } else {
+        "other"
+    };
+    format!("{name}: {}", off.join(", "))
 }
 
 /// The check: after the three step periods that follow five steps of every leg, to the end
@@ -81,19 +108,19 @@ fn recovers(trace: &Trace, normal: &[f64; 6]) -> Result<Errors, Failure> {
     let mirror = mirrored(normal);
     // Each leg's phase over three periods from cycle `k` on: the circular mean of its phases
     // in those cycles; the largest error against the default pattern and against its mirror.
-    let over_window = |k: usize| {
+    // Each leg's signed offset over three periods from cycle `k` on, against `sig`.
+    let offsets = |k: usize, sig: &[f64; 6]| {
         let w = cycles.get(k..k + 3)?;
-        let error = |sig: &[f64; 6]| {
-            LegId::ALL
-                .map(|leg| {
-                    metrics::circular_mean(w.iter().filter_map(|(_, row)| row[leg.index()]))
-                        .map_or(0.5, |p| metrics::phase_distance(p, sig[leg.index()]))
+        Some(LegId::ALL.map(|leg| {
+            metrics::circular_mean(w.iter().filter_map(|(_, row)| row[leg.index()]))
+                .map_or(0.5, |p| {
+                    0.5 - (0.5 - (p - sig[leg.index()])).rem_euclid(1.0)
                 })
-                .into_iter()
-                .fold(0.0, f64::max)
-        };
-        Some((error(normal), error(&mirror)))
+        }))
     };
+    let largest = |d: [f64; 6]| d.iter().map(|d| d.abs()).fold(0.0, f64::max);
+    let over_window =
+        |k: usize| Some((largest(offsets(k, normal)?), largest(offsets(k, &mirror)?)));
     let per_cycle = |sig: &[f64; 6]| {
         cycles[..3.min(cycles.len())]
             .iter()
@@ -106,6 +133,8 @@ fn recovers(trace: &Trace, normal: &[f64; 6]) -> Result<Errors, Failure> {
     };
     let (direct, mirrored) = over_window(0).ok_or(lasting("fewer than three cycles"))?;
     let error = Errors {
+        offsets: offsets(0, if direct <= mirrored { normal } else { &mirror })
+            .ok_or(lasting("fewer than three cycles"))?,
         window: direct.min(mirrored),
         cycle: per_cycle(normal).min(per_cycle(&mirror)),
         periods: (0..)
@@ -297,7 +326,9 @@ fn random_and_contralateral_equal_starts_recover_at_every_5_mm_per_s() {
             match r {
                 Err(Failure::Lasting(e)) => lasting.push(format!("{at}: {e}")),
                 Err(Failure::Abnormal(_, e)) => abnormal.push(format!("{at}: {e}")),
-                Err(Failure::Pattern(_, e)) => pattern.push(format!("{at}: {e}")),
+                Err(Failure::Pattern(e, m)) => {
+                    pattern.push(format!("{at}: {m}; {}", kind(&e.offsets)));
+                }
                 Ok(_) => {}
             }
         }
@@ -341,7 +372,8 @@ fn random_and_contralateral_equal_starts_recover_at_every_5_mm_per_s() {
 /// the scenario patched by the JSON object in `CARAUSIUS_TUNE` (e.g.
 /// `{"coordination":{"rule3_contra":{"enabled":true,"gain":0.5}}}`) at the speeds listed in
 /// `CARAUSIUS_TUNE_SPEEDS` (default 10,15,20,50,55), from seed `CARAUSIUS_TUNE_FIRST_SEED`
-/// (4000 and up; default 4000). `CARAUSIUS_TUNE_FAILURES` lists each failed start. Run with
+/// (4000 and up; default 4000). `CARAUSIUS_TUNE_FAILURES` lists each failed start, with the
+/// kind of its pattern ([`kind`]). Run with
 /// `cargo test --release -p carausius-tests --test arbitrary_start -- --ignored --nocapture`.
 #[test]
 #[ignore]
@@ -423,7 +455,11 @@ fn tune_on_other_seeds() {
         if std::env::var("CARAUSIUS_TUNE_FAILURES").is_ok() {
             for (start, seed, r) in &all {
                 if let Err(e) = r {
-                    eprintln!("  {start:?} {seed}: {e:?}");
+                    let what = match e {
+                        Failure::Pattern(e, _) | Failure::Abnormal(e, _) => kind(&e.offsets),
+                        Failure::Lasting(_) => String::new(),
+                    };
+                    eprintln!("  {start:?} {seed}: {what}; {e:?}");
                 }
             }
         }
