@@ -22,8 +22,8 @@
 //!   ([`stance_progress`]). Ipsilaterally the onset moves from
 //!   late in the sender's stance at slow walking to early at fast walking (Dean 1991c;
 //!   Walknet): the caudal leg then lifts about one return stroke before its rostral neighbour,
-//!   which is the back-to-front wave. Contralaterally the onset is mid-stance, which makes the
-//!   two sides alternate.
+//!   which is the back-to-front wave. Contralaterally there is no onset: the drive grows over
+//!   the sender's whole power stroke, which holds the two sides in alternation.
 //! - **Rule 4**, *targeting* (ipsilateral, caudally directed): this leg's thAEP follows the
 //!   next rostral leg's tarsus, moving by the sender's displacement from its own thPEP, so that
 //!   it steps where that leg stands. While the sender is itself in its return stroke, the
@@ -175,7 +175,23 @@ pub struct Signal {
 ///   step; the ramp gives about half of its gain on average), up to +0.37 L contralateral
 ///   (Walknet +0.3 L). Ipsilateral onset at 0.6 of the sender's stance at rest, falling
 ///   linearly to 0.29 at 80 mm/s (`fast_speed`) and staying there, so that the caudal leg lifts about one
-///   return stroke before its rostral neighbour at every speed. Contralateral onset at 0.14.
+///   return stroke before its rostral neighbour at every speed. Contralateral onset at 0:
+///   the drive grows with the sender's progress over its whole power stroke, the graded form
+///   of rule 3 (Dean 1991b; MODEL.md section 3: the further back the neighbour in its power
+///   stroke, the earlier this leg lifts) without a threshold. It was 0.14, from the first
+///   random search, before progress came to be measured over the sender's actual stance, and
+///   was not chosen again then. With 0.14 some starts held the two sides in another phase for
+///   a few periods (the whole right side 0.11–0.29 of a cycle off the default pattern); with
+///   0 one start of 4,800 did on the tuning seeds. Chosen on the recovery from random and
+///   contralateral-equal starts at every 5 mm/s, seeds 12000–12059, 13000–13059, 14000–14059
+///   (3,600 starts; starts not back to the default pattern in the window, abnormal ones, and
+///   the latest, in periods): 0.14: 30, none, 10; 0.07: 20, none, 4; 0: 12, none, 3; 0.3: 55;
+///   0.5: 325; and on 15000–15059 (1,200 more): 0.14: 7 and one lasting abnormal; 0: 3, none,
+///   5. Also tried with onset 0, and rejected: contralateral gain 0.30 (19 late) and 0.45 (21,
+///   and 4 abnormal), contralateral rule 2's gain 0.25 (12 late, 1 abnormal). The gait from
+///   the default and random starts is unchanged with it (10–100 mm/s, seeds 12000–12009:
+///   phases within 0.01, TCS the same; the worst margin from the default start 0.1–0.4 mm
+///   lower at 8 of 10 speeds, from random starts within 0.8 mm either way).
 ///   Both ends of the ipsilateral onset were chosen after progress came to be measured over
 ///   the sender's actual stance ([`stance_progress`]), on the recovery from arbitrary starts
 ///   (seeds 4000–4059, 5000–5059 and 6000–6059, every 5 mm/s) and the support from the
@@ -241,7 +257,7 @@ impl Default for Coordination {
             rule3_contra: RulePath::on(0.37),
             rule3_onset_slow: 0.6,
             rule3_onset_fast: 0.29,
-            rule3_contra_onset: 0.14,
+            rule3_contra_onset: 0.0,
             fast_speed: 80.0,
             rule4: RulePath::on(0.27),
             min_stance: 1.0 / 6.0,
