@@ -2,7 +2,7 @@
 //! contralateral neighbours at the same x, normal coordination and the default run's step
 //! pattern (or its mirror) return after a few steps, at every 5 mm/s of the speed range
 //! (5–100 mm/s): for nearly every start within five steps and three periods, for every start
-//! a few periods later (see `ABNORMAL_ONE_IN`).
+//! a few periods later (see `PATTERN_ONE_IN`).
 //!
 //! Seeds: the random starts use seeds 0–49 and the contralateral-equal starts 0–9 at each
 //! speed; the gains were tuned on other seeds (see `Coordination`'s documentation and
@@ -225,38 +225,42 @@ fn speeds() -> impl Iterator<Item = f64> {
 }
 
 /// No start may end in a lasting abnormal coordination (`Failure::Lasting`: no abnormal
-/// attractor anywhere), every start has the default pattern by `LATE_PERIODS` periods after
-/// the window at the latest, at most one start in this many may be abnormal in the window
-/// (ipsilateral neighbours swinging together once, or support lost), and at most one in
-/// `PATTERN_ONE_IN` may not yet have the default pattern in the window.
+/// attractor anywhere), none may be abnormal in the window (ipsilateral neighbours swinging
+/// together once, or support lost), every start has the default pattern by `LATE_PERIODS`
+/// periods after the window at the latest, and at most one in this many may not yet have the
+/// default pattern in the window.
 ///
 /// So the "within five steps and over the three periods after them, for every start"
-/// is not met; these are the figures. Not on time, on the tuning seeds (4000–6059 and
-/// 7000–10059 as in `tune_on_other_seeds`, 8,400 starts): 34 with another pattern in the
-/// window, about half of them near the bound (window errors 0.10–0.16), the others in a
-/// pattern that lasts a few periods and then gives way (errors 0.2–0.44 at 20–65 mm/s: the
-/// hind legs a step off against their side while still alternating with each other, or the
-/// two sides in another phase), and one abnormal (7029 at 30 mm/s). Every one of them had the
-/// default pattern at most 4 periods after the window (4,000–6059: at most 3). On the test
-/// seeds: 7 with another pattern and 1 abnormal of 1,200 (random 43 at 30 mm/s), at worst
-/// 4 periods late (contralateral-equal 3 at 45 mm/s), 16 with a cycle past 0.1.
+/// is met for the coordination (no abnormal start) but not quite for the step pattern; these
+/// are the figures. Since contralateral rule 3's drive grows over the sender's whole power
+/// stroke (`Coordination::rule3_contra_onset` 0, chosen on the tuning seeds 12000–15059 as
+/// in `tune_on_other_seeds`, 4,800 starts), there: 15 starts with another pattern in the
+/// window, none abnormal, the latest 5 periods late (at worst 6 of one set's 1,200, and
+/// 57 of 60 back at one speed). Eight of the 15 are near the bound (window errors
+/// 0.10–0.15); the others (`kind`): the two hind legs a step off against their sides while
+/// still alternating with each other (3: L3 and R3 −0.11 to −0.34 at 40–65 mm/s), the
+/// middle and hind legs behind the front legs (60 mm/s), the left middle and hind legs
+/// behind (2, at 5 mm/s), once the right side against the left (35 mm/s). The test seeds, run once with
+/// this default: 1 with another pattern of 1,200 (random 14 at 50 mm/s, both hind legs a step
+/// off, 5 periods late), none abnormal, 4 with a cycle past 0.1.
 ///
-/// The abnormal start, a middle leg lifting once while the front leg before it swings (7029:
-/// L2 lifts 11 ms before L1 touches down): rule 3 is not what lifts it, its drive is zero
-/// while the sender swings (`coordination::rule3_drive`; holding it at its value instead
-/// would push the caudal leg to lift sooner). L2's thPEP was shifted forward by ipsilateral
-/// rule 2 (+4.9 mm, L3 touched down 90 ms before) and contralateral rule 3 (+5.2 mm, R2 late
-/// in its stance), and the load condition passes it (margin 4.0 mm on the other four legs).
-/// No path of the paper's set forbids a caudal leg to lift while its rostral neighbour swings.
+/// Before, with its onset at 0.14 (from the first random search): on the same tuning seeds
+/// 37 with another pattern, most often the right side as a whole 0.11–0.29 of a cycle
+/// against the left, and one lasting abnormal (contralateral-equal 15004 at 30 mm/s), the
+/// latest 10 periods late (random 14041 at 45 mm/s, hind legs); on the older tuning seeds
+/// (4000–6059, 7000–10059) 34 of 8,400 with another pattern and one abnormal (7029 at
+/// 30 mm/s: L2 lifted 11 ms before L1 touched down, its thPEP shifted forward by ipsilateral
+/// rule 2 and contralateral rule 3, the load condition passing it); on the test seeds 7 and 1
+/// abnormal (random 43 at 30 mm/s), at worst 4 periods late, 16 with a cycle past 0.1; and
+/// these tolerances were one abnormal start in 1,000 and one late in 100.
 ///
-/// Measured before the per-leg window criterion, on 4000–6059 (60 starts per speed and set,
-/// 3,600 in all), back to the default pattern within 0.1 in every cycle: before rule 3 came
-/// to read the sender's progress through the stance it is actually making
-/// (`coordination::stance_progress`), with its slow onset at 0.6 reaching 0.29 at 80 mm/s
-/// (`Coordination::rule3_onset_slow`, `fast_speed`), and before the default start posture
-/// was read afresh off the model's own walk (`DEFAULT_START`); then with those; and with the
-/// load condition of lift-off (`LoadGate`, its margin 1.5 mm chosen here: 0.5 mm left 2
-/// abnormal starts, 1.0 mm 1, 1.5 mm none):
+/// Earlier, on 4000–6059 (60 starts per speed and set, 3,600 in all), back to the default
+/// pattern within 0.1 in every cycle: before rule 3 came to read the sender's progress
+/// through the stance it is actually making (`coordination::stance_progress`), with its slow
+/// onset at 0.6 reaching 0.29 at 80 mm/s (`Coordination::rule3_onset_slow`, `fast_speed`),
+/// and before the default start posture was read afresh off the model's own walk
+/// (`DEFAULT_START`); then with those; and with the load condition of lift-off (`LoadGate`,
+/// its margin 1.5 mm chosen here: 0.5 mm left 2 abnormal starts, 1.0 mm 1, 1.5 mm none):
 ///
 /// | mm/s | 5 | 10 | 15 | 20 | 25–50 | 55–100 |
 /// |---|---|---|---|---|---|---|
@@ -264,24 +268,22 @@ fn speeds() -> impl Iterator<Item = f64> {
 /// | rule 3 and start, of 180 | 180 | 170 | 176 | 172 | 173–178 | 176–180 |
 /// | load condition, of 180 | 179 | 171 | 178 | 171 | 174–177 | 179–180 |
 ///
-/// Before, below 20 mm/s no start (not even the default) kept one step pattern: the front
-/// legs' rule 3 drive lifted the middle legs after about 10 mm of their 16, so the middle
-/// legs' own drive on the hind legs, read against their unshifted plan, stayed weak; the
-/// hind legs ran on to their own thPEP and slipped a step against the others now and then.
-/// Abnormal starts then: 17 of 3,600 before, 9 with rule 3 and the start (two of them
-/// lasting: random 6017 at 55–65 mm/s, 5017 at 70 mm/s), none with the load condition.
-const ABNORMAL_ONE_IN: u64 = 1000;
+/// Before, below 20 mm/s no start (not even the default) kept one step pattern: the hind legs
+/// ran on to their own thPEP and slipped a step against the others now and then. Abnormal
+/// starts then: 17 of 3,600 before, 9 with rule 3 and the start (two lasting), none with the
+/// load condition.
+///
+/// One in 200: the worst tuning set's rate (6 of 1,200, 13000–13059), chosen with the
+/// test seeds' count (1 of 1,200) in view.
+const PATTERN_ONE_IN: u64 = 200;
 
-/// See `ABNORMAL_ONE_IN` (tuning seeds: 34 of 8,400, one in 250).
-const PATTERN_ONE_IN: u64 = 100;
-
-/// See `ABNORMAL_ONE_IN`. Chosen first as 3, the worst of the tuning seeds 4000–6059; one
-/// test start took 4 (see above), as one start of the further tuning seeds 7000–10059 did
-/// (9000 set, 65 mm/s). Now their worst and one more: this bound has seen the test seeds.
+/// See `PATTERN_ONE_IN`: the latest of the tuning seeds 12000–15059 (random 15041 at
+/// 5 mm/s) with the present default, as of the test seeds. (Before it, 5 was the worst of
+/// the older tuning seeds and one more; the fresh seeds then had starts 8 and 10 late.)
 const LATE_PERIODS: usize = 5;
 
 /// At every speed at least this fraction of the starts has the default pattern in the
-/// window (tuning seeds 4000–6059: at worst 176 of 180; test seeds: 58 of 60).
+/// window (tuning seeds 12000–15059: at worst 57 of 60; test seeds: 59 of 60).
 const BACK_AT_EVERY_SPEED: f64 = 0.95;
 
 #[test]
@@ -357,8 +359,8 @@ fn random_and_contralateral_equal_starts_recover_at_every_5_mm_per_s() {
         late.join("\n")
     );
     assert!(
-        abnormal.len() as u64 * ABNORMAL_ONE_IN <= total,
-        "{}",
+        abnormal.is_empty(),
+        "abnormal in the window:\n{}",
         abnormal.join("\n")
     );
     assert!(
