@@ -51,8 +51,9 @@ fn always_three_legs_down_and_body_height_within_a_quarter_of_nominal() {
 /// The smallest margin asserted once walking, mm: the load condition of lift-off keeps the
 /// centre of mass 1.5 mm inside the polygon of the tarsi that stay down when a leg lifts
 /// (`LoadGate::margin`), and the walk then moves it a little closer to an edge. Measured over
-/// seeds 0–19, 20 s each, every 10 mm/s: worst 1.33 mm (at 100 mm/s). Before the load
-/// condition, 2 runs of 20 at 100 mm/s lost support for 5 ms (worst margin −2.15 mm).
+/// seeds 0–19, 20 s each, every 10 mm/s: worst 1.37 mm (at 100 mm/s; 1.33 mm before
+/// contralateral rule 3 lost its onset). Before the load condition, 2 runs of 20 at
+/// 100 mm/s lost support for 5 ms (worst margin −2.15 mm).
 const MIN_MARGIN: f64 = 0.5;
 
 /// From the default start with 20 seeds of the legs' variability (seeds 0–19; the tuning saw

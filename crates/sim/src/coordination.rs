@@ -188,10 +188,11 @@ pub struct Signal {
 ///   the latest, in periods): 0.14: 30, none, 10; 0.07: 20, none, 4; 0: 12, none, 3; 0.3: 55;
 ///   0.5: 325; and on 15000–15059 (1,200 more): 0.14: 7 and one lasting abnormal; 0: 3, none,
 ///   5. Also tried with onset 0, and rejected: contralateral gain 0.30 (19 late) and 0.45 (21,
-///   and 4 abnormal), contralateral rule 2's gain 0.25 (12 late, 1 abnormal). The gait from
-///   the default and random starts is unchanged with it (10–100 mm/s, seeds 12000–12009:
-///   phases within 0.01, TCS the same; the worst margin from the default start 0.1–0.4 mm
-///   lower at 8 of 10 speeds, from random starts within 0.8 mm either way).
+///   and 4 abnormal), contralateral rule 2's gain 0.25 (12 late, 1 abnormal). The settled gait
+///   hardly moves (10–100 mm/s, seeds 12000–12009, from 8 s): phases within 0.01, TCS the
+///   same, stance 3 % shorter at 10 mm/s and 1–2 % at 20–100 mm/s (contralateral rule 3 acts
+///   earlier in the sender's stance), swing 1–2 % shorter; the worst margin from the default
+///   start 0.1–0.4 mm lower at 8 of 10 speeds, from random starts within 0.8 mm either way.
 ///   Both ends of the ipsilateral onset were chosen after progress came to be measured over
 ///   the sender's actual stance ([`stance_progress`]), on the recovery from arbitrary starts
 ///   (seeds 4000–4059, 5000–5059 and 6000–6059, every 5 mm/s) and the support from the
