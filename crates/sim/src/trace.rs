@@ -2,7 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::geometry::{JointAngles, LegId};
+use crate::geometry::LegId;
 use crate::scenario::{Change, Intervention, Scenario};
 use crate::simulation::{EventKind, Simulation, StartError, StepEvent};
 
@@ -49,13 +49,30 @@ pub struct Sample {
 impl Sample {
     /// The insect as it is now.
     pub fn of(sim: &Simulation) -> Sample {
-        Sample::taken(sim, true)
-    }
-
-    /// The insect as it is now without its joint angles (left at zero): their inverse
-    /// kinematics are most of a sample's cost, and the gait metrics do not read them.
-    pub fn without_angles(sim: &Simulation) -> Sample {
-        Sample::taken(sim, false)
+        let legs = LegId::ALL.map(|id| {
+            let l = &sim.legs[id.index()];
+            let q = sim.joint_angles(id);
+            LegSample {
+                state: l.stroke.value() as i8,
+                contact: l.contact,
+                pos: l.pos.to_array(),
+                world: l.world.to_array(),
+                angles: [q.alpha, q.beta, q.gamma],
+                thresholds: [l.th_aep, l.th_pep],
+                rule_shifts: sim.rule_shifts(id).map(|x| x as f32),
+            }
+        });
+        Sample {
+            t: sim.t,
+            body_x: sim.pose.x,
+            body_z: sim.pose.height,
+            pitch: sim.pose.pitch,
+            roll: sim.pose.roll,
+            speed: sim.speed(),
+            stability_margin: sim.stability_margin(),
+            supported: sim.supported(),
+            legs,
+        }
     }
 
     /// What the gait metrics read of the insect now ([`GaitAccumulator::sample`]: the time,
@@ -86,37 +103,6 @@ impl Sample {
             roll: 0.0,
             speed: 0.0,
             stability_margin: sim.stability_margin_unless_above(floor),
-            supported: sim.supported(),
-            legs,
-        }
-    }
-
-    fn taken(sim: &Simulation, angles: bool) -> Sample {
-        let legs = LegId::ALL.map(|id| {
-            let l = &sim.legs[id.index()];
-            let q = if angles {
-                sim.joint_angles(id)
-            } else {
-                JointAngles::default()
-            };
-            LegSample {
-                state: l.stroke.value() as i8,
-                contact: l.contact,
-                pos: l.pos.to_array(),
-                world: l.world.to_array(),
-                angles: [q.alpha, q.beta, q.gamma],
-                thresholds: [l.th_aep, l.th_pep],
-                rule_shifts: sim.rule_shifts(id).map(|x| x as f32),
-            }
-        });
-        Sample {
-            t: sim.t,
-            body_x: sim.pose.x,
-            body_z: sim.pose.height,
-            pitch: sim.pose.pitch,
-            roll: sim.pose.roll,
-            speed: sim.speed(),
-            stability_margin: sim.stability_margin(),
             supported: sim.supported(),
             legs,
         }
