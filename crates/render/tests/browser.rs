@@ -87,15 +87,19 @@ async fn draw(backends: wgpu::Backends) -> Result<(Vec<u8>, String, Camera, Simu
 }
 
 fn check(pixels: &[u8], camera: &Camera, sim: &Simulation) {
+    // The body's middle is drawn in the body's colour, within a few pixels of where it
+    // projects (as in the native golden test); a corner shows background or ground.
     let at = |p: Vec2| support::pixel(pixels, (W, H), p);
     let body = support::body_in_image(camera, sim, (W, H));
-    let [r, g, b] = at(body);
+    let nearest = support::nearest_body_colour(pixels, (W, H), body);
     assert!(
-        g > r && g - b > 20,
-        "the body is drawn at {body}: {r} {g} {b}"
+        nearest <= 6.0,
+        "the body's colour within 6 px of its middle at {body}: nearest {nearest} px"
     );
-    let sky = at(Vec2::new(2.0, 2.0));
-    assert_ne!([r, g, b], sky, "the body differs from the background");
+    assert!(
+        !support::greenish(at(Vec2::new(2.0, 2.0))),
+        "a corner is not the body"
+    );
     let distinct = pixels
         .chunks(4)
         .filter(|p| (p[1] as i32 - p[2] as i32) > 20)

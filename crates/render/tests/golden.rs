@@ -68,18 +68,13 @@ fn the_insect_is_drawn_where_it_stands_and_matches_the_golden_image() {
     // (a leg or a rule arrow in front of it may cover the one pixel there); a corner shows
     // background or ground.
     let body = support::body_in_image(&camera, &sim, (W, H));
-    let greenish = |[r, g, b]: [i32; 3]| g > r && g > b && (g - b) > 20;
-    let nearest = (-8i32..=8)
-        .flat_map(|dy| (-8i32..=8).map(move |dx| Vec2::new(dx as f32, dy as f32)))
-        .filter(|d| greenish(px(body + *d)))
-        .map(|d| d.length())
-        .fold(f32::INFINITY, f32::min);
+    let nearest = support::nearest_body_colour(&pixels, (W, H), body);
     assert!(
         nearest <= 6.0,
         "the body's colour within 6 px of its middle at {body}: nearest {nearest} px"
     );
     assert!(
-        !greenish(px(Vec2::new(2.0, 2.0))),
+        !support::greenish(px(Vec2::new(2.0, 2.0))),
         "a corner is not the body"
     );
 
