@@ -592,6 +592,18 @@ mod tests {
         f64::sqrt(mean(d.iter().map(|x| (x - m) * (x - m))))
     }
 
+    /// The scenarios the accumulator's tests run: every preset, and random scenarios 100–111
+    /// (holds, rough ground, random starts).
+    #[cfg(not(target_arch = "wasm32"))]
+    fn presets_and_random() -> Vec<crate::Scenario> {
+        let mut scenarios: Vec<_> = crate::presets::PRESETS
+            .iter()
+            .map(|p| (p.scenario)())
+            .collect();
+        scenarios.extend((100..112).map(crate::presets::random));
+        scenarios
+    }
+
     /// The accumulator gives the measures of the whole-list definition, over the paper's
     /// presets and random scenarios (holds, rough ground, random starts), from several
     /// settling times, with the trace sampled at several intervals. (Natively only: it checks
@@ -599,11 +611,7 @@ mod tests {
     #[cfg(not(target_arch = "wasm32"))]
     #[test]
     fn the_accumulator_matches_the_definition() {
-        let mut scenarios: Vec<_> = crate::presets::PRESETS
-            .iter()
-            .map(|p| (p.scenario)())
-            .collect();
-        scenarios.extend((100..112).map(crate::presets::random));
+        let scenarios = presets_and_random();
         for (k, s) in scenarios.iter().enumerate() {
             let trace = Trace::record(s, [0.01, 0.05, 0.037][k % 3]).unwrap();
             for from in [0.0, 3.0, s.duration / 2.0] {
@@ -681,11 +689,7 @@ mod tests {
     fn samples_for_the_metrics_measure_the_same() {
         use crate::simulation::Simulation;
         use crate::trace::{Sample, steps_per_sample};
-        let mut scenarios: Vec<_> = crate::presets::PRESETS
-            .iter()
-            .map(|p| (p.scenario)())
-            .collect();
-        scenarios.extend((100..112).map(crate::presets::random));
+        let scenarios = presets_and_random();
         let mut bounds = 0;
         for (k, s) in scenarios.iter().enumerate() {
             let from = (s.duration / 4.0).min(5.0);
