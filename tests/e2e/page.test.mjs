@@ -272,8 +272,10 @@ test('a click on a leg in the 3D view holds that leg', async () => {
 for (const backend of ['webgpu', 'webgl']) {
   test(`${backend}: figures: size, first insect frame, frame time, heap`, async () => {
     const f = (figures[backend] = {});
-    // The same step natively, in this run, before the browser starts (it would draw meanwhile).
-    const before = nativeStep();
+    // The native step's CLI built (if needed) before the browser starts.
+    nativeStep();
+    let native = null;
+    let wasm = null;
     const { browser, page, state, forward, downloads, pause } = await open(backend);
     try {
       // What this visit downloaded of the page's code (its WebAssembly and JavaScript), gzipped.
@@ -292,15 +294,20 @@ for (const backend of ['webgpu', 'webgl']) {
       const s = await state();
       f.first_insect_frame_ms = Math.round(s.first_insect_frame_ms);
       // The model's step in WebAssembly, timed where the page runs it but not with the page's
-      // drawing: paused, then the rounds of `carausius_sim::bench` twice in one call, the
-      // second timed. No frame is drawn while the call runs, so by the second the software GPU
-      // (SwiftShader, on the same two cores, 0.1 s or more a frame) has finished the last frame:
-      // timed at once after pausing, the WebGPU page's median round was 2–3 × its fastest.
+      // drawing, and natively in the same minutes: paused (a paused page with a still camera
+      // draws no frame), a first call of the rounds of `carausius_sim::bench` that lets the
+      // software GPU (SwiftShader, on the same two cores) finish the last frame, then three
+      // calls in the page alternating with three native runs, the fastest round of each side
+      // counting. (Timed at once after pausing, the WebGPU page's median round was 2–3 × its
+      // fastest; timed minutes apart, the two sides saw the machine at different speeds.)
       await pause();
-      const wasm = await page.evaluate(() => {
-        window.wasmBindings.carausius_bench_step();
-        return window.wasmBindings.carausius_bench_step();
-      });
+      await page.evaluate(() => window.wasmBindings.carausius_bench_step());
+      for (let i = 0; i < 3; i++) {
+        const w = await page.evaluate(() => window.wasmBindings.carausius_bench_step());
+        if (!wasm || w.fastest_ns < wasm.fastest_ns) wasm = w;
+        const n = nativeStep();
+        if (!native || n.fastest_ns < native.fastest_ns) native = n;
+      }
       f.wasm_step_ns = Number(wasm.fastest_ns.toFixed(1));
       f.wasm_step_median_ns = Number(wasm.median_ns.toFixed(1));
       assert.ok(wasm.fastest_ns > 0 && Number.isFinite(wasm.fastest_ns), `wasm step ${wasm.fastest_ns} ns`);
@@ -322,10 +329,6 @@ for (const backend of ['webgpu', 'webgl']) {
       f.heap_growth = Number((tenMinutes / oneMinute).toFixed(3));
       assert.ok(tenMinutes < 1.5 * oneMinute, `the page keeps bounded windows: ${oneMinute} → ${tenMinutes} bytes`);
     } finally { await browser.close(); }
-    // The native step once more with the browser closed; the faster of the two runs is the
-    // native figure (on a shared machine a run can be twice as slow as the next).
-    const after = nativeStep();
-    const native = after.fastest_ns < before.fastest_ns ? after : before;
     f.native_step_ns = Number(native.fastest_ns.toFixed(1));
     f.native_step_median_ns = Number(native.median_ns.toFixed(1));
     f.wasm_step_ratio = Number((f.wasm_step_ns / native.fastest_ns).toFixed(2));

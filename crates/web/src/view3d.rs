@@ -17,6 +17,10 @@ pub struct View3d {
     pub camera: Camera,
     /// The camera has framed the insect (done once, on the first frame).
     framed: bool,
+    /// What the canvas shows: the scene, camera and buffer size of the last frame drawn. A
+    /// frame that would draw the same is skipped, so a paused page with a still camera leaves
+    /// the GPU (and, with software rendering, the CPU) idle.
+    shown: Option<(Scene, Camera, (u32, u32))>,
 }
 
 impl View3d {
@@ -79,6 +83,7 @@ impl View3d {
             backend,
             camera: Camera::default(),
             framed: false,
+            shown: None,
         })
     }
 
@@ -117,6 +122,14 @@ impl View3d {
                 .frame(&scene.outline, aspect, carausius_render::FIRST_VIEW_FILL);
             self.framed = true;
         }
+        let size = (self.config.width, self.config.height);
+        if let Some((scene_shown, camera_shown, size_shown)) = &self.shown
+            && scene_shown == scene
+            && *camera_shown == self.camera
+            && *size_shown == size
+        {
+            return;
+        }
         let frame = match self.surface.get_current_texture() {
             wgpu::CurrentSurfaceTexture::Success(t)
             | wgpu::CurrentSurfaceTexture::Suboptimal(t) => t,
@@ -125,13 +138,15 @@ impl View3d {
                     &format!("carausius 3D view: no frame ({other:?})").into(),
                 );
                 self.surface.configure(&self.renderer.device, &self.config);
+                self.shown = None;
                 return;
             }
         };
         let view = frame.texture.create_view(&Default::default());
-        let (w, h) = (self.config.width, self.config.height);
-        self.renderer.render(&view, w, h, scene, &self.camera);
+        self.renderer
+            .render(&view, size.0, size.1, scene, &self.camera);
         self.renderer.queue.present(frame);
+        self.shown = Some((scene.clone(), self.camera, size));
     }
 
     /// Size of the drawing buffer in CSS pixels' terms: (width, height) of what the user sees.
