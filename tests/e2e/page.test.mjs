@@ -117,7 +117,7 @@ for (const backend of ['webgpu', 'webgl']) {
     } finally { await browser.close(); }
   });
 
-  test(`${backend}: six leg traces grow while playing and stop while paused`, async () => {
+  test(`${backend}: six leg traces grow while playing and stop while paused; a paused view draws only what changed`, async () => {
     const { browser, page, errors } = await open(backend);
     try {
       assert.equal((await traceLengths(page)).length, 6);
@@ -136,9 +136,20 @@ for (const backend of ['webgpu', 'webgl']) {
       await frames(page, 60);
       assert.deepEqual(await traceLengths(page), c, 'paused traces stay');
       assert.equal(await page.textContent('#clock'), clock);
+      // The 3D view: paused with a still camera, no frame is drawn again; a new camera is drawn.
+      const drawn = () => page.evaluate(() => window.wasmBindings.carausius_state().frames_drawn);
+      const still = await drawn();
+      await frames(page, 30);
+      assert.equal(await drawn(), still, 'a paused, still view is not drawn again');
       await page.keyboard.press('ArrowRight');
       await until(page, (c) => document.getElementById('clock').textContent !== c, clock).catch(() => {});
       assert.notEqual(await page.textContent('#clock'), clock, 'single step advances');
+      const stepped = await drawn();
+      assert.ok(stepped > still, 'the step is drawn');
+      await frames(page, 10);
+      await page.click('#view-top');
+      await frames(page);
+      assert.ok(await drawn() > stepped, 'a new camera is drawn while paused');
       assert.deepEqual(errors, []);
     } finally { await browser.close(); }
   });

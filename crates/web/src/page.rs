@@ -545,6 +545,8 @@ pub fn carausius_state() -> JsValue {
             first_insect_frame_ms: Option<f64>,
             frame_ms_p95: f64,
             frames: usize,
+            /// 3D frames drawn (a frame that would draw the same is skipped).
+            frames_drawn: u64,
             metrics: Option<&'a carausius_sim::GaitMetrics>,
             held: Vec<&'static str>,
             fingerprint: Option<String>,
@@ -571,6 +573,7 @@ pub fn carausius_state() -> JsValue {
             first_insect_frame_ms: a.first_insect_frame,
             frame_ms_p95: p95,
             frames: frames.len(),
+            frames_drawn: a.view.as_ref().map_or(0, |v| v.drawn),
             metrics: a.session.metrics(),
             held: a.session.held().iter().map(|l| l.name()).collect(),
             fingerprint: a.session.fingerprint().map(|f| format!("{f:016x}")),
