@@ -187,7 +187,6 @@ fn outcomes_from(
     base: carausius_sim::Scenario,
     first_seed: u64,
 ) -> Vec<(StartPosture, u64, Result<Errors, Failure>)> {
-    let speed = base.speed;
     // The default run of the same legs: the seed draws each leg's own step length and its
     // step-to-step scatter as well as the start, so each start is held against the default
     // start with its own seed.
@@ -204,17 +203,73 @@ fn outcomes_from(
         .chain(seeds(EQUAL_STARTS).map(|seed| (StartPosture::ContralateralEqual, seed)));
     starts
         .map(|(start, seed)| {
-            // Long enough for five steps of the slowest start, the three periods after and
-            // `LATE_PERIODS` more (a period is about a step length's stance plus a return
-            // stroke).
-            let mut s = base.clone();
-            s.duration = 18.0 * (16.0 / speed + 0.12) + 2.0;
-            s.start = start.clone();
-            s.seed = seed;
+            let s = start_scenario(&base, &start, seed);
             let r = recovers(&record(&s), &normals[(seed - first_seed) as usize]);
             (start, seed, r)
         })
         .collect()
+}
+
+/// The run of one start: `base` from `start` with `seed`, long enough for five steps of the
+/// slowest start, the three periods after and `LATE_PERIODS` more (a period is about a step
+/// length's stance plus a return stroke).
+fn start_scenario(
+    base: &carausius_sim::Scenario,
+    start: &StartPosture,
+    seed: u64,
+) -> carausius_sim::Scenario {
+    let mut s = base.clone();
+    s.duration = 18.0 * (16.0 / base.speed + 0.12) + 2.0;
+    s.start = start.clone();
+    s.seed = seed;
+    s
+}
+
+/// One row of phases (of `LegId::ALL`, relative to the reference leg), as text; `-` where a
+/// leg did not lift off in the cycle, and two phases where it lifted twice.
+fn phase_row(row: impl Iterator<Item = String>) -> String {
+    LegId::ALL
+        .into_iter()
+        .zip(row)
+        .map(|(l, p)| format!("{l:?} {p:>4}"))
+        .collect::<Vec<_>>()
+        .join("  ")
+}
+
+/// A start's step pattern, for `tune_on_other_seeds`: the default run's phases (`normal`),
+/// then each cycle of the reference leg from the start on, every lift-off of every leg in it
+/// as a phase, with the cycle in which every leg has made five steps marked.
+fn step_pattern(s: &carausius_sim::Scenario, normal: &[f64; 6]) -> String {
+    let trace = record(s);
+    let settled = after_steps(&trace, 5).unwrap_or(f64::INFINITY);
+    let lifts = metrics::lift_offs(&trace);
+    let reference = &lifts[metrics::REFERENCE_LEG.index()];
+    let mut out = format!(
+        "      default   {}\n",
+        phase_row(normal.iter().map(|p| format!("{p:.2}")))
+    );
+    for w in reference.windows(2) {
+        let (t0, t1) = (w[0], w[1]);
+        let row = lifts.iter().map(|l| {
+            let p: Vec<String> = l
+                .iter()
+                .filter(|&&t| t >= t0 && t < t1)
+                .map(|t| format!("{:.2}", (t - t0) / (t1 - t0)))
+                .collect();
+            if p.is_empty() {
+                "-".into()
+            } else {
+                p.join(" ")
+            }
+        });
+        let mark = if t0 < settled && settled <= t1 {
+            '>'
+        } else {
+            ' '
+        };
+        out += &format!("    {mark} {t0:6.2} s  {}\n", phase_row(row));
+    }
+    out
 }
 
 /// Every 5 mm/s of the range at which the insect walks (from 5 mm/s).
@@ -275,6 +330,32 @@ fn speeds() -> impl Iterator<Item = f64> {
 ///
 /// One in 200: the worst tuning set's rate (6 of 1,200, 13000–13059), chosen with the
 /// test seeds' count (1 of 1,200) in view.
+///
+/// On fresh seeds 16000–18059 (3,600 starts, same default): 10 with another pattern (9 of
+/// them in 16000–16059), and one lasting (random 18034 at 35 mm/s), so the strict checks
+/// here can fail on seeds nobody has looked at. In the longest of them (random 16038 at
+/// 30 mm/s, 6 periods late; 18034; 16008 at 35 mm/s; the first periods of
+/// contralateral-equal 17003 at 30 mm/s), a side steps front leg first: the middle leg
+/// lifts just after the front leg touches down, and the hind leg 0.1 of a cycle before the
+/// front leg (L1 0, L2 0.2–0.3, L3 0.8–0.9, against the default's L1 0, L2 0.74–0.76,
+/// L3 0.48–0.54). In 18034 that lasts 6 s and ends in one ipsilateral overlap. The step
+/// patterns show it (`tune_on_other_seeds` with `CARAUSIUS_TUNE_FAILURES=steps`).
+///
+/// Tried on 16000–17059 (2,400 starts; the default: 10 with another pattern, none
+/// abnormal), one change each (another pattern, abnormal of which lasting):
+/// - a factor on contralateral rules 2 and 3 by the receiver's segment (a trial field, not
+///   kept; neuroWalknet's settings make them three times as strong between the hind legs
+///   as between the front legs, and Dürr 2005 measured the weakest contralateral coupling
+///   between the middle legs): hind 1.5: 29, 2 (1); front 0.7: 27, 3 (2); middle 0.7: 21;
+///   hind 0.7: 34; front 1.3: 27, 1;
+/// - ipsilateral rule 3's onset: slow 0.55 or 0.65, fast 0.25 or 0.33, `fast_speed` 70: 13
+///   each; `fast_speed` 90: 11;
+/// - rule 2's duration 0.12 s: 7, 1 (1) (and on 18000–18059 none; the default there: one
+///   lasting); 0.15 s: 12, 1 (1);
+/// - ipsilateral rule 2 0.35: 14, 3 (2); ipsilateral rule 3 1.1: 7, 6 (5); 1.4: 14, 1;
+/// - contralateral rule 2's lag 6 mm: 24, 2 (2); 10 mm: 7, 2.
+///
+/// None had fewer starts with another pattern and none abnormal.
 const PATTERN_ONE_IN: u64 = 200;
 
 /// See `PATTERN_ONE_IN`: the latest of the tuning seeds 12000–15059 (random 15041 at
@@ -375,7 +456,8 @@ fn random_and_contralateral_equal_starts_recover_at_every_5_mm_per_s() {
 /// `{"coordination":{"rule3_contra":{"enabled":true,"gain":0.5}}}`) at the speeds listed in
 /// `CARAUSIUS_TUNE_SPEEDS` (default 10,15,20,50,55), from seed `CARAUSIUS_TUNE_FIRST_SEED`
 /// (4000 and up; default 4000). `CARAUSIUS_TUNE_FAILURES` lists each failed start, with the
-/// kind of its pattern ([`kind`]). Run with
+/// kind of its pattern ([`kind`]); set to `steps`, also its step pattern ([`step_pattern`]:
+/// each cycle's lift-offs as phases, against the default run's). Run with
 /// `cargo test --release -p carausius-tests --test arbitrary_start -- --ignored --nocapture`.
 #[test]
 #[ignore]
@@ -433,7 +515,7 @@ fn tune_on_other_seeds() {
             assert!(first >= 4000, "the tuning seeds start at 4000");
             first
         });
-        let all = outcomes_from(base, first);
+        let all = outcomes_from(base.clone(), first);
         let ok = all.iter().filter(|o| o.2.is_ok()).count();
         let bad = all
             .iter()
@@ -454,7 +536,7 @@ fn tune_on_other_seeds() {
             all.len(),
             worst_phase_error(&all)
         );
-        if std::env::var("CARAUSIUS_TUNE_FAILURES").is_ok() {
+        if let Ok(how) = std::env::var("CARAUSIUS_TUNE_FAILURES") {
             for (start, seed, r) in &all {
                 if let Err(e) = r {
                     let what = match e {
@@ -462,6 +544,15 @@ fn tune_on_other_seeds() {
                         Failure::Lasting(_) => String::new(),
                     };
                     eprintln!("  {start:?} {seed}: {what}; {e:?}");
+                    if how == "steps" {
+                        let mut d = base.clone();
+                        d.seed = *seed;
+                        let normal = signature(&record(&d), 15.0);
+                        eprint!(
+                            "{}",
+                            step_pattern(&start_scenario(&base, start, *seed), &normal)
+                        );
+                    }
                 }
             }
         }
