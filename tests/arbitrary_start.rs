@@ -346,7 +346,7 @@ fn speeds() -> impl Iterator<Item = f64> {
 /// - a factor on contralateral rules 2 and 3 by the receiver's segment (a trial field, not
 ///   kept; neuroWalknet's settings make them three times as strong between the hind legs
 ///   as between the front legs, and Dürr 2005 measured the weakest contralateral coupling
-///   between the middle legs): hind 1.5: 29, 2 (1); front 0.7: 27, 3 (2); middle 0.7: 21;
+///   between the middle legs): hind 1.5: 29, 2 (1); front 0.7: 27, 5 (2); middle 0.7: 21;
 ///   hind 0.7: 34; front 1.3: 27, 1;
 /// - ipsilateral rule 3's onset: slow 0.55 or 0.65, fast 0.25 or 0.33, `fast_speed` 70: 13
 ///   each; `fast_speed` 90: 11;
