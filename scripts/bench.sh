@@ -26,7 +26,7 @@ echo "== long runs, whole process: 600 s and 3600 s walked, without and with the
 # times and the fastest and the median of its wall times are given, with real time's multiple.
 for d in 600 3600; do
   for _ in $(seq 10); do
-    /usr/bin/time -f "%e %M" target/dist/carausius run --duration "$d" --summary 2>&1 >/dev/null | tail -1
+    /usr/bin/time -f "%e %M" target/dist/carausius run --duration "$d" 2>&1 >/dev/null | tail -1
   done | sort -n | awk -v d="$d" '{ t[NR] = $1; if ($2 > m) m = $2 }
     END { printf "run %d s, no CSV, 10 runs: fastest %.2f s (%.0f x), median %.2f s (%.0f x), max resident %d KB\n",
       d, t[1], d / t[1], (t[5] + t[6]) / 2, 2 * d / (t[5] + t[6]), m }'
