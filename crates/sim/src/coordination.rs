@@ -405,11 +405,20 @@ impl Coordination {
             shifts[0] -= g[0] * l * self.rule1_inhibition(sig);
             shifts[2] += g[2] * l * rule2_window(sig, self.rule2_delay, at.rule2_ends[0]);
         }
+        // Contralateral rule 1 (off by default: not the paper's path) only where it is on: off,
+        // its terms are 0 · l · inhibition = +0, which leave its shift at +0.
+        if g[1] != 0.0 {
+            let mut mask = neighbours.contra[receiver];
+            while mask != 0 {
+                let sig = &signals[mask.trailing_zeros() as usize];
+                mask &= mask - 1;
+                shifts[1] -= g[1] * l * self.rule1_inhibition(sig);
+            }
+        }
         let mut mask = neighbours.contra[receiver];
         while mask != 0 {
             let sig = &signals[mask.trailing_zeros() as usize];
             mask &= mask - 1;
-            shifts[1] -= g[1] * l * self.rule1_inhibition(sig);
             shifts[3] += g[3] * l * rule2_window(sig, at.rule2_contra_delay, at.rule2_ends[1]);
             shifts[5] += g[5] * l * rule3_drive(sig, self.rule3_contra_onset, at.rule3_spans[1]);
         }
