@@ -167,10 +167,13 @@ pub struct Simulation {
     /// Each rule path's current shift of each leg's threshold, mm (see [`Self::rule_shifts`];
     /// kept here rather than in [`LegState`], which a step copies).
     shifts: [[f64; 7]; 6],
-    /// Each leg's signal as its last step left it (a cache: its stroke and its time since
-    /// touchdown are taken afresh at each step; its progress, thresholds and foothold change
-    /// only in its own step).
+    /// Each leg's signal as the legs are now (a cache: its progress, thresholds and foothold
+    /// change only in its own step; its stroke and its time since touchdown are kept where
+    /// they change: after a leg's step, at a touchdown and at the end of a time step).
     signals: [Signal; 6],
+    /// The legs off the ground (in their return stroke) as the signals have them, a bit mask
+    /// over `LegId::index`.
+    swinging: u8,
     /// The rules' parts of the walking speed they were last taken at (a cache: taken again
     /// when the speed changes and after any intervention; NaN: not yet taken).
     at_speed: (f64, AtSpeed),
@@ -317,6 +320,7 @@ impl Simulation {
             next_event: 0,
             shifts: [[0.0; 7]; 6],
             signals: [Signal::default(); 6],
+            swinging: 0,
             at_speed: (f64::NAN, scenario.coordination.at_speed(0.0)),
             noise,
             leg_offset,
@@ -341,6 +345,7 @@ impl Simulation {
         sim.update_margin();
         sim.supported = sim.margin >= 0.0;
         sim.signals = std::array::from_fn(|i| sim.signal(i));
+        sim.swinging = (0..6).fold(0, |m, i| m | ((sim.signals[i].swinging as u8) << i));
         Ok(sim)
     }
 
@@ -657,14 +662,9 @@ impl Simulation {
         if v != self.at_speed.0 {
             self.at_speed = (v, self.scenario.coordination.at_speed(v));
         }
-        // The signals as the legs' last steps left them, with what changed since (touchdowns
-        // and time): the same as taken afresh from the legs.
-        let mut swinging = 0u8;
-        for (i, (s, leg)) in self.signals.iter_mut().zip(&self.legs).enumerate() {
-            s.swinging = !leg.contact;
-            s.since_touchdown = leg.since_touchdown;
-            swinging |= (s.swinging as u8) << i;
-        }
+        // The signals are as the legs' last steps left them, with what changed since (touchdowns
+        // and time, kept where they change): the same as taken afresh from the legs.
+        let mut swinging = self.swinging;
         // 1. coordinate and step
         let mut events = LegEvents {
             kinds: [EventKind::LiftOff; 3],
@@ -685,6 +685,7 @@ impl Simulation {
             s.foothold = leg.foothold;
             swinging = (swinging & !(1 << i)) | ((s.swinging as u8) << i);
         }
+        self.swinging = swinging;
         // 2. walk
         self.pose.x += v * dt;
         // 3. balance
@@ -718,9 +719,10 @@ impl Simulation {
             let (pos, margin) = (self.legs[leg].pos, self.margin.max(-1e3));
             self.push(leg, kind, pos, margin, 0.0, v);
         }
-        for leg in &mut self.legs {
+        for (leg, s) in self.legs.iter_mut().zip(&mut self.signals) {
             leg.since_touchdown += dt;
             leg.since_lift_off += dt;
+            s.since_touchdown = leg.since_touchdown;
         }
         self.step_index += 1;
         self.t = self.step_index as f64 * dt;
@@ -952,6 +954,9 @@ impl Simulation {
                 if leg.stroke == Stroke::Power {
                     leg.contact = true;
                     leg.since_touchdown = 0.0;
+                    let s = &mut self.signals[i];
+                    (s.swinging, s.since_touchdown) = (false, 0.0);
+                    self.swinging &= !(1 << i);
                     // A new power stroke: where it will end scatters afresh.
                     let sd = self.scenario.variability * self.scenario.step.pep_scatter;
                     leg.pep_noise = sd * gauss(&mut self.noise[i]);
