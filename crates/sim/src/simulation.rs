@@ -54,7 +54,6 @@ pub struct LegState {
     pub th_aep: f64,
     pub th_pep: f64,
     pub since_touchdown: f64,
-    pub since_lift_off: f64,
     /// Fully extended in stance and waiting for a neighbour: dragged along the ground.
     pub dragging: bool,
     /// Held in stance by its load in this power stroke ([`EventKind::LoadHeld`]).
@@ -286,7 +285,6 @@ impl Simulation {
                 th_aep: plan.aep,
                 th_pep: plan.pep,
                 since_touchdown: 1e3,
-                since_lift_off: 1e3,
                 dragging: false,
                 load_held: false,
                 held: false,
@@ -721,7 +719,6 @@ impl Simulation {
         }
         for (leg, s) in self.legs.iter_mut().zip(&mut self.signals) {
             leg.since_touchdown += dt;
-            leg.since_lift_off += dt;
             s.since_touchdown = leg.since_touchdown;
         }
         self.step_index += 1;
@@ -1146,7 +1143,6 @@ fn lift_off(leg: &mut LegState) -> bool {
     if was_down {
         leg.contact = false;
         leg.lift_level = leg.pos.z;
-        leg.since_lift_off = 0.0;
     }
     was_down
 }
