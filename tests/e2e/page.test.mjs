@@ -307,18 +307,23 @@ for (const backend of ['webgpu', 'webgl']) {
       // The model's step in WebAssembly, timed where the page runs it but not with the page's
       // drawing, and natively in the same minutes: paused (a paused page with a still camera
       // draws no frame), a first call of the rounds of `carausius_sim::bench` that lets the
-      // software GPU (SwiftShader, on the same two cores) finish the last frame, then three
-      // calls in the page alternating with three native runs, the fastest round of each side
+      // software GPU (SwiftShader, on the same two cores) finish the last frame, then seven
+      // calls in the page alternating with seven native runs, the fastest round of each side
       // counting. (Timed at once after pausing, the WebGPU page's median round was 2–3 × its
-      // fastest; timed minutes apart, the two sides saw the machine at different speeds.)
+      // fastest. This machine's speed changes by up to half every few seconds, so sides timed
+      // apart see it at different speeds: one pair of calls gave ratios from 0.9 to 2.3 ×, the
+      // fastest of five on each side 1.25–1.38 ×.)
       await pause();
       await page.evaluate(() => window.wasmBindings.carausius_bench_step());
-      for (let i = 0; i < 3; i++) {
+      const pairs = [];
+      for (let i = 0; i < 7; i++) {
         const w = await page.evaluate(() => window.wasmBindings.carausius_bench_step());
         if (!wasm || w.fastest_ns < wasm.fastest_ns) wasm = w;
         const n = nativeStep();
         if (!native || n.fastest_ns < native.fastest_ns) native = n;
+        pairs.push(`${w.fastest_ns.toFixed(0)}/${n.fastest_ns.toFixed(0)}`);
       }
+      f.step_pairs_wasm_native_ns = pairs;
       f.wasm_step_ns = Number(wasm.fastest_ns.toFixed(1));
       f.wasm_step_median_ns = Number(wasm.median_ns.toFixed(1));
       assert.ok(wasm.fastest_ns > 0 && Number.isFinite(wasm.fastest_ns), `wasm step ${wasm.fastest_ns} ns`);
