@@ -5,12 +5,12 @@
 use std::collections::BTreeMap;
 use std::io::Write;
 use std::path::PathBuf;
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 use carausius_plot::{Figure, SweepPoint};
 use carausius_sim::sweep::{self, SweepRun};
 use carausius_sim::{GaitMetrics, Scenario, Terrain};
 use indicatif::{ProgressBar, ProgressStyle};
-use rayon::prelude::*;
 
 use crate::Failure;
 use crate::args::{self, ScenarioArgs};
@@ -245,10 +245,11 @@ pub fn run(a: SweepArgs) -> Result<(), Failure> {
     let total = a.speeds.0.len() * per_speed;
     let settle = a.settle.min(base.duration);
     let duration = base.duration;
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(a.jobs.unwrap_or(0))
-        .build()
-        .map_err(|e| Failure::Io(format!("no thread pool: {e}")))?;
+    let threads = a
+        .jobs
+        .filter(|&n| n > 0)
+        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
+        .min(total.max(1));
     let mut out: Box<dyn Write> = if a.out.as_os_str() == "-" {
         Box::new(std::io::stdout().lock())
     } else {
@@ -268,13 +269,24 @@ pub fn run(a: SweepArgs) -> Result<(), Failure> {
     let (tx, rx) = std::sync::mpsc::sync_channel::<(usize, Row)>(64);
     let speeds = a.speeds.0.clone();
     let vary = a.vary.clone();
-    let mut points = Vec::with_capacity(total);
-    let mut cells: Vec<Cell> = Vec::with_capacity(total);
+    // The figures need every run's measures; without them only the rows are kept, while they
+    // wait their turn, so memory does not grow with the length of the sweep.
+    let (keep_points, keep_cells) = (a.svg.is_some(), a.table.is_some() || a.map.is_some());
+    let mut points = Vec::with_capacity(if keep_points { total } else { 0 });
+    let mut cells: Vec<Cell> = Vec::with_capacity(if keep_cells { total } else { 0 });
     let mut write_error = None;
+    // Each worker takes the next run in the grid's order, so runs finish nearly in order.
+    let next_run = AtomicUsize::new(0);
     std::thread::scope(|scope| {
-        scope.spawn(move || {
-            pool.install(|| {
-                (0..total).into_par_iter().for_each_with(tx, |tx, i| {
+        for _ in 0..threads {
+            let tx = tx.clone();
+            let (base, speeds, vary, next_run) = (&base, &speeds, &vary, &next_run);
+            scope.spawn(move || {
+                loop {
+                    let i = next_run.fetch_add(1, Ordering::Relaxed);
+                    if i >= total {
+                        break;
+                    }
                     let mut s = base.clone();
                     let speed = speeds[i / per_speed];
                     let label = vary
@@ -287,12 +299,15 @@ pub fn run(a: SweepArgs) -> Result<(), Failure> {
                         link: carausius_sim::link::encode(&sweep::at_speed(&s, speed)),
                         metrics,
                     };
-                    let _ = tx.send((i, row));
-                });
+                    if tx.send((i, row)).is_err() {
+                        break;
+                    }
+                }
             });
-        });
-        // Rows arrive out of order; they are written in order, holding back only the few that
-        // arrive early, so memory does not grow with the length of the sweep.
+        }
+        drop(tx);
+        // Rows arrive nearly in order; they are written in order, holding back only the few
+        // that arrive early, so memory does not grow with the length of the sweep.
         let mut pending = BTreeMap::new();
         let mut next = 0;
         for (i, row) in rx {
@@ -302,13 +317,19 @@ pub fn run(a: SweepArgs) -> Result<(), Failure> {
                 if write_error.is_none() {
                     write_error = out.write_all(csv_row(next, &row).as_bytes()).err();
                 }
-                if let Ok(m) = &row.metrics {
+                if let Ok(m) = &row.metrics
+                    && keep_cells
+                {
                     cells.push(Cell {
                         speed_index: next / per_speed,
                         row: next % per_speed,
                         label: row.label.clone(),
                         metrics: m.clone(),
                     });
+                }
+                if let Ok(m) = &row.metrics
+                    && keep_points
+                {
                     points.push(SweepPoint {
                         speed: row.speed,
                         group: row.label.clone(),
