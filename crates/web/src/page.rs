@@ -573,7 +573,7 @@ pub fn carausius_state() -> JsValue {
             first_insect_frame_ms: a.first_insect_frame,
             frame_ms_p95: p95,
             frames: frames.len(),
-            frames_drawn: a.view.as_ref().map_or(0, |v| v.drawn),
+            frames_drawn: a.view.as_ref().map_or(0, |v| v.frames_drawn),
             metrics: a.session.metrics(),
             held: a.session.held().iter().map(|l| l.name()).collect(),
             fingerprint: a.session.fingerprint().map(|f| format!("{f:016x}")),

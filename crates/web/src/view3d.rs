@@ -22,7 +22,7 @@ pub struct View3d {
     /// the GPU (and, with software rendering, the CPU) idle.
     shown: Option<(Scene, Camera, (u32, u32))>,
     /// Frames drawn since the view was made.
-    pub drawn: u64,
+    pub frames_drawn: u64,
 }
 
 impl View3d {
@@ -86,7 +86,7 @@ impl View3d {
             camera: Camera::default(),
             framed: false,
             shown: None,
-            drawn: 0,
+            frames_drawn: 0,
         })
     }
 
@@ -150,7 +150,7 @@ impl View3d {
             .render(&view, size.0, size.1, scene, &self.camera);
         self.renderer.queue.present(frame);
         self.shown = Some((scene.clone(), self.camera, size));
-        self.drawn += 1;
+        self.frames_drawn += 1;
     }
 
     /// Size of the drawing buffer in CSS pixels' terms: (width, height) of what the user sees.
