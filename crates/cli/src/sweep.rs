@@ -317,26 +317,24 @@ pub fn run(a: SweepArgs) -> Result<(), Failure> {
                 if write_error.is_none() {
                     write_error = out.write_all(csv_row(next, &row).as_bytes()).err();
                 }
-                if let Ok(m) = &row.metrics
-                    && keep_cells
-                {
-                    cells.push(Cell {
-                        speed_index: next / per_speed,
-                        row: next % per_speed,
-                        label: row.label.clone(),
-                        metrics: m.clone(),
-                    });
-                }
-                if let Ok(m) = &row.metrics
-                    && keep_points
-                {
-                    points.push(SweepPoint {
-                        speed: row.speed,
-                        group: row.label.clone(),
-                        swing: m.swing_duration,
-                        stance: m.stance_duration,
-                        tcs: m.tcs,
-                    });
+                if let Ok(m) = &row.metrics {
+                    if keep_cells {
+                        cells.push(Cell {
+                            speed_index: next / per_speed,
+                            row: next % per_speed,
+                            label: row.label.clone(),
+                            metrics: m.clone(),
+                        });
+                    }
+                    if keep_points {
+                        points.push(SweepPoint {
+                            speed: row.speed,
+                            group: row.label.clone(),
+                            swing: m.swing_duration,
+                            stance: m.stance_duration,
+                            tcs: m.tcs,
+                        });
+                    }
                 }
                 next += 1;
             }

@@ -1,13 +1,9 @@
 //! The `carausius` binary as a user runs it.
 
-use std::process::{Command, Output};
+use std::process::Output;
 
-fn carausius(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_carausius"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
+mod support;
+use support::carausius;
 
 fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()

@@ -10,19 +10,11 @@
 
 #![cfg(unix)]
 
-use std::process::Command;
-
-use nix::sys::resource::{UsageWho, getrusage};
+mod support;
+use support::children_peak_kb;
 
 /// Short runs of each kind: the largest peak of ten is near the top of the noise.
 const SHORT_REPEATS: usize = 5;
-
-/// Peak resident size of every child waited for so far, KB.
-fn children_peak_kb() -> i64 {
-    getrusage(UsageWho::RUSAGE_CHILDREN)
-        .expect("getrusage")
-        .max_rss()
-}
 
 /// Runs the binary for `duration` s, with or without the CSV, to its end.
 fn run(duration: &str, csv: bool) {
@@ -30,15 +22,7 @@ fn run(duration: &str, csv: bool) {
     if csv {
         args.extend(["--csv", "/dev/null", "--sample", "0.01"]);
     }
-    let out = Command::new(env!("CARGO_BIN_EXE_carausius"))
-        .args(&args)
-        .output()
-        .expect("the binary runs");
-    assert!(
-        out.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    support::succeeds(&args);
 }
 
 #[test]

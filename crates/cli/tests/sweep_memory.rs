@@ -8,21 +8,14 @@
 
 #![cfg(unix)]
 
-use std::process::Command;
-
-use nix::sys::resource::{UsageWho, getrusage};
+mod support;
+use support::children_peak_kb;
 
 /// Short sweeps: the largest peak of five is near the top of the noise.
 const SHORT_REPEATS: usize = 5;
 
-/// Peak resident size of every child waited for so far, KB.
-fn children_peak_kb() -> i64 {
-    getrusage(UsageWho::RUSAGE_CHILDREN)
-        .expect("getrusage")
-        .max_rss()
-}
-
-/// A sweep of `speeds` speeds × 10 seeds, 8 s walked each (measured from 3 s), on two threads, rows to nowhere.
+/// A sweep of `speeds` speeds × 10 seeds, 8 s walked each (measured from 3 s), on two
+/// threads, rows to nowhere.
 fn sweep(speeds: usize) {
     let range = format!("10:100:{speeds}");
     let args = [
@@ -40,15 +33,7 @@ fn sweep(speeds: usize) {
         "--out",
         "/dev/null",
     ];
-    let out = Command::new(env!("CARGO_BIN_EXE_carausius"))
-        .args(args)
-        .output()
-        .expect("the binary runs");
-    assert!(
-        out.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    support::succeeds(&args);
 }
 
 #[test]
