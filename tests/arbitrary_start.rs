@@ -457,7 +457,8 @@ fn random_and_contralateral_equal_starts_recover_at_every_5_mm_per_s() {
 /// `CARAUSIUS_TUNE_SPEEDS` (default 10,15,20,50,55), from seed `CARAUSIUS_TUNE_FIRST_SEED`
 /// (4000 and up; default 4000). `CARAUSIUS_TUNE_FAILURES` lists each failed start, with the
 /// kind of its pattern ([`kind`]); set to `steps`, also its step pattern ([`step_pattern`]:
-/// each cycle's lift-offs as phases, against the default run's). Run with
+/// each cycle's lift-offs as phases, against the default run's). Each speed's line and the
+/// total also give the periods late summed over the starts (see `LATENESS_CAP`). Run with
 /// `cargo test --release -p carausius-tests --test arbitrary_start -- --ignored --nocapture`.
 #[test]
 #[ignore]
@@ -466,7 +467,7 @@ fn tune_on_other_seeds() {
         .map(|s| serde_json::from_str(&s).expect("CARAUSIUS_TUNE is a JSON object"))
         .unwrap_or(serde_json::json!({}));
     let speeds = std::env::var("CARAUSIUS_TUNE_SPEEDS").unwrap_or("10,15,20,50,55".into());
-    let (mut good, mut abnormal) = (0, 0);
+    let (mut good, mut abnormal, mut lateness) = (0, 0, 0);
     for v in speeds
         .split(',')
         .map(|v| v.trim().parse::<f64>().expect("a speed"))
@@ -531,8 +532,20 @@ fn tune_on_other_seeds() {
             })
             .max()
             .unwrap_or(0);
+        // Periods late summed over the starts, each at most `LATENESS_CAP` (an abnormal start
+        // counts as the cap): a measure of how fast starts come back that moves with every
+        // start, not only with the few that fail.
+        let periods_late: usize = all
+            .iter()
+            .map(|o| match &o.2 {
+                Ok(e) | Err(Failure::Pattern(e, _)) => {
+                    e.periods.map_or(LATENESS_CAP, |k| k.min(LATENESS_CAP))
+                }
+                Err(Failure::Abnormal(..) | Failure::Lasting(_)) => LATENESS_CAP,
+            })
+            .sum();
         eprintln!(
-            "{v:5} mm/s: {ok} of {} back, {bad} abnormal, worst phase error {:.3}, latest {late} periods late",
+            "{v:5} mm/s: {ok} of {} back, {bad} abnormal, worst phase error {:.3}, latest {late} periods late, {periods_late} periods late in all",
             all.len(),
             worst_phase_error(&all)
         );
@@ -558,9 +571,13 @@ fn tune_on_other_seeds() {
         }
         good += ok;
         abnormal += bad;
+        lateness += periods_late;
     }
-    eprintln!("total: {good} back, {abnormal} abnormal");
+    eprintln!("total: {good} back, {abnormal} abnormal, {lateness} periods late in all");
 }
+
+/// The most periods late one start adds to `tune_on_other_seeds`'s sum.
+const LATENESS_CAP: usize = 20;
 
 /// The largest phase error of the starts whose coordination was normal.
 fn worst_phase_error(all: &[(StartPosture, u64, Result<Errors, Failure>)]) -> f64 {
