@@ -65,6 +65,18 @@ pub struct LegState {
     pub aep_noise: f64,
     /// Where the tarsus stands, or stood at its last lift-off (rule 4's target), body x.
     pub foothold: f64,
+    /// Where the tarsus lifted off at the end of its last power stroke, body x (+∞ before its
+    /// first lift-off): with its thPEP, the end of the stroke its progress is read against
+    /// ([`crate::coordination::stance_progress`]).
+    pub last_pep: f64,
+}
+
+impl LegState {
+    /// Its progress through its power stroke, as rule 3 reads it
+    /// ([`crate::coordination::stance_progress`]).
+    fn progress(&self) -> f64 {
+        crate::coordination::stance_progress(self.pos.x, self.th_aep, self.th_pep, self.last_pep)
+    }
 }
 
 /// What happened to a leg during a step.
@@ -291,6 +303,7 @@ impl Simulation {
                 pep_noise: vary * s.step.pep_scatter * gauss(&mut noise[l.index()]),
                 aep_noise: vary * s.step.aep_scatter * gauss(&mut noise[l.index()]),
                 foothold: pos.x,
+                last_pep: f64::INFINITY,
             }
         });
         let mut sim = Simulation {
@@ -619,7 +632,7 @@ impl Simulation {
         Signal {
             swinging: !leg.contact,
             since_touchdown: leg.since_touchdown,
-            progress: crate::coordination::stance_progress(leg.pos.x, leg.th_aep, leg.th_pep),
+            progress: leg.progress(),
             pep: plan.pep,
             foothold: leg.foothold,
         }
@@ -679,7 +692,7 @@ impl Simulation {
             // its plan's thPEP change only outside the legs' steps).
             let (leg, s) = (&self.legs[i], &mut self.signals[i]);
             s.swinging = !leg.contact;
-            s.progress = crate::coordination::stance_progress(leg.pos.x, leg.th_aep, leg.th_pep);
+            s.progress = leg.progress();
             s.foothold = leg.foothold;
             swinging = (swinging & !(1 << i)) | ((s.swinging as u8) << i);
         }
@@ -870,6 +883,8 @@ impl Simulation {
             leg.foothold = leg.pos.x;
         }
         if lifted {
+            // `foothold` is still where the tarsus last stood: the stroke's end.
+            leg.last_pep = leg.foothold;
             // A new return stroke: where it will end scatters afresh.
             let sd = self.scenario.variability * self.scenario.step.aep_scatter;
             leg.aep_noise = sd * gauss(&mut self.noise[i]);
