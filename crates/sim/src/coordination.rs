@@ -515,7 +515,10 @@ fn rule2_window(sig: &Signal, delay: f64, end: f64) -> f64 {
 /// forms on the last lift-off alone fail at 5–25 mm/s (all three are perfect or nearly so
 /// above).
 pub fn stance_progress(x: f64, th_aep: f64, th_pep: f64, last_pep: f64) -> f64 {
-    let span = th_aep - min(th_pep, last_pep);
+    // The further back of the two (`last_pep` is never NaN): a plain select, cheaper than
+    // `min`'s NaN test in the hot loop.
+    let end = if last_pep < th_pep { last_pep } else { th_pep };
+    let span = th_aep - end;
     if span > 0.0 {
         ((th_aep - x) / span).clamp(0.0, 1.0)
     } else {
