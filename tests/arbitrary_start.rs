@@ -296,7 +296,7 @@ fn speeds() -> impl Iterator<Item = f64> {
 /// still alternating with each other (3: L3 and R3 −0.11 to −0.34 at 40–65 mm/s), the
 /// middle and hind legs behind the front legs (60 mm/s), the left middle and hind legs
 /// behind (2, at 5 mm/s), once the right side against the left (35 mm/s). The test seeds, run once with
-/// this default: 1 with another pattern of 1,200 (random 14 at 50 mm/s, both hind legs a step
+/// that default: 1 with another pattern of 1,200 (random 14 at 50 mm/s, both hind legs a step
 /// off, 5 periods late), none abnormal, 4 with a cycle past 0.1.
 ///
 /// Before, with its onset at 0.14 (from the first random search): on the same tuning seeds
@@ -356,6 +356,18 @@ fn speeds() -> impl Iterator<Item = f64> {
 /// - contralateral rule 2's lag 6 mm: 24, 2 (2); 10 mm: 7, 2.
 ///
 /// None had fewer starts with another pattern and none abnormal.
+///
+/// Since rule 3 reads the sender's progress against the further back of its thPEP and its last
+/// lift-off (`coordination::stance_progress`: the cascade down a side that held the
+/// front-leg-first pattern is cut; chosen on the fresh seeds 20000–21059, checked on
+/// 22000–22059 and 19000–19059, the table there), with the same criteria: on 20000–23059 and
+/// 19000–19059 (6,000 starts) 8 with another pattern (the default before: 31, 3 of them
+/// abnormal), none abnormal, the latest 3 periods late; on 16000–18059 4 (before: 10, and one
+/// lasting). What is left is at the slow end: of these 12 in 9,600, 8 at 5 mm/s, most near the
+/// bound (one hind leg 0.10–0.18 off), where the default before had none on 20000–23059 and
+/// 19000–19059. The test seeds, run once with
+/// it: 2 with another pattern of 1,200 (random 12 and 20 at 5 mm/s, near the bound, 1 period
+/// late), none abnormal, 6 with a cycle past 0.1.
 const PATTERN_ONE_IN: u64 = 200;
 
 /// See `PATTERN_ONE_IN`: the latest of the tuning seeds 12000–15059 (random 15041 at
