@@ -287,7 +287,16 @@ fn speeds() -> impl Iterator<Item = f64> {
 ///
 /// So the "within five steps and over the three periods after them, for every start"
 /// is met for the coordination (no abnormal start) but not quite for the step pattern; these
-/// are the figures. Since contralateral rule 3's drive grows over the sender's whole power
+/// are the figures. Now, with rule 3 reading the sender's progress against the further back
+/// of its thPEP and its last lift-off (`coordination::stance_progress`): on the tuning seeds
+/// 16000–23059 (9,600 starts, eight sets) 12 with another pattern in the window, none
+/// abnormal, the latest 3 periods late, at worst 4 of a set's 1,200 (16000–16059: 0,
+/// 17000: 4, 18000: 0, 19000: 2, 20000: 1, 21000: 1, 22000: 3, 23000: 1); 8 of the 12 at
+/// 5 mm/s, most near the bound. This bound, one in 300, is that worst set's rate; it was one
+/// in 200 before (the worst set then 6 of 1,200). The test seeds: 2 of 1,200 (random 12 and 20
+/// at 5 mm/s, 1 period late). The history follows.
+///
+/// Since contralateral rule 3's drive grows over the sender's whole power
 /// stroke (`Coordination::rule3_contra_onset` 0, chosen on the tuning seeds 12000–15059 as
 /// in `tune_on_other_seeds`, 4,800 starts), there: 15 starts with another pattern in the
 /// window, none abnormal, the latest 5 periods late (at worst 6 of one set's 1,200, and
@@ -368,15 +377,17 @@ fn speeds() -> impl Iterator<Item = f64> {
 /// 19000–19059. The test seeds, run once with
 /// it: 2 with another pattern of 1,200 (random 12 and 20 at 5 mm/s, near the bound, 1 period
 /// late), none abnormal, 6 with a cycle past 0.1.
-const PATTERN_ONE_IN: u64 = 200;
+const PATTERN_ONE_IN: u64 = 300;
 
-/// See `PATTERN_ONE_IN`: the latest of the tuning seeds 12000–15059 (random 15041 at
-/// 5 mm/s) with the present default, as of the test seeds. (Before it, 5 was the worst of
-/// the older tuning seeds and one more; the fresh seeds then had starts 8 and 10 late.)
-const LATE_PERIODS: usize = 5;
+/// See `PATTERN_ONE_IN`: the latest of the tuning seeds 16000–23059 with the present default
+/// (3 periods, at 5 and 10 mm/s in 17000–17059 and at 5 mm/s in 20000–20059); the test seeds'
+/// latest is 1. It was 5 before: the latest of the tuning seeds 12000–15059 (random 15041 at
+/// 5 mm/s) with the default then, as of the test seeds (random 14 at 50 mm/s).
+const LATE_PERIODS: usize = 3;
 
 /// At every speed at least this fraction of the starts has the default pattern in the
-/// window (tuning seeds 12000–15059: at worst 57 of 60; test seeds: 59 of 60).
+/// window (tuning seeds 16000–23059: at worst 57 of 60, at 5 mm/s; test seeds: 58 of 60,
+/// at 5 mm/s).
 const BACK_AT_EVERY_SPEED: f64 = 0.95;
 
 #[test]
