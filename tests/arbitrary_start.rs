@@ -187,6 +187,20 @@ fn outcomes_from(
     base: carausius_sim::Scenario,
     first_seed: u64,
 ) -> Vec<(StartPosture, u64, Result<Errors, Failure>)> {
+    let seeds = |n: u64| first_seed..first_seed + n;
+    let starts = seeds(RANDOM_STARTS)
+        .map(|seed| (StartPosture::Random, seed))
+        .chain(seeds(EQUAL_STARTS).map(|seed| (StartPosture::ContralateralEqual, seed)));
+    outcomes_of(base, first_seed, starts)
+}
+
+/// These starts (posture, seed; the seeds within `RANDOM_STARTS` of `first_seed`) from
+/// scenario `base`.
+fn outcomes_of(
+    base: carausius_sim::Scenario,
+    first_seed: u64,
+    starts: impl Iterator<Item = (StartPosture, u64)>,
+) -> Vec<(StartPosture, u64, Result<Errors, Failure>)> {
     // The default run of the same legs: the seed draws each leg's own step length and its
     // step-to-step scatter as well as the start, so each start is held against the default
     // start with its own seed.
@@ -197,10 +211,6 @@ fn outcomes_from(
             signature(&record(&s), 15.0)
         })
         .collect();
-    let seeds = |n: u64| first_seed..first_seed + n;
-    let starts = seeds(RANDOM_STARTS)
-        .map(|seed| (StartPosture::Random, seed))
-        .chain(seeds(EQUAL_STARTS).map(|seed| (StartPosture::ContralateralEqual, seed)));
     starts
         .map(|(start, seed)| {
             let s = start_scenario(&base, &start, seed);
@@ -294,7 +304,13 @@ fn speeds() -> impl Iterator<Item = f64> {
 /// 17000: 4, 18000: 0, 19000: 2, 20000: 1, 21000: 1, 22000: 3, 23000: 1); 8 of the 12 at
 /// 5 mm/s, most near the bound. This bound, one in 300, is that worst set's rate; it was one
 /// in 200 before (the worst set then 6 of 1,200). The test seeds: 2 of 1,200 (random 12 and 20
-/// at 5 mm/s, 1 period late). The history follows.
+/// at 5 mm/s, 1 period late). At 5 mm/s that is the criteria's own floor: the default start
+/// itself, held to the same criteria (`tune_on_other_seeds` with
+/// `CARAUSIUS_TUNE_DEFAULT_STARTS`, 50 seeds per speed on 17000 and 20000–23000), fails them 5
+/// times in 5,000, all at 5 mm/s (5 of 250, up to 3 periods late; the step-to-step variability
+/// alone carries a leg's phase over three periods past 0.1), and the random and
+/// contralateral-equal starts at 5 mm/s of the same sets 6 of 300: the same rate. The history
+/// follows.
 ///
 /// Since contralateral rule 3's drive grows over the sender's whole power
 /// stroke (`Coordination::rule3_contra_onset` 0, chosen on the tuning seeds 12000–15059 as
@@ -481,7 +497,9 @@ fn random_and_contralateral_equal_starts_recover_at_every_5_mm_per_s() {
 /// (4000 and up; default 4000). `CARAUSIUS_TUNE_FAILURES` lists each failed start, with the
 /// kind of its pattern ([`kind`]); set to `steps`, also its step pattern ([`step_pattern`]:
 /// each cycle's lift-offs as phases, against the default run's). Each speed's line and the
-/// total also give the periods late summed over the starts (see `LATENESS_CAP`). Run with
+/// total also give the periods late summed over the starts (see `LATENESS_CAP`). With
+/// `CARAUSIUS_TUNE_DEFAULT_STARTS` set, the starts are the default start of each seed instead.
+/// Run with
 /// `cargo test --release -p carausius-tests --test arbitrary_start -- --ignored --nocapture`.
 #[test]
 #[ignore]
@@ -539,7 +557,19 @@ fn tune_on_other_seeds() {
             assert!(first >= 4000, "the tuning seeds start at 4000");
             first
         });
-        let all = outcomes_from(base.clone(), first);
+        // With `CARAUSIUS_TUNE_DEFAULT_STARTS`, the default start of each seed instead, held
+        // to the same criteria: how often the step-to-step variability alone takes a start
+        // that needs no recovery past them (the criteria's own floor).
+        let all = if std::env::var_os("CARAUSIUS_TUNE_DEFAULT_STARTS").is_some() {
+            let seeds = first..first + RANDOM_STARTS;
+            outcomes_of(
+                base.clone(),
+                first,
+                seeds.map(|seed| (StartPosture::Default, seed)),
+            )
+        } else {
+            outcomes_from(base.clone(), first)
+        };
         let ok = all.iter().filter(|o| o.2.is_ok()).count();
         let bad = all
             .iter()
