@@ -301,10 +301,13 @@ fn speeds() -> impl Iterator<Item = f64> {
 /// of its thPEP and its last lift-off (`coordination::stance_progress`): on the tuning seeds
 /// 16000–23059 (9,600 starts, eight sets) 12 with another pattern in the window, none
 /// abnormal, the latest 3 periods late, at worst 4 of a set's 1,200 (16000–16059: 0,
-/// 17000: 4, 18000: 0, 19000: 2, 20000: 1, 21000: 1, 22000: 3, 23000: 1); 8 of the 12 at
-/// 5 mm/s, most near the bound. This bound, one in 300, is that worst set's rate; it was one
-/// in 200 before (the worst set then 6 of 1,200). The test seeds: 2 of 1,200 (random 12 and 20
-/// at 5 mm/s, 1 period late). At 5 mm/s that is the criteria's own floor: the default start
+/// 17000: 4, 18000: 0, 19000: 2, 20000: 1, 21000: 1, 22000: 3, 23000: 1; the form chosen on
+/// 20000–21059, checked on 22000–22059 and 19000–19059, the table there; the default before
+/// had 42 on these sets, 4 of them abnormal, one of those lasting, and random 20034 at 30 mm/s
+/// walking front leg first to the end of the run); 8 of the 12 at 5 mm/s, most near
+/// the bound (one hind leg 0.10–0.18 off). This bound, one in 300, is that worst set's rate; it was one
+/// in 200 before (the worst set then 6 of 1,200). The test seeds, run once: 2 of 1,200 (random
+/// 12 and 20 at 5 mm/s, 1 period late), none abnormal, 6 with a cycle past 0.1. At 5 mm/s that is the criteria's own floor: the default start
 /// itself, held to the same criteria (`tune_on_other_seeds` with
 /// `CARAUSIUS_TUNE_DEFAULT_STARTS`, 50 seeds per speed on 17000 and 20000–23000), fails them 5
 /// times in 5,000, all at 5 mm/s (5 of 250, up to 3 periods late; the step-to-step variability
@@ -381,18 +384,6 @@ fn speeds() -> impl Iterator<Item = f64> {
 /// - contralateral rule 2's lag 6 mm: 24, 2 (2); 10 mm: 7, 2.
 ///
 /// None had fewer starts with another pattern and none abnormal.
-///
-/// Since rule 3 reads the sender's progress against the further back of its thPEP and its last
-/// lift-off (`coordination::stance_progress`: the cascade down a side that held the
-/// front-leg-first pattern is cut; chosen on the fresh seeds 20000–21059, checked on
-/// 22000–22059 and 19000–19059, the table there), with the same criteria: on 20000–23059 and
-/// 19000–19059 (6,000 starts) 8 with another pattern (the default before: 31, 3 of them
-/// abnormal), none abnormal, the latest 3 periods late; on 16000–18059 4 (before: 10, and one
-/// lasting). What is left is at the slow end: of these 12 in 9,600, 8 at 5 mm/s, most near the
-/// bound (one hind leg 0.10–0.18 off), where the default before had none on 20000–23059 and
-/// 19000–19059. The test seeds, run once with
-/// it: 2 with another pattern of 1,200 (random 12 and 20 at 5 mm/s, near the bound, 1 period
-/// late), none abnormal, 6 with a cycle past 0.1.
 const PATTERN_ONE_IN: u64 = 300;
 
 /// See `PATTERN_ONE_IN`: the latest of the tuning seeds 16000–23059 with the present default
