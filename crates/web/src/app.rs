@@ -392,7 +392,7 @@ impl Page {
                 self.framed_b = self.class.b.is_some();
                 view.reframe();
             }
-            view.draw(&scene);
+            view.draw(scene);
             if self.first_insect_frame.is_none() {
                 self.first_insect_frame = Some(now_ms());
             }

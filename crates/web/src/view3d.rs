@@ -115,8 +115,8 @@ impl View3d {
         }
     }
 
-    /// Draws one frame of `scene`.
-    pub fn draw(&mut self, scene: &Scene) {
+    /// Draws one frame of `scene`, and keeps it as what the canvas shows.
+    pub fn draw(&mut self, scene: Scene) {
         self.fit();
         self.camera.track(scene.focus);
         if !self.framed {
@@ -127,7 +127,7 @@ impl View3d {
         }
         let size = (self.config.width, self.config.height);
         if let Some((scene_shown, camera_shown, size_shown)) = &self.shown
-            && scene_shown == scene
+            && *scene_shown == scene
             && *camera_shown == self.camera
             && *size_shown == size
         {
@@ -147,9 +147,9 @@ impl View3d {
         };
         let view = frame.texture.create_view(&Default::default());
         self.renderer
-            .render(&view, size.0, size.1, scene, &self.camera);
+            .render(&view, size.0, size.1, &scene, &self.camera);
         self.renderer.queue.present(frame);
-        self.shown = Some((scene.clone(), self.camera, size));
+        self.shown = Some((scene, self.camera, size));
         self.frames_drawn += 1;
     }
 
