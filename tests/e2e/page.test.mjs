@@ -12,7 +12,7 @@ import path from 'node:path';
 import zlib from 'node:zlib';
 import { fileURLToPath } from 'node:url';
 import { dist, serveDist } from './serve.mjs';
-import { open as openPage, frames, patience, throttle } from './browser.mjs';
+import { open as openPage, frames, patience } from './browser.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const artifacts = path.join(here, 'artifacts');
@@ -687,48 +687,42 @@ for (const backend of ['webgpu', 'webgl']) {
   });
 }
 
-// A speed test by design, and load-sensitive: what explaining costs per frame grows as the frames
-// get slower (a slower frame simulates more and redraws the timeline more often), so with the
-// main thread 4 to 6 times slower it costs 1.3 to 1.8 times, not at most 1.2. In the
-// slow-machine mode it runs and reports, as a "todo" that does not fail the suite.
-const speedTest = { todo: throttle > 1 && `a speed test by design, at CPU throttling ${throttle}` };
-
+// A speed test by design. Each round is the same work: 60 frames (a simulated second at 1×, 60
+// frames per second) of the page's walk played afresh from t = 30 s, run at once by
+// `carausius_bench_frames`, so the cost does not depend on the frame rate the machine manages
+// (in the slow-machine mode, at CPU throttling 4, it gave 0.95 on both backends). This
+// machine's speed still swings by half within a second, so rounds with and without the
+// explanation alternate (off-on, on-off, …) and the cost is the median of 21 adjacent pairs'
+// ratios.
 for (const backend of ['webgpu', 'webgl']) {
-  test(`${backend}: frame budget: what explains the walk costs at most a fifth more main-thread time per frame`, speedTest, async () => {
-    const { browser, page, state } = await open(backend);
+  test(`${backend}: frame budget: what explains the walk costs at most a fifth more main-thread time per frame`, async () => {
+    const { browser, page } = await open(backend);
     try {
-      // The mean over 2 s and at least 20 frames (a slow machine draws fewer frames in 2 s),
-      // after 2 s and as many frames of warming up.
-      const atLeast = (n) => until(page, (n) => window.wasmBindings.carausius_state().frames >= n, n);
-      const measure = async (on) => {
-        await page.evaluate((x) => window.wasmBindings.carausius_explain_drawing(x), on);
-        await page.waitForTimeout(2000);
-        await atLeast(20);
-        const s = await state();
-        return { mean: s.frame_mean_ms.reduce((a, b) => a + b, 0), parts: s.frame_mean_ms, p95: s.frame_ms_p95, frames: s.frames };
-      };
-      await page.waitForTimeout(2000);
-      await atLeast(20);
-      // Six pairs, each measured back to back in turns (off then on, on then off), so that both
-      // of a pair see the same walk and the same machine load; the cost is the median of the
-      // pairs' ratios, so that a stretch of load from another process does not decide.
+      // Paused, so that the page's own frames leave the main thread and the GPU idle between
+      // rounds.
+      await page.click('#play');
+      await frames(page, 5);
+      const round = (on) => page.evaluate((on) => window.wasmBindings.carausius_bench_frames(30, 60, on), on);
+      await round(true);
       const pairs = [];
-      for (let k = 0; k < 6; k++) {
+      for (let k = 0; k < 21; k++) {
         const m = {};
-        for (const on of k % 2 ? [true, false] : [false, true]) m[on] = await measure(on);
+        for (const on of k % 2 ? [true, false] : [false, true]) m[on] = await round(on);
         pairs.push([m[false], m[true]]);
       }
-      const median = (xs) => { const v = [...xs].sort((a, b) => a - b); return (v[2] + v[3]) / 2; };
-      const ratios = pairs.map(([o, w]) => w.mean / o.mean);
-      const off = median(pairs.map(([o]) => o.mean)), ratio = median(ratios), on = ratio * off;
-      const [off1, on1] = pairs[0];
+      const sum = (parts) => parts.reduce((a, b) => a + b, 0);
+      const median = (xs) => [...xs].sort((a, b) => a - b)[(xs.length - 1) / 2];
+      const ratios = pairs.map(([o, w]) => sum(w) / sum(o));
+      const ratio = median(ratios), off = median(pairs.map(([o]) => sum(o)));
+      const middle = pairs[ratios.indexOf(ratio)];
+      const fixed = (xs) => xs.map((v) => Number(v.toFixed(2)));
       figures[`frame_budget_${backend}`] = {
-        without_ms: Number(off.toFixed(2)), with_ms: Number(on.toFixed(2)),
-        parts_without: off1.parts.map((v) => Number(v.toFixed(2))), parts_with: on1.parts.map((v) => Number(v.toFixed(2))),
+        without_ms: Number(off.toFixed(2)), with_ms: Number((ratio * off).toFixed(2)),
+        parts_without: fixed(middle[0]), parts_with: fixed(middle[1]),
         ratio: Number(ratio.toFixed(3)),
-        ratios: ratios.map((r) => Number(r.toFixed(3))),
+        ratios_range: fixed([Math.min(...ratios), Math.max(...ratios)]),
       };
-      assert.ok(on <= 1.2 * off, `main-thread ms per frame: ${off.toFixed(2)} without, ${on.toFixed(2)} with (ratios ${figures[`frame_budget_${backend}`].ratios})`);
+      assert.ok(ratio <= 1.2, `main-thread ms per frame: ${off.toFixed(2)} without, ratio ${ratio.toFixed(3)} with (pairs ${fixed(ratios)})`);
     } finally { await browser.close(); }
   });
 }

@@ -237,6 +237,42 @@ impl Page {
         }
     }
 
+    /// Runs `frames` animation frames at once, as at 60 frames per second of real time, of the
+    /// page's walk (its link) played afresh from simulated time `t0`, with or without what
+    /// explains the walk, and gives their mean main-thread ms per frame `[simulating, drawing
+    /// in 3D, the rest]`: the frame budget's measure (at most a minute of frames). Every call
+    /// does the same work, whatever frame rate the machine manages; the walk on screen is kept
+    /// as it was.
+    pub fn time_frames(&mut self, t0: f64, frames: u32, explain: bool) -> [f64; 3] {
+        let mut fresh = Session::from_link(&self.session.link());
+        fresh.run_to(if t0.is_finite() { t0.max(0.0) } else { 0.0 });
+        fresh.apply(Command::Play);
+        let kept = std::mem::replace(&mut self.session, fresh);
+        let b = self.class.b.take();
+        let explained = std::mem::replace(&mut self.explain_drawing, explain);
+        self.next_plot = 0;
+        self.last_plot_t = f64::NEG_INFINITY;
+        self.last_timeline_t = f64::NEG_INFINITY;
+        self.frame_parts = [0.0; 4];
+        let start = now_ms();
+        self.last_frame = Some(start);
+        for k in 1..=frames.min(3600) {
+            self.frame(start + f64::from(k) * 1000.0 / 60.0);
+        }
+        let [sim, view, rest, n] = std::mem::take(&mut self.frame_parts);
+        let n = n.max(1.0);
+        self.session = kept;
+        self.class.b = b;
+        self.explain_drawing = explained;
+        self.last_frame = None;
+        // What is shown is compared by value with the walk's state, but for the revision
+        // counters: the walk kept is shown again whole on the next frame.
+        self.shown_revision = None;
+        self.link_written = None;
+        self.last_plot_t = f64::NEG_INFINITY;
+        [sim / n, view / n, rest / n]
+    }
+
     /// Shows what changed in the session since it was last shown: controls, link, status,
     /// fingerprint, metrics, sweep, and the camera's view.
     pub fn show(&mut self) {

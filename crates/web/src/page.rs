@@ -645,16 +645,16 @@ pub fn carausius_show_insect(on: bool) {
     });
 }
 
-/// Draws with or without what explains the walk (support polygon, shadows, rule arrows, the
-/// margin and timeline plots), and starts the frame figures afresh: to measure what it costs.
+/// Benchmark: `frames` animation frames run at once, as at 60 per second, of the page's walk
+/// played afresh from simulated time `t0`, with or without what explains the walk (support
+/// polygon, shadows, rule arrows, the margin and timeline plots): the mean main-thread ms per
+/// frame `[simulating, drawing in 3D, the rest]`, or null before the page has started. The
+/// walk on screen is kept.
 #[wasm_bindgen]
-pub fn carausius_explain_drawing(on: bool) {
-    with_app(|a| {
-        a.explain_drawing = on;
-        a.next_plot = 0;
-        a.frame_parts = [0.0; 4];
-        a.frame_ms.clear();
-    });
+pub fn carausius_bench_frames(t0: f64, frames: u32, explain: bool) -> JsValue {
+    with_app(|a| serde_wasm_bindgen::to_value(&a.time_frames(t0, frames, explain)).ok())
+        .flatten()
+        .unwrap_or(JsValue::NULL)
 }
 
 /// Size of the WebAssembly memory, bytes (the page's heap figure).
