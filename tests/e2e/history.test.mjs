@@ -165,9 +165,13 @@ for (const backend of ['webgpu', 'webgl']) {
       s = await state();
       assert.equal(s.scrubbing, false);
       assert.equal(s.playing, true);
-      assert.ok(s.t >= from && s.t < from + 1, `going on from ${from}: ${s.t}`);
+      // From that moment (the status says which, as the run went on from it; how far it has
+      // walked since depends on how fast the machine draws its frames).
+      assert.ok(s.t >= from, `going on from ${from}: ${s.t}`);
       assert.ok(s.held.includes('R2'), 'the hold made before that moment stays');
-      assert.match(await page.textContent('#status'), /going on from t = /);
+      const status = await page.textContent('#status');
+      const said = Number(status.match(/going on from t = ([0-9.]+) s/)?.[1]);
+      assert.ok(Math.abs(said - from) <= 0.005, `going on from ${from}: ${status}`);
       await page.waitForFunction((t) => window.wasmBindings.carausius_state().t > t, s.t, { timeout: patience }).catch(() => {});
       assert.ok((await state()).t > s.t, 'walking on');
       assert.deepEqual(errors, [], 'no console errors');
