@@ -241,8 +241,8 @@ impl Page {
     /// page's walk (its link) played afresh from simulated time `t0`, with or without what
     /// explains the walk, and gives their mean main-thread ms per frame `[simulating, drawing
     /// in 3D, the rest]`: the frame budget's measure (at most a minute of frames). Every call
-    /// does the same work, whatever frame rate the machine manages; the walk on screen is kept
-    /// as it was.
+    /// does the same work, whatever frame rate the machine manages; the walk on screen, and the
+    /// figures of its frames, are kept as they were.
     pub fn time_frames(&mut self, t0: f64, frames: u32, explain: bool) -> [f64; 3] {
         let mut fresh = Session::from_link(&self.session.link());
         fresh.run_to(if t0.is_finite() { t0.max(0.0) } else { 0.0 });
@@ -253,13 +253,13 @@ impl Page {
         self.next_plot = 0;
         self.last_plot_t = f64::NEG_INFINITY;
         self.last_timeline_t = f64::NEG_INFINITY;
-        self.frame_parts = [0.0; 4];
+        let live_parts = std::mem::take(&mut self.frame_parts);
         let start = now_ms();
         self.last_frame = Some(start);
         for k in 1..=frames.min(3600) {
             self.frame(start + f64::from(k) * 1000.0 / 60.0);
         }
-        let [sim, view, rest, n] = std::mem::take(&mut self.frame_parts);
+        let [sim, view, rest, n] = std::mem::replace(&mut self.frame_parts, live_parts);
         let n = n.max(1.0);
         self.session = kept;
         self.class.b = b;
