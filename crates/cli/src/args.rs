@@ -40,7 +40,7 @@ pub struct ScenarioArgs {
     pub url: Option<String>,
     /// Which insect of a comparison's link (`v2&…&vs&v2&…`) to run: a or b.
     #[arg(long, value_name = "a|b", requires = "url", default_value = "a")]
-    pub side: carausius_session::compare::Side,
+    pub side: carausius_sim::link::Insect,
     /// Start from a preset: fig2, fig3a, fig3b, fig4a, fig4b, fig5, fig6, rule1-off,
     /// no-targeting, rough.
     #[arg(long, value_name = "ID", value_parser = preset)]
@@ -92,19 +92,15 @@ impl ScenarioArgs {
         let mut s = match &self.scenario {
             None if self.url.is_some() => {
                 let url = self.url.as_deref().unwrap_or_default();
-                let d =
-                    carausius_sim::link::decode(carausius_session::compare::side(url, self.side));
-                if !d.warnings.is_empty() {
-                    return Err(UsageError(format!("--url: {}", d.warnings.join("; "))));
-                }
-                d.scenario
+                carausius_sim::link::open(url, self.side)
+                    .map_err(|e| UsageError(format!("--url: {e}")))?
             }
             None if self.preset.is_some() => self.preset.clone().unwrap_or_default(),
             Some(path) => {
                 let text = std::fs::read_to_string(path).map_err(|e| {
                     UsageError(format!("--scenario: cannot read {}: {e}", path.display()))
                 })?;
-                serde_json::from_str(&text).map_err(|e| {
+                Scenario::from_json(&text).map_err(|e| {
                     UsageError(format!(
                         "--scenario: {} is not a scenario: {e}",
                         path.display()
@@ -176,20 +172,8 @@ pub fn duration(s: &str) -> Result<f64, String> {
     within(s, &controls::DURATION)
 }
 
-/// Time between trace samples, s.
-const SAMPLE_INTERVAL: controls::Control = controls::Control {
-    field: "",
-    key: "",
-    label: "sample interval",
-    unit: "s",
-    range: (0.001, 1.0),
-    default: 0.01,
-    step: 0.001,
-    reason: "",
-};
-
 pub fn sample_interval(s: &str) -> Result<f64, String> {
-    within(s, &SAMPLE_INTERVAL)
+    within(s, &controls::SAMPLE_INTERVAL)
 }
 
 pub fn non_negative_seconds(s: &str) -> Result<f64, String> {
@@ -203,15 +187,7 @@ pub fn non_negative_seconds(s: &str) -> Result<f64, String> {
 }
 
 pub fn preset(s: &str) -> Result<Scenario, String> {
-    carausius_sim::presets::find(s.trim())
-        .map(|p| (p.scenario)())
-        .ok_or_else(|| {
-            let ids: Vec<&str> = carausius_sim::presets::PRESETS
-                .iter()
-                .map(|p| p.id)
-                .collect();
-            format!("preset must be one of {}", ids.join(", "))
-        })
+    carausius_sim::presets::scenario(s)
 }
 
 pub fn start(s: &str) -> Result<StartPosture, String> {

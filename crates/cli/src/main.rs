@@ -22,10 +22,9 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand};
 
 use carausius_plot::{Figure, PathFrame};
-use carausius_sim::metrics::GaitAccumulator;
 use carausius_sim::simulation::StepEvent;
-use carausius_sim::trace::{self, FingerprintDigest, Sample};
-use carausius_sim::{LegId, Scenario, Simulation, Trace};
+use carausius_sim::trace::{self, Sample};
+use carausius_sim::{LegId, Scenario, StartError, Trace, stream};
 
 use args::{ScenarioArgs, UsageError};
 
@@ -140,6 +139,12 @@ pub(crate) enum Failure {
     Io(String),
 }
 
+impl From<StartError> for Failure {
+    fn from(e: StartError) -> Self {
+        Failure::Usage(UsageError::scenario(&e))
+    }
+}
+
 impl From<UsageError> for Failure {
     fn from(e: UsageError) -> Self {
         Failure::Usage(e)
@@ -191,64 +196,45 @@ fn run(a: RunArgs) -> Result<(), Failure> {
     }
     let settle = a
         .settle
-        .unwrap_or((scenario.duration / 4.0).min(5.0))
+        .unwrap_or(stream::default_settle(&scenario))
         .min(scenario.duration);
-    // The run is streamed: each sample goes to the CSV and the metrics as it is taken, and is
-    // kept only for the figures.
-    let mut sim = Simulation::new(&scenario).map_err(|e| UsageError::scenario(&e))?;
     // The one-line report on standard error (unless the CSV goes to standard output).
     let report = !a.summary && a.csv.as_deref() != Some(Path::new("-"));
-    // The run fingerprint, where printed, is digested from this same run.
-    let mut digest = (a.fingerprint || report).then(|| FingerprintDigest::new(&sim));
     let mut csv = a.csv.as_deref().map(CsvOut::create).transpose()?;
-    let every = trace::steps_per_sample(&scenario, a.sample);
-    let mut metrics = GaitAccumulator::new(settle, every as f64 * scenario.dt);
+    // The run is streamed: each sample goes to the CSV as it is taken, and is kept only for
+    // the figures.
     let mut kept = a.svg_dir.as_ref().map(|_| Vec::new());
     let mut kept_events: Option<Vec<StepEvent>> = a.svg_dir.as_ref().map(|_| Vec::new());
-    let mut take = |sim: &Simulation, metrics: &mut GaitAccumulator| -> Result<(), Failure> {
-        let sample = if csv.is_some() || kept.is_some() {
-            Sample::of(sim)
-        } else {
-            Sample::for_least_margin(sim, metrics.margin_floor(sim.t))
-        };
-        metrics.sample(&sample);
-        if let Some(csv) = &mut csv {
-            csv.row(&sample)?;
-        }
-        if let Some(kept) = &mut kept {
-            kept.push(sample);
-        }
-        Ok(())
+    let options = stream::Options {
+        sample: a.sample,
+        settle,
+        samples: csv.is_some() || kept.is_some(),
+        fingerprint: a.fingerprint || report,
     };
-    take(&sim, &mut metrics)?;
-    while !sim.finished() {
-        sim.step();
-        if let Some(d) = &mut digest {
-            d.step(&sim);
-        }
-        metrics.events(sim.events());
-        if let Some(kept) = &mut kept_events {
-            kept.extend(sim.events().cloned());
-        }
-        if sim.step_index().is_multiple_of(every) {
-            take(&sim, &mut metrics)?;
-        }
-    }
+    let outcome = stream::run(
+        &scenario,
+        &options,
+        |sample| {
+            if let Some(csv) = &mut csv {
+                csv.row(sample)?;
+            }
+            if let Some(kept) = &mut kept {
+                kept.push(*sample);
+            }
+            Ok::<(), Failure>(())
+        },
+        |events| {
+            if let Some(kept) = &mut kept_events {
+                kept.extend(events.cloned());
+            }
+            Ok(())
+        },
+    )?;
     if let Some(csv) = csv {
         csv.finish()?;
     }
-    let metrics = metrics.finish();
-    // A fingerprint that covers more than the run (10 s after an intervention near its end)
-    // runs on past it.
-    let fingerprint = digest.map(|mut d| {
-        loop {
-            if let Some(f) = d.value(&sim) {
-                break format!("{f:016x}");
-            }
-            sim.step();
-            d.step(&sim);
-        }
-    });
+    let metrics = outcome.metrics;
+    let fingerprint = outcome.fingerprint.map(|f| format!("{f:016x}"));
     if a.fingerprint
         && let Some(f) = &fingerprint
     {

@@ -2,18 +2,29 @@
 //! seed, or the terrain), in parallel over all cores, streamed to CSV row by row, with a
 //! figure in the style of Graham (1972).
 
-use std::collections::BTreeMap;
 use std::io::Write;
 use std::path::PathBuf;
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicUsize};
 
+use carausius_batch::{self as batch, Axis, Grid};
 use carausius_plot::{Figure, SweepPoint};
-use carausius_sim::sweep::{self, SweepRun};
-use carausius_sim::{GaitMetrics, Scenario, Terrain};
+use carausius_sim::GaitMetrics;
 use indicatif::{ProgressBar, ProgressStyle};
 
 use crate::Failure;
 use crate::args::{self, ScenarioArgs};
+
+fn vary(text: &str) -> Result<Axis, String> {
+    text.parse()
+}
+
+/// The speeds of a sweep, mm/s.
+#[derive(Clone, Debug)]
+pub struct Speeds(pub Vec<f64>);
+
+fn speeds(text: &str) -> Result<Speeds, String> {
+    batch::speeds(text).map(Speeds)
+}
 
 #[derive(clap::Args)]
 pub struct SweepArgs {
@@ -22,10 +33,12 @@ pub struct SweepArgs {
     /// Walking speeds: FROM:TO:COUNT, mm/s (COUNT evenly spaced values).
     #[arg(long, value_name = "FROM:TO:COUNT", default_value = "10:100:10", value_parser = speeds)]
     pub speeds: Speeds,
-    /// A second axis: gain:PATH:FROM:TO:COUNT (PATH one of 1 1c 2 2c 3 3c 4), seed:FIRST:COUNT,
-    /// or terrain:T1,T2,… (as --terrain, e.g. terrain:flat,rough:1,rough:2).
+    /// A further axis, crossed with the speeds and any other: gain:PATH:FROM:TO:COUNT (PATH one
+    /// of 1 1c 2 2c 3 3c 4), seed:FIRST:COUNT, terrain:T1,T2,… (as --terrain, e.g.
+    /// terrain:flat,rough:1,rough:2) or start:P1,P2,… (default, random, contralateral-equal).
+    /// Repeatable: runs are numbered speed first, the last axis fastest.
     #[arg(long, value_name = "AXIS", value_parser = vary)]
-    pub vary: Option<Vary>,
+    pub vary: Vec<Axis>,
     /// Start of the window the metrics are measured over, s.
     #[arg(long, value_name = "S", default_value_t = 5.0, value_parser = args::non_negative_seconds)]
     pub settle: f64,
@@ -50,206 +63,17 @@ pub struct SweepArgs {
     pub jobs: Option<usize>,
 }
 
-/// The optional second axis of a sweep.
-#[derive(Clone, Debug)]
-pub enum Vary {
-    Gain {
-        path: &'static str,
-        values: Vec<f64>,
-    },
-    Seed {
-        values: Vec<u64>,
-    },
-    Terrain {
-        values: Vec<(String, Terrain)>,
-    },
-}
-
-fn range(text: &str, what: &str) -> Result<Vec<f64>, String> {
-    let n: Vec<&str> = text.split(':').collect();
-    let [from, to, count] = n[..] else {
-        return Err(format!("{what} must be FROM:TO:COUNT"));
-    };
-    let num = |s: &str| s.parse::<f64>().ok().filter(|v| v.is_finite());
-    let (Some(from), Some(to), Ok(count)) = (num(from), num(to), count.parse::<usize>()) else {
-        return Err(format!("{what} must be FROM:TO:COUNT with numbers"));
-    };
-    if !(1..=10_000).contains(&count) {
-        return Err(format!("{what}: COUNT must be between 1 and 10000"));
-    }
-    Ok((0..count)
-        .map(|i| {
-            if count == 1 {
-                from
-            } else {
-                from + (to - from) * i as f64 / (count - 1) as f64
-            }
-        })
-        .collect())
-}
-
-/// The speeds of a sweep, mm/s.
-#[derive(Clone, Debug)]
-pub struct Speeds(pub Vec<f64>);
-
-pub fn speeds(text: &str) -> Result<Speeds, String> {
-    let v = range(text, "speeds")?;
-    if let Some(bad) = v
-        .iter()
-        .find(|s| !carausius_sim::controls::SPEED.contains(**s))
-    {
-        return Err(format!(
-            "speeds: {bad} is not {}",
-            carausius_sim::controls::SPEED.allowed()
-        ));
-    }
-    Ok(Speeds(v))
-}
-
-pub fn vary(text: &str) -> Result<Vary, String> {
-    let (axis, rest) = text.split_once(':').unwrap_or((text, ""));
-    match axis {
-        "gain" => {
-            let (path, r) = rest.split_once(':').ok_or("vary gain:PATH:FROM:TO:COUNT")?;
-            let path = carausius_sim::coordination::PATHS
-                .iter()
-                .find(|(k, _)| *k == path)
-                .map(|(k, _)| *k)
-                .ok_or("vary gain: PATH must be one of 1 1c 2 2c 3 3c 4")?;
-            let values = range(r, "vary gain")?;
-            let gain = carausius_sim::controls::GAIN;
-            if values.iter().any(|g| !gain.contains(*g)) {
-                return Err(format!("vary gain: gains must be {}", gain.allowed()));
-            }
-            Ok(Vary::Gain { path, values })
-        }
-        "seed" => {
-            let (first, count) = rest.split_once(':').ok_or("vary seed:FIRST:COUNT")?;
-            let (Ok(first), Ok(count)) = (first.parse::<u64>(), count.parse::<u64>()) else {
-                return Err("vary seed:FIRST:COUNT with whole numbers".into());
-            };
-            if !(1..=10_000).contains(&count) {
-                return Err("vary seed: COUNT must be between 1 and 10000".into());
-            }
-            Ok(Vary::Seed {
-                values: (first..first.saturating_add(count)).collect(),
-            })
-        }
-        "terrain" => {
-            let values = rest
-                .split(',')
-                .map(|t| args::terrain(t).map(|v| (t.to_string(), v)))
-                .collect::<Result<Vec<_>, _>>()?;
-            Ok(Vary::Terrain { values })
-        }
-        _ => {
-            Err("vary must be gain:PATH:FROM:TO:COUNT, seed:FIRST:COUNT or terrain:T1,T2,…".into())
-        }
-    }
-}
-
-impl Vary {
-    fn len(&self) -> usize {
-        match self {
-            Vary::Gain { values, .. } => values.len(),
-            Vary::Seed { values } => values.len(),
-            Vary::Terrain { values } => values.len(),
-        }
-    }
-
-    /// Applies value `i` to `s`; returns its label.
-    fn apply(&self, i: usize, s: &mut Scenario) -> String {
-        match self {
-            Vary::Gain { path, values } => {
-                if let Some(p) = s.coordination.path_mut(path) {
-                    p.gain = values[i];
-                }
-                format!("g{path}={}", values[i])
-            }
-            Vary::Seed { values } => {
-                s.seed = values[i];
-                if let Terrain::Rough { seed, .. } = &mut s.terrain {
-                    *seed = values[i];
-                }
-                format!("seed={}", values[i])
-            }
-            Vary::Terrain { values } => {
-                s.terrain = values[i].1.clone();
-                values[i].0.clone()
-            }
-        }
-    }
-}
-
-/// One finished run.
-struct Row {
-    speed: f64,
-    label: String,
-    link: String,
-    metrics: Result<GaitMetrics, String>,
-}
-
-fn csv_header() -> String {
-    let mut h = String::from(
-        "run,link,speed,vary,gait,swing_duration,stance_duration,period,tcs,legs_in_swing_mean,legs_in_swing_max,min_stability_margin",
-    );
-    for leg in carausius_sim::LegId::ALL {
-        h.push_str(&format!(",phase_{leg}"));
-    }
-    h.push_str(",steps_to_recovery,time_unsupported,support_losses,load_holds,error\n");
-    h
-}
-
-fn csv_row(i: usize, r: &Row) -> String {
-    let quote = |s: &str| format!("\"{}\"", s.replace('"', "\"\""));
-    let mut line = format!("{i},{},{},{}", quote(&r.link), r.speed, quote(&r.label));
-    match &r.metrics {
-        Ok(m) => {
-            let mean: f64 = m
-                .legs_in_swing
-                .iter()
-                .enumerate()
-                .map(|(k, f)| k as f64 * f)
-                .sum();
-            line.push_str(&format!(
-                ",{},{},{},{},{},{},{},{}",
-                m.gait,
-                m.swing_duration,
-                m.stance_duration,
-                m.period,
-                m.tcs,
-                mean,
-                m.max_legs_in_swing,
-                m.min_stability_margin
-            ));
-            for l in &m.legs {
-                line.push_str(&format!(",{}", l.phase));
-            }
-            let recovery = m.steps_to_recovery.map_or(String::new(), |n| n.to_string());
-            line.push_str(&format!(
-                ",{recovery},{},{},{},\n",
-                m.time_unsupported, m.support_losses, m.load_holds
-            ));
-        }
-        Err(e) => {
-            line.push_str(&",".repeat(18));
-            line.push_str(&format!(",{}\n", quote(e)));
-        }
-    }
-    line
-}
-
 pub fn run(a: SweepArgs) -> Result<(), Failure> {
     let base = a.scenario.build()?;
-    let per_speed = a.vary.as_ref().map_or(1, Vary::len);
-    let total = a.speeds.0.len() * per_speed;
-    let settle = a.settle.min(base.duration);
     let duration = base.duration;
-    let threads = a
-        .jobs
-        .filter(|&n| n > 0)
-        .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()))
-        .min(total.max(1));
+    let grid = Grid {
+        base,
+        speeds: a.speeds.0.clone(),
+        axes: a.vary.clone(),
+        settle: a.settle,
+    };
+    let total = grid.len();
+    let per_speed = grid.per_speed();
     let mut out: Box<dyn Write> = if a.out.as_os_str() == "-" {
         Box::new(std::io::stdout().lock())
     } else {
@@ -259,87 +83,51 @@ pub fn run(a: SweepArgs) -> Result<(), Failure> {
         ))
     };
     let io = |e: std::io::Error| Failure::Io(format!("cannot write {}: {e}", a.out.display()));
-    out.write_all(csv_header().as_bytes()).map_err(io)?;
+    out.write_all(batch::csv_header().as_bytes()).map_err(io)?;
 
     let bar = ProgressBar::new(total as u64);
     bar.set_style(
         ProgressStyle::with_template("{bar:40} {pos}/{len} runs  {elapsed} elapsed, {eta} to go")
             .unwrap_or_else(|_| ProgressStyle::default_bar()),
     );
-    let (tx, rx) = std::sync::mpsc::sync_channel::<(usize, Row)>(64);
-    let speeds = a.speeds.0.clone();
-    let vary = a.vary.clone();
     // The figures need every run's measures; without them only the rows are kept, while they
     // wait their turn, so memory does not grow with the length of the sweep.
     let (keep_points, keep_cells) = (a.svg.is_some(), a.table.is_some() || a.map.is_some());
     let mut points = Vec::with_capacity(if keep_points { total } else { 0 });
     let mut cells: Vec<Cell> = Vec::with_capacity(if keep_cells { total } else { 0 });
     let mut write_error = None;
-    // Each worker takes the next run in the grid's order, so runs finish nearly in order.
-    let next_run = AtomicUsize::new(0);
-    std::thread::scope(|scope| {
-        for _ in 0..threads {
-            let tx = tx.clone();
-            let (base, speeds, vary, next_run) = (&base, &speeds, &vary, &next_run);
-            scope.spawn(move || {
-                loop {
-                    let i = next_run.fetch_add(1, Ordering::Relaxed);
-                    if i >= total {
-                        break;
-                    }
-                    let mut s = base.clone();
-                    let speed = speeds[i / per_speed];
-                    let label = vary
-                        .as_ref()
-                        .map_or_else(String::new, |v| v.apply(i % per_speed, &mut s));
-                    let metrics = SweepRun::run(&s, speed, settle).map_err(|e| e.to_string());
-                    let row = Row {
-                        speed,
-                        label,
-                        link: carausius_sim::link::encode(&sweep::at_speed(&s, speed)),
-                        metrics,
-                    };
-                    if tx.send((i, row)).is_err() {
-                        break;
-                    }
-                }
-            });
-        }
-        drop(tx);
-        // Rows arrive nearly in order; they are written in order, holding back only the few
-        // that arrive early, so memory does not grow with the length of the sweep.
-        let mut pending = BTreeMap::new();
-        let mut next = 0;
-        for (i, row) in rx {
+    let (done, stop) = (AtomicUsize::new(0), AtomicBool::new(false));
+    grid.run_all(
+        0..total,
+        batch::threads(a.jobs, total),
+        &done,
+        &stop,
+        |row| {
             bar.inc(1);
-            pending.insert(i, row);
-            while let Some(row) = pending.remove(&next) {
-                if write_error.is_none() {
-                    write_error = out.write_all(csv_row(next, &row).as_bytes()).err();
-                }
-                if let Ok(m) = &row.metrics {
-                    if keep_cells {
-                        cells.push(Cell {
-                            speed_index: next / per_speed,
-                            row: next % per_speed,
-                            label: row.label.clone(),
-                            metrics: m.clone(),
-                        });
-                    }
-                    if keep_points {
-                        points.push(SweepPoint {
-                            speed: row.speed,
-                            group: row.label.clone(),
-                            swing: m.swing_duration,
-                            stance: m.stance_duration,
-                            tcs: m.tcs,
-                        });
-                    }
-                }
-                next += 1;
+            if write_error.is_none() {
+                write_error = out.write_all(batch::csv_row(&row).as_bytes()).err();
             }
-        }
-    });
+            if let Ok(m) = &row.metrics {
+                if keep_cells {
+                    cells.push(Cell {
+                        speed_index: row.run / per_speed,
+                        row: row.run % per_speed,
+                        label: row.label.clone(),
+                        metrics: m.clone(),
+                    });
+                }
+                if keep_points {
+                    points.push(SweepPoint {
+                        speed: row.speed,
+                        group: row.label.clone(),
+                        swing: m.swing_duration,
+                        stance: m.stance_duration,
+                        tcs: m.tcs,
+                    });
+                }
+            }
+        },
+    );
     bar.finish_and_clear();
     if let Some(e) = write_error {
         return Err(io(e));

@@ -7,8 +7,7 @@
 
 use crate::{Command, Session};
 
-/// What joins A's link to B's in the link of a comparison.
-pub const JOIN: &str = "&vs&";
+pub use carausius_sim::link::{JOIN, split};
 
 /// Which insect a command is for.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -38,24 +37,6 @@ impl std::fmt::Display for Side {
             Side::A => "a",
             Side::B => "b",
         })
-    }
-}
-
-/// A link split into A's part and, for a comparison, B's.
-pub fn split(link: &str) -> (&str, Option<&str>) {
-    let link = link.trim();
-    let link = link.split_once('#').map_or(link, |(_, f)| f);
-    match link.split_once(JOIN) {
-        Some((a, b)) => (a, Some(b)),
-        None => (link, None),
-    }
-}
-
-/// One side of a link: A's or B's experiment (B of a single link is that link).
-pub fn side(link: &str, side: Side) -> &str {
-    match (split(link), side) {
-        ((_, Some(b)), Side::B) => b,
-        ((a, _), _) => a,
     }
 }
 

@@ -3,6 +3,7 @@
 use carausius_session::compare::{self, Side};
 use carausius_session::lesson::{self, Lesson, Place};
 use carausius_session::{Command, Session, describe};
+use carausius_sim::link;
 
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
@@ -61,8 +62,8 @@ fn compare_changes_only_b_and_its_link_reopens_both() {
         play_both(&mut a2, &mut b2, a.sim().t);
         assert_eq!(digest(&a2), digest(&a), "seed {seed}: A reopens");
         assert_eq!(digest(&b2), digest(&b), "seed {seed}: B reopens");
-        assert_eq!(compare::side(&link, Side::B), b.link());
-        assert_eq!(compare::side(&link, Side::A), a.link());
+        assert_eq!(link::part(&link, link::Insect::B), b.link());
+        assert_eq!(link::part(&link, link::Insect::A), a.link());
     }
 }
 

@@ -289,6 +289,19 @@ pub const RATE: Control = Control {
     reason: "",
 };
 
+/// Time between the samples of a trace the CLI writes or Python returns, s. Not a field of
+/// the scenario: how a run is looked at, not what runs.
+pub const SAMPLE_INTERVAL: Control = Control {
+    field: "",
+    key: "",
+    label: "sample interval",
+    unit: "s",
+    range: (0.001, 1.0),
+    default: 0.01,
+    step: 0.001,
+    reason: "",
+};
+
 /// A setting a user can switch on or off (a number is a [`Control`]). Its default is in the
 /// scenario's own type.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -32,6 +32,7 @@ pub mod rng;
 pub mod scenario;
 pub mod simulation;
 pub mod step_generator;
+pub mod stream;
 pub mod sweep;
 mod tagged;
 pub mod terrain;

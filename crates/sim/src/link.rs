@@ -205,6 +205,56 @@ pub fn encode(s: &Scenario) -> String {
     parts.join("&")
 }
 
+/// What joins A's link to B's in the link of a comparison of two insects:
+/// `v2&…&vs&v2&off=1`.
+pub const JOIN: &str = "&vs&";
+
+/// A link split into A's part and, for a comparison, B's (each without the `#`).
+pub fn split(link: &str) -> (&str, Option<&str>) {
+    match fragment(link).split_once(JOIN) {
+        Some((a, b)) => (a, Some(b)),
+        None => (fragment(link), None),
+    }
+}
+
+/// One insect of a comparison's link.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Insect {
+    #[default]
+    A,
+    B,
+}
+
+impl std::str::FromStr for Insect {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Insect, String> {
+        match s.trim().to_ascii_lowercase().as_str() {
+            "a" => Ok(Insect::A),
+            "b" => Ok(Insect::B),
+            other => Err(format!("side must be a or b, not {other:.10}")),
+        }
+    }
+}
+
+/// One insect's part of a link: A's or B's experiment (B of a single link is that link).
+pub fn part(link: &str, insect: Insect) -> &str {
+    match (split(link), insect) {
+        ((_, Some(b)), Insect::B) => b,
+        ((a, _), _) => a,
+    }
+}
+
+/// The experiment of one insect of a link, refused where the link had to be mended to open
+/// (the CLI's `--url`, Python's `run`): the decoder's warnings joined, each naming its field.
+pub fn open(link: &str, insect: Insect) -> Result<Scenario, String> {
+    let d = decode(part(link, insect));
+    if d.warnings.is_empty() {
+        Ok(d.scenario)
+    } else {
+        Err(d.warnings.join("; "))
+    }
+}
+
 /// The fragment of a link: after the `#` if there is one, else the whole text.
 fn fragment(link: &str) -> &str {
     let link = link.trim();

@@ -230,6 +230,14 @@ pub const PRESETS: &[Preset] = &[
     },
 ];
 
+/// The scenario of the preset `id`, or a message listing the ids there are.
+pub fn scenario(id: &str) -> Result<Scenario, String> {
+    find(id.trim()).map(|p| (p.scenario)()).ok_or_else(|| {
+        let ids: Vec<&str> = PRESETS.iter().map(|p| p.id).collect();
+        format!("preset must be one of {}", ids.join(", "))
+    })
+}
+
 pub fn find(id: &str) -> Option<&'static Preset> {
     PRESETS.iter().find(|p| p.id == id)
 }

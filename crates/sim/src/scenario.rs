@@ -789,6 +789,20 @@ impl Scenario {
         ControlFlow::Continue(())
     }
 
+    /// Reads a scenario from its JSON (fields left out take their defaults), not yet
+    /// validated. The error names the field that does not read: `speed: invalid type: …`.
+    pub fn from_json(text: &str) -> Result<Scenario, String> {
+        let mut de = serde_json::Deserializer::from_str(text);
+        let s: Scenario = serde_path_to_error::deserialize(&mut de).map_err(|e| {
+            match e.path().to_string().as_str() {
+                "." => e.inner().to_string(),
+                path => format!("{path}: {}", e.inner()),
+            }
+        })?;
+        de.end().map_err(|e| e.to_string())?;
+        Ok(s)
+    }
+
     /// Checks every field a user can set against its range. Errors name the field.
     pub fn validate(&self) -> Result<(), ScenarioError> {
         for (i, e) in self.timeline.iter().enumerate() {
@@ -834,6 +848,85 @@ impl Scenario {
         });
         notes
     }
+}
+
+/// The scenario's JSON Schema (draft 2020-12), made from what is said once elsewhere: the
+/// shape and defaults from `Scenario::default()`'s JSON, the range and unit of each bounded
+/// number from the walk `validate` checks. Fields whose text forms the link defines (terrain,
+/// start, holds, timeline) are described, not spelled out.
+pub fn json_schema() -> serde_json::Value {
+    use serde_json::{Map, Value, json};
+    fn shape(v: &Value) -> Value {
+        let mut s = match v {
+            Value::Bool(_) => json!({"type": "boolean"}),
+            Value::Number(n) if n.is_u64() => json!({"type": "integer", "minimum": 0}),
+            Value::Number(_) => json!({"type": "number"}),
+            Value::String(_) => json!({"type": "string"}),
+            Value::Array(items) if items.is_empty() => json!({"type": "array"}),
+            Value::Array(items) => json!({
+                "type": "array",
+                "prefixItems": items.iter().map(shape).collect::<Vec<_>>(),
+                "minItems": items.len(),
+                "maxItems": items.len(),
+            }),
+            Value::Object(fields) => json!({
+                "type": "object",
+                "properties": fields.iter().map(|(k, v)| (k.clone(), shape(v))).collect::<Map<_, _>>(),
+                "additionalProperties": false,
+            }),
+            Value::Null => json!({}),
+        };
+        s["default"] = v.clone();
+        s
+    }
+    let default = Scenario::default();
+    let mut schema = shape(&serde_json::to_value(&default).unwrap_or_default());
+    let _ = default.clone().walk(&mut |field, _, range, unit| {
+        let path = field();
+        let mut node = &mut schema;
+        for part in path.split('.') {
+            let (name, index) = match part.split_once('[') {
+                Some((n, i)) => (n, i.trim_end_matches(']').parse::<usize>().ok()),
+                None => (part, None),
+            };
+            node = &mut node["properties"][name];
+            if let Some(i) = index {
+                node = &mut node["prefixItems"][i];
+            }
+        }
+        if node.is_object() {
+            node["minimum"] = json!(range.0);
+            node["maximum"] = json!(range.1);
+            if !unit.is_empty() {
+                node["description"] = json!(unit);
+            }
+        }
+        ControlFlow::Continue(())
+    });
+    let forms = [
+        (
+            "terrain",
+            "flat, or {\"kind\": \"obstacle\" | \"hole\" | \"rough\", …}; the link's text forms: obstacle:X0:LENGTH:HEIGHT, hole:X0:LENGTH:DEPTH, rough:AMPLITUDE",
+        ),
+        (
+            "start",
+            "default, random, contralateral_equal or {\"explicit\": {\"x\": [six body-frame x, mm]}}",
+        ),
+        (
+            "holds",
+            "legs held still in their power stroke: [{\"leg\": \"R2\", \"start\": s, \"duration\": s}]",
+        ),
+        (
+            "timeline",
+            "live changes at their times, in time order, as the link's at=T:KEY=VALUE",
+        ),
+    ];
+    for (field, text) in forms {
+        schema["properties"][field]["description"] = json!(text);
+    }
+    schema["$schema"] = json!("https://json-schema.org/draft/2020-12/schema");
+    schema["title"] = json!("carausius scenario");
+    schema
 }
 
 #[cfg(test)]

@@ -108,6 +108,36 @@ pub enum EventKind {
     LoadHeld,
 }
 
+impl EventKind {
+    /// Every kind, in the order of their names' table.
+    pub const ALL: [EventKind; 9] = [
+        EventKind::LiftOff,
+        EventKind::AepReached,
+        EventKind::TouchDown,
+        EventKind::PosteriorTurn,
+        EventKind::AnteriorTurn,
+        EventKind::ExtendedLiftOff,
+        EventKind::SupportLost,
+        EventKind::SupportRegained,
+        EventKind::LoadHeld,
+    ];
+
+    /// The kind's name in tables (Python's events): `lift_off`, `touch_down`, ….
+    pub fn name(self) -> &'static str {
+        match self {
+            EventKind::LiftOff => "lift_off",
+            EventKind::AepReached => "aep_reached",
+            EventKind::TouchDown => "touch_down",
+            EventKind::PosteriorTurn => "posterior_turn",
+            EventKind::AnteriorTurn => "anterior_turn",
+            EventKind::ExtendedLiftOff => "extended_lift_off",
+            EventKind::SupportLost => "support_lost",
+            EventKind::SupportRegained => "support_regained",
+            EventKind::LoadHeld => "load_held",
+        }
+    }
+}
+
 /// One event of one leg.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct StepEvent {

@@ -436,57 +436,113 @@ pub fn steps_per_sample(scenario: &Scenario, sample_interval: f64) -> u64 {
     (libm::round(sample_interval / scenario.dt) as u64).max(1)
 }
 
-/// The CSV header row (see [`Trace::to_csv`]).
-pub fn csv_header(out: &mut String) {
-    out.push_str("t,body_x,body_z,pitch,roll");
+/// The type of one column of the trace (see [`columns`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kind {
+    F64,
+    F32,
+    I8,
+    Bool,
+}
+
+/// One value of a trace row, in its column's type (see [`cells`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Cell {
+    F64(f64),
+    F32(f32),
+    I8(i8),
+    Bool(bool),
+}
+
+/// The per-leg columns after the leg's name (`L1_state` …), in order, with their types.
+const LEG_COLUMNS: [(&str, Kind); 13] = [
+    ("state", Kind::I8),
+    ("contact", Kind::Bool),
+    ("x", Kind::F64),
+    ("y", Kind::F64),
+    ("z", Kind::F64),
+    ("wx", Kind::F64),
+    ("wy", Kind::F64),
+    ("wz", Kind::F64),
+    ("alpha", Kind::F64),
+    ("beta", Kind::F64),
+    ("gamma", Kind::F64),
+    ("thaep", Kind::F64),
+    ("thpep", Kind::F64),
+];
+
+/// The trace's columns in order (the CSV's header, see [`Trace::to_csv`]; Python's arrays),
+/// each with its type. [`cells`] gives a sample's values in this order.
+pub fn columns() -> Vec<(String, Kind)> {
+    let mut c: Vec<(String, Kind)> = ["t", "body_x", "body_z", "pitch", "roll"]
+        .iter()
+        .map(|n| (n.to_string(), Kind::F64))
+        .collect();
     for leg in LegId::ALL {
-        for col in [
-            "state", "contact", "x", "y", "z", "wx", "wy", "wz", "alpha", "beta", "gamma", "thaep",
-            "thpep",
-        ] {
-            out.push(',');
-            out.push_str(leg.name());
-            out.push('_');
-            out.push_str(col);
+        for (col, kind) in LEG_COLUMNS {
+            c.push((format!("{leg}_{col}"), kind));
         }
     }
-    out.push_str(",speed,stability_margin,supported");
+    c.push(("speed".into(), Kind::F64));
+    c.push(("stability_margin".into(), Kind::F64));
+    c.push(("supported".into(), Kind::Bool));
     for leg in LegId::ALL {
         for (key, _) in crate::coordination::PATHS {
-            out.push(',');
-            out.push_str(leg.name());
-            out.push_str("_shift");
-            out.push_str(key);
+            c.push((format!("{leg}_shift{key}"), Kind::F32));
         }
     }
+    c
+}
+
+/// Visits the values of one sample in the order of [`columns`].
+#[inline]
+pub fn cells(s: &Sample, mut f: impl FnMut(Cell)) {
+    for v in [s.t, s.body_x, s.body_z, s.pitch, s.roll] {
+        f(Cell::F64(v));
+    }
+    for l in &s.legs {
+        f(Cell::I8(l.state));
+        f(Cell::Bool(l.contact));
+        for v in l.pos.iter().chain(&l.world).chain(&l.angles) {
+            f(Cell::F64(*v));
+        }
+        f(Cell::F64(l.thresholds[0]));
+        f(Cell::F64(l.thresholds[1]));
+    }
+    f(Cell::F64(s.speed));
+    f(Cell::F64(s.stability_margin));
+    f(Cell::Bool(s.supported));
+    for l in &s.legs {
+        for v in l.rule_shifts {
+            f(Cell::F32(v));
+        }
+    }
+}
+
+/// The CSV header row (see [`Trace::to_csv`]).
+pub fn csv_header(out: &mut String) {
+    let names: Vec<String> = columns().into_iter().map(|(n, _)| n).collect();
+    out.push_str(&names.join(","));
     out.push('\n');
 }
 
-/// One CSV row (see [`Trace::to_csv`]).
+/// One CSV row (see [`Trace::to_csv`]): each value in its shortest round-trip form, a flag
+/// as 1 or 0.
 pub fn csv_row(out: &mut String, s: &Sample) {
     use std::fmt::Write;
-    let _ = write!(
-        out,
-        "{},{},{},{},{}",
-        s.t, s.body_x, s.body_z, s.pitch, s.roll
-    );
-    for l in &s.legs {
-        let _ = write!(out, ",{},{}", l.state, l.contact as u8);
-        for v in l.pos.iter().chain(&l.world).chain(&l.angles) {
-            let _ = write!(out, ",{v}");
+    let mut first = true;
+    cells(s, |c| {
+        if !first {
+            out.push(',');
         }
-        let _ = write!(out, ",{},{}", l.thresholds[0], l.thresholds[1]);
-    }
-    let _ = write!(
-        out,
-        ",{},{},{}",
-        s.speed, s.stability_margin, s.supported as u8
-    );
-    for l in &s.legs {
-        for v in l.rule_shifts {
-            let _ = write!(out, ",{v}");
-        }
-    }
+        first = false;
+        let _ = match c {
+            Cell::F64(v) => write!(out, "{v}"),
+            Cell::F32(v) => write!(out, "{v}"),
+            Cell::I8(v) => write!(out, "{v}"),
+            Cell::Bool(v) => write!(out, "{}", v as u8),
+        };
+    });
     out.push('\n');
 }
 
