@@ -5,7 +5,10 @@
 #                                   page), Debian's chromium, chromium-driver and lavapipe, the
 #                                   end-to-end tests' npm packages, wasm-pack (the wasm tests in
 #                                   node and headless Chromium) and cargo-fuzz (the link
-#                                   decoder's fuzzer, scripts/fuzz.sh)
+#                                   decoder's fuzzer, scripts/fuzz.sh), and a Python virtual
+#                                   environment, target/py-venv, with the Python tests' pinned
+#                                   packages (crates/py/requirements-test.txt: maturin, NumPy,
+#                                   pandas, Dask, matplotlib, nbclient, pytest)
 #   scripts/install-tools.sh serve  what building and serving the page needs
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -90,5 +93,16 @@ if [ "$what" = test ] && { [ ! -f tests/e2e/node_modules/.package-lock.json ] ||
   [ tests/e2e/package-lock.json -nt tests/e2e/node_modules/.package-lock.json ]; }; then
   say "installing end-to-end test packages"
   (cd tests/e2e && npm ci --no-audit --no-fund)
+fi
+# The Python tests' virtual environment; pip leaves the pinned packages already there alone.
+if [ "$what" = test ]; then
+  [ -x target/py-venv/bin/python ] || python3 -m venv target/py-venv
+  if ! target/py-venv/bin/pip install -q --disable-pip-version-check --dry-run \
+    -r crates/py/requirements-test.txt 2>/dev/null | grep -q "^Would install"; then
+    :
+  else
+    say "installing the Python tests' packages into target/py-venv (about 1 minute)"
+    target/py-venv/bin/pip install -q --disable-pip-version-check -r crates/py/requirements-test.txt
+  fi
 fi
 say "tools ready"

@@ -27,6 +27,14 @@ cargo clippy -p carausius-sim -p carausius-plot -p carausius-session -p carausiu
 step "tests, native (the paper's results, properties, CLI, renderer golden image)"
 cargo test --workspace --release --locked
 
+step "Python: the wheel built into target/py-venv, its tests against the CLI (runs, presets, 100 random scenarios, messages, sweeps, a Dask sweep on a two-worker local cluster), the paper's notebook, and its benchmarks against the CLI"
+(
+  export PATH="$PWD/target/py-venv/bin:$PATH" CARAUSIUS_CLI="$PWD/target/release/carausius"
+  pip install -q --disable-pip-version-check --no-build-isolation --no-deps --force-reinstall ./crates/py
+  python -m pytest -q crates/py/tests
+  python -m pytest -q -s crates/py/tests/bench_python_vs_cli.py
+)
+
 step "tests, wasm32 through wasm-pack, in node and in headless Chromium (the simulation crate's tests in WebAssembly; digests and run fingerprints equal to native; tests/browser.rs in Chromium)"
 CARAUSIUS_NATIVE_FINGERPRINTS="$(cargo run -q --release --locked -p carausius-cli -- fingerprints --random 8)"
 export CARAUSIUS_NATIVE_FINGERPRINTS
