@@ -45,13 +45,20 @@ def test_a_sweep_from_python_keeps_up_with_the_cli(cli, tmp_path):
     assert best["python"] <= 1.1 * best["cli"]
 
 
+# The peak resident size of a fresh process (VmHWM: ru_maxrss would keep the forking
+# parent's peak across exec) before and after a 600 s run.
 MEMORY = """
-import resource, sys, carausius
+import carausius
+
+def peak():
+    for line in open("/proc/self/status"):
+        if line.startswith("VmHWM:"):
+            return int(line.split()[1]) * 1024
+
 carausius.run(duration=1)
-base = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
+base = peak()
 run = carausius.run(duration=600, sample=0.01)
-peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
-print(peak - base, run.nbytes)
+print(peak() - base, run.nbytes)
 """
 
 
