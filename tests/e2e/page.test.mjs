@@ -520,35 +520,42 @@ for (const backend of ['webgpu', 'webgl']) {
 }
 
 for (const backend of ['webgpu', 'webgl']) {
-  test(`${backend}: a click on a lift-off on the step pattern says why it happened then`, async () => {
-    const { browser, page, errors, state, pause, runTo } = await open(backend);
-    try {
-      // Paused at 6 s: the same step pattern in every run.
-      await pause();
-      await runTo(6);
-      await frames(page);
-      const plot = page.locator('#step-pattern svg');
-      await plot.scrollIntoViewIfNeeded();
-      const box = await plot.boundingBox();
-      const scale = box.width / 720;
-      const band = (330 - 28 - 40) / 6;
-      const row = 4; // R2
-      const y = (28 + band * (row + 0.5)) * scale;
-      const texts = [];
-      for (let k = 0; k < 40; k++) {
-        const x = (56 + (720 - 72) * (k + 0.5) / 40) * scale;
-        // A plain click where the page is paused and still (a locator's click would wait for the
-        // plot to hold still over two frames, each time).
-        await page.mouse.click(box.x + x, box.y + y);
-        texts.push(await page.textContent('#why'));
-      }
-      const lift = texts.find((t) => /^R2 lifted off at/.test(t));
-      assert.ok(lift, `an explained lift-off among: ${[...new Set(texts)].join(' | ')}`);
-      assert.match(lift, /thPEP -?−?\d+\.\d mm = unshifted/);
-      assert.ok(texts.some((t) => /^R2 touched down at .*thAEP/.test(t)), 'an explained touchdown');
-      assert.equal((await state()).explained, texts[texts.length - 1]);
-      assert.deepEqual(errors, []);
-    } finally { await browser.close(); }
+  test(`${backend}: a click on each of ten drawn lift-offs explains that lift-off, at three screen sizes`, async () => {
+    for (const viewport of [{ width: 1280, height: 800 }, { width: 1366, height: 768 }, { width: 1920, height: 1080 }]) {
+      const { browser, page, errors, state, pause, runTo } = await open(backend, '', '', { viewport });
+      try {
+        // Paused at 6 s: the same step pattern in every run.
+        await pause();
+        await runTo(6);
+        await frames(page);
+        const plot = page.locator('#step-pattern svg');
+        await plot.scrollIntoViewIfNeeded();
+        // Where each lift-off is drawn on screen, as the browser lays the SVG out.
+        const lifts = await page.$$eval('#step-pattern svg circle.lift-off', (cs) => cs.map((c) => {
+          const r = c.getBoundingClientRect();
+          return { leg: c.dataset.leg, t: Number(c.dataset.t), x: r.x + r.width / 2, y: r.y + r.height / 2 };
+        }));
+        assert.ok(lifts.length >= 20, `${viewport.width}: ${lifts.length} lift-offs drawn`);
+        const chosen = Array.from({ length: 10 }, (_, k) => lifts[Math.floor((k + 0.5) * lifts.length / 10)]);
+        for (const [k, lift] of chosen.entries()) {
+          // On it, or a few pixels beside it (a plain click: the page is paused and still).
+          const off = [[0, 0], [3, -2], [-2, 3]][k % 3];
+          await page.mouse.click(lift.x + off[0], lift.y + off[1]);
+          const text = await page.textContent('#why');
+          const m = /^(L[123]|R[123]) lifted off at (\d+\.\d\d) s/.exec(text);
+          assert.ok(m, `${viewport.width}×${viewport.height}: ${lift.leg} at ${lift.t} s explained as: ${text}`);
+          assert.equal(m[1], lift.leg, text);
+          assert.ok(Math.abs(Number(m[2]) - lift.t) <= 0.016, `${lift.leg} drawn at ${lift.t} s: ${text}`);
+          assert.ok(/thPEP/.test(text) || /full extension/.test(text), text);
+        }
+        // Far from any: says where to click.
+        const box = await plot.boundingBox();
+        await page.mouse.click(box.x + 5, box.y + 5);
+        assert.match(await page.textContent('#why'), /^No lift-off or touchdown there/);
+        assert.equal((await state()).explained, await page.textContent('#why'));
+        assert.deepEqual(errors, []);
+      } finally { await browser.close(); }
+    }
   });
 }
 

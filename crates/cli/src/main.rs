@@ -327,6 +327,7 @@ fn write_figures(
             "step_pattern.svg",
             carausius_plot::step_pattern(
                 s,
+                events,
                 &scenario.step,
                 &Figure::new(900.0, 420.0, format!("Step pattern: {caption}")),
             ),

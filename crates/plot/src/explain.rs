@@ -57,6 +57,10 @@ pub struct Why {
     /// What the rules do not account for, mm: the leg's own step-to-step scatter (see
     /// `Scenario::variability`) and thPEP kept L/6 behind thAEP.
     pub rest: f64,
+    /// How far the tarsus and a threshold that follows a neighbour's tarsus (rules 3 and 4)
+    /// close in on each other in the time step that ended the stroke, mm: a threshold further
+    /// beyond the tarsus than this was not reached but jumped past it.
+    pub travel: f64,
     /// For a lift-off: when the leg's load first held it in stance in this power stroke
     /// (`EventKind::LoadHeld`: the other legs could not yet carry the body), s.
     pub load_held: Option<f64>,
@@ -83,10 +87,20 @@ impl fmt::Display for Why {
             Switch::TouchDown => "thAEP",
         };
         match (self.switch, self.cause) {
+            (Switch::LiftOff, Cause::Threshold) if self.jumped() => write!(
+                f,
+                "{} lifted off at {:.2} s: its {name} moved forward past the tarsus (at x = {:.1} mm) as the rules shifted it, before the tarsus got there.",
+                self.leg, self.t, self.x
+            )?,
             (Switch::LiftOff, Cause::Threshold) => write!(
                 f,
                 "{} lifted off at {:.2} s: its tarsus reached {name} at x = {:.1} mm.",
                 self.leg, self.t, self.x
+            )?,
+            (Switch::TouchDown, Cause::Threshold) if self.jumped() => write!(
+                f,
+                "{} touched down at {:.2} s: its {name} moved back past the tarsus (at x = {:.1} mm) at {:.2} s as the rules shifted it, which ended the return stroke; then it came down onto the ground.",
+                self.leg, self.t, self.x, self.t_threshold
             )?,
             (Switch::LiftOff, Cause::FullExtension) => write!(
                 f,
@@ -136,6 +150,17 @@ impl fmt::Display for Why {
     }
 }
 
+impl Why {
+    /// The threshold moved past the tarsus (rather than the tarsus reaching it): thPEP ahead of
+    /// it at a lift-off, thAEP behind it at the end of a return stroke.
+    pub fn jumped(&self) -> bool {
+        match self.switch {
+            Switch::LiftOff => self.threshold - self.x > self.travel + 1e-9,
+            Switch::TouchDown => self.x - self.threshold > self.travel + 1e-9,
+        }
+    }
+}
+
 fn sign(v: f64) -> char {
     if v < 0.0 { '−' } else { '+' }
 }
@@ -146,6 +171,7 @@ fn sign(v: f64) -> char {
 pub fn why(
     events: &[StepEvent],
     step: &StepParams,
+    dt: f64,
     leg: LegId,
     t: f64,
     within: f64,
@@ -204,6 +230,7 @@ pub fn why(
         Switch::TouchDown => None,
     };
     Some(Why {
+        travel: (end.vx.abs() + end.speed.abs()) * dt,
         load_held,
         leg,
         switch: sw,
@@ -222,6 +249,55 @@ pub fn why(
 mod tests {
     use super::*;
     use carausius_sim::{Scenario, Trace};
+
+    /// The words agree with the numbers: a tarsus said to reach its threshold is within a
+    /// step's travel of it, and a threshold that jumped past the tarsus is said to have; over
+    /// the default walk at three speeds, both happen.
+    #[test]
+    fn an_explanation_never_contradicts_its_numbers() {
+        let (mut reached, mut jumped) = (0, 0);
+        for speed in [20.0, 40.0, 80.0] {
+            let s = Scenario {
+                speed,
+                duration: 12.0,
+                ..Scenario::default()
+            };
+            let trace = run(&s);
+            for e in trace
+                .events
+                .iter()
+                .filter(|e| matches!(e.kind, EventKind::LiftOff | EventKind::TouchDown))
+            {
+                let Some(w) = why(&trace.events, &s.step, s.dt, e.leg, e.t, 0.0005) else {
+                    continue;
+                };
+                if w.cause != Cause::Threshold {
+                    continue;
+                }
+                let text = w.to_string();
+                let gap = match w.switch {
+                    Switch::LiftOff => w.threshold - w.x,
+                    Switch::TouchDown => w.x - w.threshold,
+                };
+                if w.jumped() {
+                    jumped += 1;
+                    assert!(gap > w.travel, "{text}");
+                    assert!(
+                        text.contains("past the tarsus") && !text.contains("reached"),
+                        "{text}"
+                    );
+                } else {
+                    reached += 1;
+                    assert!(text.contains("reached"), "{text}");
+                    assert!(gap <= w.travel + 1e-9, "{text}");
+                }
+            }
+        }
+        assert!(
+            reached > 50 && jumped > 10,
+            "reached {reached}, jumped {jumped}"
+        );
+    }
 
     #[test]
     fn a_lift_off_held_back_by_load_says_so() {
@@ -248,7 +324,7 @@ mod tests {
                         && matches!(e.kind, EventKind::LiftOff | EventKind::ExtendedLiftOff)
                 })
                 .expect("a held leg lifts later");
-            let w = why(&trace.events, &s.step, lift.leg, lift.t, 0.001).unwrap();
+            let w = why(&trace.events, &s.step, s.dt, lift.leg, lift.t, 0.001).unwrap();
             assert_eq!(w.load_held, Some(h.t), "{w:?}");
             assert!(w.to_string().contains("Its load held it"), "{w}");
         }
@@ -256,7 +332,7 @@ mod tests {
         let s = Scenario::default();
         let trace = run(&s);
         for e in &trace.events {
-            if let Some(w) = why(&trace.events, &s.step, e.leg, e.t, 0.001) {
+            if let Some(w) = why(&trace.events, &s.step, s.dt, e.leg, e.t, 0.001) {
                 assert_eq!(w.load_held, None);
             }
         }
@@ -289,7 +365,7 @@ mod tests {
                         _ => continue,
                     };
                     // Asked a little after the switch, as a click would.
-                    let w = why(&trace.events, &s.step, e.leg, e.t + 0.004, 0.01)
+                    let w = why(&trace.events, &s.step, s.dt, e.leg, e.t + 0.004, 0.01)
                         .unwrap_or_else(|| panic!("{speed} mm/s: no explanation for {e:?}"));
                     assert_eq!((w.leg, w.switch, w.t), (e.leg, sw, e.t));
                     assert!(w.t_threshold <= w.t);
@@ -339,7 +415,7 @@ mod tests {
         let trace = run(&s);
         let mut by_rule = [0; 7];
         for e in trace.events.iter().filter(|e| e.kind == EventKind::LiftOff) {
-            let w = why(&trace.events, &s.step, e.leg, e.t, 0.0).unwrap();
+            let w = why(&trace.events, &s.step, s.dt, e.leg, e.t, 0.0).unwrap();
             let text = w.to_string();
             for (k, (key, _)) in PATHS.iter().enumerate() {
                 let named = text.contains(&format!("rule {key} "));
@@ -354,7 +430,7 @@ mod tests {
         for k in [0, 2, 4] {
             assert!(by_rule[k] > 0, "{by_rule:?}");
         }
-        assert!(why(&trace.events, &s.step, LegId::L1, 100.0, 0.5).is_none());
-        assert!(why(&[], &s.step, LegId::L1, 1.0, 0.5).is_none());
+        assert!(why(&trace.events, &s.step, s.dt, LegId::L1, 100.0, 0.5).is_none());
+        assert!(why(&[], &s.step, s.dt, LegId::L1, 1.0, 0.5).is_none());
     }
 }

@@ -23,6 +23,7 @@ use carausius_sim::step_generator::StepParams;
 use carausius_sim::{EventKind, LegId, Sample, StepEvent, Terrain};
 
 use carausius_sim::coordination::{ACTING_SHIFT, PATHS};
+use explain::Switch;
 use svg::{LEG_COLOURS, MARGINS, RULE_COLOURS, Scale, Svg};
 
 /// Size and title of a figure.
@@ -68,7 +69,12 @@ pub(crate) const ROWS: [LegId; 6] = LegId::ALL;
 /// threshold by more than `coordination::ACTING_SHIFT`, the threshold is drawn in that path's
 /// colour ([`svg::RULE_COLOURS`]; the path that moves it most, if several do). A threshold
 /// shifted beyond the band is drawn on its edge.
-pub fn step_pattern(samples: &[Sample], step: &StepParams, fig: &Figure) -> String {
+pub fn step_pattern(
+    samples: &[Sample],
+    events: &[StepEvent],
+    step: &StepParams,
+    fig: &Figure,
+) -> String {
     let mut svg = Svg::new(fig.width, fig.height, &fig.title);
     heading(&mut svg, fig);
     let time = time_scale(samples, fig);
@@ -140,6 +146,56 @@ pub fn step_pattern(samples: &[Sample], step: &StepParams, fig: &Figure) -> Stri
             &format!(r#"stroke="{colour}" stroke-width="1.5" class="leg-trace" data-leg="{leg}""#),
         );
     }
+    // Each lift-off (open) and touchdown (filled): what a click on the pattern explains.
+    for d in step_pattern_switches(samples, events, step, fig) {
+        let colour = LEG_COLOURS[d.leg.index()];
+        let (class, fill) = match d.switch {
+            Switch::LiftOff => ("lift-off", "white"),
+            Switch::TouchDown => ("touch-down", colour),
+        };
+        svg.circle(
+            d.x,
+            d.y,
+            2.5,
+            &format!(
+                r#"stroke="{colour}" stroke-width="1.2" fill="{fill}" class="switch {class}" data-leg="{}" data-t="{:.3}""#,
+                d.leg, d.t
+            ),
+        );
+    }
+    // A leg its load held in stance (it reached thPEP, but the others could not yet carry the
+    // body): an orange square on its trace. Support lost: a red tick over the plot.
+    let band = (fig.height - MARGINS.top - MARGINS.bottom) / ROWS.len() as f64;
+    let (t0, t1) = (time.d0, time.d1);
+    for e in events.iter().filter(|e| e.t >= t0 && e.t <= t1) {
+        match e.kind {
+            EventKind::LoadHeld => {
+                let row = ROWS.iter().position(|l| *l == e.leg).unwrap_or(0);
+                let y = leg_band(step, e.leg, top + band * row as f64, band);
+                svg.rect(
+                    time.at(e.t) - 3.0,
+                    y.at(e.pos.x) - 3.0,
+                    6.0,
+                    6.0,
+                    &format!(
+                        r##"fill="#f28e2b" stroke="#8a4b00" stroke-width="0.8" class="load-held" data-leg="{}" data-t="{:.3}""##,
+                        e.leg, e.t
+                    ),
+                );
+            }
+            EventKind::SupportLost => svg.line(
+                time.at(e.t),
+                top - 6.0,
+                time.at(e.t),
+                fig.height - MARGINS.bottom,
+                &format!(
+                    r##"stroke="#d62728" stroke-width="1.5" stroke-opacity="0.7" class="support-lost" data-t="{:.3}""##,
+                    e.t
+                ),
+            ),
+            _ => {}
+        }
+    }
     rule_legend(&mut svg, fig.width - MARGINS.right, 18.0);
     svg.x_axis(&time, fig.height - MARGINS.bottom, "time (s)");
     svg.finish()
@@ -163,23 +219,71 @@ fn rule_legend(svg: &mut Svg, right: f64, y: f64) {
     }
 }
 
-/// The leg and time under the point (`x`, `y`) of a step pattern drawn by [`step_pattern`]
-/// from the same samples and figure: its row and the time at that abscissa. None outside the
-/// plot area.
-pub fn step_pattern_at(
+/// A lift-off or touchdown as [`step_pattern`] draws it: at its event's time and tarsus x.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DrawnSwitch {
+    pub leg: LegId,
+    pub switch: Switch,
+    /// The event's time, s.
+    pub t: f64,
+    /// Where it is drawn, in the figure's units.
+    pub x: f64,
+    pub y: f64,
+}
+
+/// Every lift-off and touchdown among `events` within the time of `samples`, as a step
+/// pattern drawn from them and `fig` shows it.
+pub fn step_pattern_switches(
     samples: &[Sample],
+    events: &[StepEvent],
+    step: &StepParams,
+    fig: &Figure,
+) -> Vec<DrawnSwitch> {
+    let time = time_scale(samples, fig);
+    let band = (fig.height - MARGINS.top - MARGINS.bottom) / ROWS.len() as f64;
+    let (t0, t1) = (time.d0, time.d1);
+    let mut out: Vec<DrawnSwitch> = Vec::new();
+    for e in events.iter().filter(|e| e.t >= t0 && e.t <= t1) {
+        let switch = match e.kind {
+            EventKind::LiftOff | EventKind::ExtendedLiftOff => Switch::LiftOff,
+            EventKind::TouchDown => Switch::TouchDown,
+            _ => continue,
+        };
+        // A lift-off at full extension is noted twice in its step; it is drawn once.
+        if out
+            .iter()
+            .any(|d| d.leg == e.leg && d.switch == switch && d.t == e.t)
+        {
+            continue;
+        }
+        let row = ROWS.iter().position(|l| *l == e.leg).unwrap_or(0);
+        let y = leg_band(step, e.leg, MARGINS.top + band * row as f64, band);
+        out.push(DrawnSwitch {
+            leg: e.leg,
+            switch,
+            t: e.t,
+            x: time.at(e.t),
+            y: y.at(e.pos.x),
+        });
+    }
+    out
+}
+
+/// The lift-off or touchdown drawn nearest to the point (`x`, `y`) of a step pattern, if one
+/// is within `reach` (the figure's units).
+pub fn step_pattern_switch_at(
+    samples: &[Sample],
+    events: &[StepEvent],
+    step: &StepParams,
     fig: &Figure,
     (x, y): (f64, f64),
-) -> Option<(LegId, f64)> {
-    let band = (fig.height - MARGINS.top - MARGINS.bottom) / ROWS.len() as f64;
-    let row = ((y - MARGINS.top) / band).floor();
-    let inside_x = (MARGINS.left..=fig.width - MARGINS.right).contains(&x);
-    if !inside_x || !(0.0..ROWS.len() as f64).contains(&row) {
-        return None;
-    }
-    let time = time_scale(samples, fig);
-    let t = time.d0 + (x - time.p0) / (time.p1 - time.p0) * (time.d1 - time.d0);
-    Some((ROWS[row as usize], t))
+    reach: f64,
+) -> Option<DrawnSwitch> {
+    let distance = |d: &DrawnSwitch| (d.x - x).hypot(d.y - y);
+    step_pattern_switches(samples, events, step, fig)
+        .into_iter()
+        .filter(|d| distance(d) <= reach)
+        .min_by(|a, b| distance(a).total_cmp(&distance(b)))
 }
 
 /// The vertical scale of `leg`'s band in a step pattern whose band starts at `y0` and is `band`
@@ -636,7 +740,12 @@ mod tests {
     #[test]
     fn step_pattern_has_six_labelled_leg_traces() {
         let (s, t) = trace();
-        let out = step_pattern(&t.samples, &s.step, &Figure::new(800.0, 400.0, "Fig. 3"));
+        let out = step_pattern(
+            &t.samples,
+            &t.events,
+            &s.step,
+            &Figure::new(800.0, 400.0, "Fig. 3"),
+        );
         assert_eq!(out.matches("class=\"leg-trace\"").count(), 6);
         for leg in LegId::ALL {
             assert!(out.contains(&format!(">{leg}</text>")));
@@ -727,7 +836,7 @@ mod tests {
     fn step_pattern_thresholds_stay_in_their_band() {
         let (s, t) = trace();
         let fig = Figure::new(800.0, 400.0, "Fig. 3");
-        let out = step_pattern(&t.samples, &s.step, &fig);
+        let out = step_pattern(&t.samples, &t.events, &s.step, &fig);
         let band = (fig.height - MARGINS.top - MARGINS.bottom) / 6.0;
         for (row, leg) in LegId::ALL.iter().enumerate() {
             for name in ["thAEP", "thPEP"] {
@@ -779,7 +888,12 @@ mod tests {
     #[test]
     fn step_pattern_marks_the_shifts_of_exactly_the_paths_switched_on() {
         let (s, t) = trace();
-        let out = step_pattern(&t.samples, &s.step, &Figure::new(800.0, 400.0, "Fig. 3"));
+        let out = step_pattern(
+            &t.samples,
+            &t.events,
+            &s.step,
+            &Figure::new(800.0, 400.0, "Fig. 3"),
+        );
         let on = s.coordination.paths().map(|p| p.enabled);
         for ((key, _), (on, colour)) in PATHS.iter().zip(on.iter().zip(RULE_COLOURS)) {
             let tag = format!(r#"stroke="{colour}" stroke-width="1.6" class="rule-shift""#);
@@ -791,26 +905,90 @@ mod tests {
         let mut off = s.clone();
         off.coordination.enable_only(&[]);
         let quiet = Trace::record(&off, 0.01).unwrap();
-        let out = step_pattern(&quiet.samples, &off.step, &Figure::new(800.0, 400.0, "x"));
+        let out = step_pattern(
+            &quiet.samples,
+            &quiet.events,
+            &off.step,
+            &Figure::new(800.0, 400.0, "x"),
+        );
         assert!(!out.contains("class=\"rule-shift\""));
     }
 
+    /// Legs held by their load and lost support are marked where they happen.
     #[test]
-    fn a_point_on_the_step_pattern_names_its_leg_and_time() {
-        let (_, t) = trace();
+    fn the_step_pattern_marks_load_holds_and_lost_support() {
+        let mut s = Scenario {
+            speed: 20.0,
+            duration: 10.0,
+            ..Scenario::default()
+        };
+        s.coordination.rule1.enabled = false;
+        let t = Trace::record(&s, 0.01).unwrap();
+        let fig = Figure::new(800.0, 400.0, "x");
+        let held = t
+            .events
+            .iter()
+            .filter(|e| e.kind == EventKind::LoadHeld)
+            .count();
+        assert!(held > 0);
+        let svg = step_pattern(&t.samples, &t.events, &s.step, &fig);
+        assert_eq!(svg.matches("class=\"load-held\"").count(), held);
+        s.step.load_gate.enabled = false;
+        let t = Trace::record(&s, 0.01).unwrap();
+        let lost = t
+            .events
+            .iter()
+            .filter(|e| e.kind == EventKind::SupportLost)
+            .count();
+        assert!(lost > 0);
+        let svg = step_pattern(&t.samples, &t.events, &s.step, &fig);
+        assert_eq!(svg.matches("class=\"support-lost\"").count(), lost);
+        assert_eq!(svg.matches("class=\"load-held\"").count(), 0);
+    }
+
+    #[test]
+    fn the_step_pattern_draws_each_switch_where_a_click_finds_it() {
+        let (s, t) = trace();
         let fig = Figure::new(800.0, 400.0, "Fig. 3");
-        let band = (fig.height - MARGINS.top - MARGINS.bottom) / 6.0;
-        let time = time_scale(&t.samples, &fig);
-        for (row, leg) in LegId::ALL.iter().enumerate() {
-            for when in [0.0, 1.3, 2.99] {
-                let y = MARGINS.top + band * (row as f64 + 0.5);
-                let (l, at) = step_pattern_at(&t.samples, &fig, (time.at(when), y)).unwrap();
-                assert_eq!(l, *leg);
-                assert!((at - when).abs() < 1e-9);
-            }
+        let drawn = step_pattern_switches(&t.samples, &t.events, &s.step, &fig);
+        let svg = step_pattern(&t.samples, &t.events, &s.step, &fig);
+        assert_eq!(svg.matches("class=\"switch ").count(), drawn.len());
+        // As many as the trace has lift-offs and touchdowns, each within a sample of its event.
+        let events: Vec<_> = t
+            .events
+            .iter()
+            .filter(|e| {
+                matches!(
+                    e.kind,
+                    EventKind::LiftOff | EventKind::ExtendedLiftOff | EventKind::TouchDown
+                )
+            })
+            .collect();
+        assert_eq!(drawn.len(), events.len());
+        for d in &drawn {
+            assert!(
+                events
+                    .iter()
+                    .any(|e| e.leg == d.leg && d.t - e.t >= 0.0 && d.t - e.t <= 0.0101)
+            );
+            // A click a few units beside it finds it, and nothing else nearer.
+            let near = step_pattern_switch_at(
+                &t.samples,
+                &t.events,
+                &s.step,
+                &fig,
+                (d.x + 2.0, d.y - 1.0),
+                6.0,
+            );
+            let found = near.unwrap();
+            assert!(found == *d || (found.x - d.x - 2.0).hypot(found.y - d.y + 1.0) <= 5.0);
         }
-        assert!(step_pattern_at(&t.samples, &fig, (10.0, 100.0)).is_none());
-        assert!(step_pattern_at(&t.samples, &fig, (400.0, fig.height - 5.0)).is_none());
-        assert!(step_pattern_at(&t.samples, &fig, (f64::NAN, 100.0)).is_none());
+        assert!(
+            step_pattern_switch_at(&t.samples, &t.events, &s.step, &fig, (5.0, 5.0), 6.0).is_none()
+        );
+        assert!(
+            step_pattern_switch_at(&t.samples, &t.events, &s.step, &fig, (f64::NAN, 100.0), 6.0)
+                .is_none()
+        );
     }
 }

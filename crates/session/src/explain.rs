@@ -5,7 +5,7 @@
 
 use carausius_plot::explain::{Why, why};
 use carausius_plot::history::{Mark, MarkKind, marks, timeline, timeline_time};
-use carausius_plot::{Figure, step_pattern_at};
+use carausius_plot::{Figure, step_pattern_switch_at};
 use carausius_sim::Change;
 
 use crate::{HISTORY, Session, WINDOW};
@@ -16,8 +16,31 @@ pub const STEP_PATTERN: (f64, f64) = (720.0, 330.0);
 pub const MARGIN: (f64, f64) = (720.0, 150.0);
 /// The timeline's size on the page, px.
 pub const TIMELINE: (f64, f64) = (720.0, 130.0);
-/// How far from a click a lift-off or touchdown may be and still be the one meant, s.
-pub const CLICK_REACH: f64 = 0.15;
+/// How far from a click a drawn lift-off or touchdown may be and still be the one meant, CSS
+/// pixels on screen (whatever the plot's size there).
+pub const CLICK_REACH: f64 = 10.0;
+
+/// The point of a plot `size` units wide and high, drawn into a box on screen (`left`, `top`,
+/// `width`, `height`, CSS pixels) as SVG fits its view box by default (`xMidYMid meet`: scaled
+/// to fit, centred), that a click at (`cx`, `cy`) falls on; and the plot's units per CSS pixel.
+pub fn plot_point(
+    (left, top, width, height): (f64, f64, f64, f64),
+    size: (f64, f64),
+    (cx, cy): (f64, f64),
+) -> ((f64, f64), f64) {
+    let scale = (width / size.0).min(height / size.1);
+    if !(scale.is_finite() && scale > 0.0) {
+        return ((f64::NAN, f64::NAN), 1.0);
+    }
+    let (dx, dy) = (
+        (width - size.0 * scale) / 2.0,
+        (height - size.1 * scale) / 2.0,
+    );
+    (
+        ((cx - left - dx) / scale, (cy - top - dy) / scale),
+        1.0 / scale,
+    )
+}
 
 impl Session {
     pub(crate) fn step_pattern_figure() -> Figure {
@@ -28,18 +51,32 @@ impl Session {
         )
     }
 
-    /// Why the lift-off or touchdown under the point (`x`, `y`) of the step pattern (its own
-    /// pixels, as drawn by [`Session::step_pattern_svg`]) happened then; None where there is
-    /// none within [`CLICK_REACH`].
-    pub fn why_at(&self, x: f64, y: f64) -> Option<Why> {
-        let (leg, t) = step_pattern_at(&self.plot_samples(), &Self::step_pattern_figure(), (x, y))?;
-        why(
+    /// Why the lift-off or touchdown drawn nearest the point (`x`, `y`) of the step pattern
+    /// (its own units, as drawn by [`Session::step_pattern_svg`]) happened then, if one is
+    /// within `reach` units; None otherwise.
+    pub fn why_at(&self, x: f64, y: f64, reach: f64) -> Option<Why> {
+        let samples = self.plot_samples();
+        let step = &self.settings().step;
+        let figure = Self::step_pattern_figure();
+        let drawn =
+            step_pattern_switch_at(&samples, self.window_events(), step, &figure, (x, y), reach)?;
+        let dt = self.settings().dt;
+        let w = why(
             self.window_events(),
-            &self.settings().step,
-            leg,
-            t,
-            CLICK_REACH,
-        )
+            step,
+            dt,
+            drawn.leg,
+            drawn.t - 0.005,
+            0.006,
+        )?;
+        (w.switch == drawn.switch).then_some(w)
+    }
+
+    /// [`Session::why_at`] for a click at (`cx`, `cy`) on a step pattern drawn into the box
+    /// `bbox` on screen (CSS pixels, see [`plot_point`]), within [`CLICK_REACH`] pixels.
+    pub fn why_at_click(&self, bbox: (f64, f64, f64, f64), cx: f64, cy: f64) -> Option<Why> {
+        let ((x, y), units) = plot_point(bbox, STEP_PATTERN, (cx, cy));
+        self.why_at(x, y, CLICK_REACH * units)
     }
 
     /// The stability margin of the window, red where support is lost.
@@ -125,41 +162,81 @@ impl Session {
 mod tests {
     use super::*;
     use crate::Command;
-    use carausius_plot::explain::Switch;
-    use carausius_sim::{EventKind, LegId};
+    use carausius_sim::LegId;
 
     #[test]
     fn a_click_on_the_step_pattern_explains_the_switch_under_it() {
         let mut s = Session::new();
         s.fast_forward(8.0);
-        let samples = s.plot_samples();
-        let fig = Session::step_pattern_figure();
-        let (t0, t1) = (samples[0].t, samples.last().unwrap().t);
-        let px = |t: f64| 56.0 + (t - t0) / (t1 - t0) * (fig.width - 56.0 - 16.0);
-        let band = (fig.height - 28.0 - 40.0) / 6.0;
-        let mut explained = 0;
-        for e in s
-            .window_events()
-            .iter()
-            .filter(|e| e.t > t0 + 0.2 && e.t < t1 - 0.2)
-        {
-            let sw = match e.kind {
-                EventKind::LiftOff | EventKind::ExtendedLiftOff => Switch::LiftOff,
-                EventKind::TouchDown => Switch::TouchDown,
-                _ => continue,
-            };
-            let row = LegId::ALL.iter().position(|l| *l == e.leg).unwrap() as f64;
-            let y = 28.0 + band * (row + 0.5);
-            // A click 2 px beside it.
-            let w = s.why_at(px(e.t) + 2.0, y).expect("an explanation");
-            assert_eq!(w.leg, e.leg);
-            // The nearest switch of that leg: this one, unless another is nearer the click.
-            if (w.switch, w.t) == (sw, e.t) {
-                explained += 1;
+        let drawn = carausius_plot::step_pattern_switches(
+            &s.plot_samples(),
+            s.window_events(),
+            &s.settings().step,
+            &Session::step_pattern_figure(),
+        );
+        assert!(drawn.len() > 40, "{}", drawn.len());
+        // Drawn into boxes of several shapes: the plot at its size, shrunk and centred in a
+        // wider box (a height limit), and stretched to a wide screen.
+        let boxes: [(f64, f64, f64, f64); 3] = [
+            (0.0, 0.0, 720.0, 330.0),
+            (40.0, 300.0, 1053.0, 270.0),
+            (8.0, 90.0, 1400.0, 641.7),
+        ];
+        for bbox in boxes {
+            let scale = (bbox.2 / 720.0).min(bbox.3 / 330.0);
+            let dx = (bbox.2 - 720.0 * scale) / 2.0;
+            let dy = (bbox.3 - 330.0 * scale) / 2.0;
+            for d in &drawn {
+                let (cx, cy) = (bbox.0 + dx + d.x * scale, bbox.1 + dy + d.y * scale);
+                // On it, and 4 pixels beside it.
+                for (ox, oy) in [(0.0, 0.0), (-4.0, 0.0), (3.0, 2.5)] {
+                    let w = s
+                        .why_at_click(bbox, cx + ox, cy + oy)
+                        .unwrap_or_else(|| panic!("no explanation of {d:?} at {ox} {oy}"));
+                    let near = carausius_plot::step_pattern_switch_at(
+                        &s.plot_samples(),
+                        s.window_events(),
+                        &s.settings().step,
+                        &Session::step_pattern_figure(),
+                        (
+                            (cx + ox - bbox.0 - dx) / scale,
+                            (cy + oy - bbox.1 - dy) / scale,
+                        ),
+                        CLICK_REACH / scale,
+                    )
+                    .unwrap();
+                    // The switch explained is the one drawn nearest the click.
+                    assert_eq!((w.leg, w.switch), (near.leg, near.switch));
+                    assert!(
+                        near.t - w.t >= -1e-9 && near.t - w.t <= 0.0101,
+                        "{w:?} {near:?}"
+                    );
+                    if (ox, oy) == (0.0, 0.0) {
+                        assert_eq!((near.leg, near.t), (d.leg, d.t));
+                    }
+                }
             }
         }
-        assert!(explained > 20, "{explained}");
-        assert!(s.why_at(5.0, 5.0).is_none());
+        assert!(s.why_at(5.0, 5.0, 10.0).is_none());
+        assert!(s.why_at_click((0.0, 0.0, 0.0, 0.0), 5.0, 5.0).is_none());
+    }
+
+    #[test]
+    fn a_click_maps_through_the_plots_fit_on_screen() {
+        // A 720 × 330 plot in a 1053 × 270 box: scaled by 270/330, centred across.
+        let ((x, y), units) = plot_point(
+            (100.0, 50.0, 1053.0, 270.0),
+            (720.0, 330.0),
+            (100.0 + 526.5, 50.0 + 135.0),
+        );
+        assert!((x - 360.0).abs() < 1e-9 && (y - 165.0).abs() < 1e-9);
+        assert!((units - 330.0 / 270.0).abs() < 1e-12);
+        let ((x, _), _) = plot_point(
+            (0.0, 0.0, 1053.0, 270.0),
+            (720.0, 330.0),
+            ((1053.0 - 720.0 * 270.0 / 330.0) / 2.0, 0.0),
+        );
+        assert!(x.abs() < 1e-9);
     }
 
     #[test]

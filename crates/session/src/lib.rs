@@ -335,8 +335,9 @@ impl Session {
                     self.start((p.scenario)());
                     self.preset = Some(p);
                     self.moment = p.moment.map(moment::Playing::new);
-                    // A preset with a key moment plays into it, paused as it was or not.
-                    self.clock.playing |= self.moment.is_some();
+                    // A preset is what was asked to be seen: it plays (into its key moment, if it
+                    // has one), whether the page was paused or not.
+                    self.clock.playing = true;
                 }
                 None => self.status = format!("no preset {id:.20}"),
             },
@@ -692,6 +693,7 @@ impl Session {
     pub fn step_pattern_svg(&self) -> String {
         carausius_plot::step_pattern(
             &self.plot_samples(),
+            self.window_events(),
             &self.settings().step,
             &Self::step_pattern_figure(),
         )

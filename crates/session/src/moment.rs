@@ -209,6 +209,30 @@ mod tests {
         assert_eq!(s.clock().rate, 1.0);
     }
 
+    /// Every preset plays when chosen after any other, paused at that one's key moment or by
+    /// hand.
+    #[test]
+    fn every_preset_plays_after_any_other() {
+        for first in presets::PRESETS {
+            for next in presets::PRESETS {
+                let mut s = Session::new();
+                s.apply(Command::ApplyPreset {
+                    id: first.id.into(),
+                });
+                match first.moment {
+                    Some(m) => s.run_to(m.to),
+                    None => s.apply(Command::Pause),
+                }
+                s.apply(Command::Pause);
+                s.apply(Command::ApplyPreset { id: next.id.into() });
+                assert!(s.clock().playing, "{} after {}", next.id, first.id);
+                let t = s.sim().t;
+                s.advance(FRAME);
+                assert!(s.sim().t > t, "{} after {}: walks", next.id, first.id);
+            }
+        }
+    }
+
     #[test]
     fn in_compare_mode_b_keeps_to_the_clock_of_a_key_moment() {
         let mut a = Session::new();

@@ -125,7 +125,7 @@ pub const PRESETS: &[Preset] = &[
     Preset {
         id: "fig4b",
         name: "Fig. 4b: walking from a hard start",
-        caption: "Contralateral legs start at the same x, so left and right would lift together; after a few steps they alternate in a tetrapod.",
+        caption: "Contralateral legs start at the same x, so left and right would lift together; the rules have them lift in turn from the first step on, in a tetrapod (the paper's model needed a few steps).",
         // 50 mm/s: at 40 mm/s, with the two sides alternating, the gait is at the edge between
         // the wave and the tetrapod (see `tests/speed_and_gait.rs`).
         scenario: || Scenario {

@@ -25,7 +25,7 @@ const PLOTS: usize = 5;
 /// Simulated time between two redraws of the timeline, s.
 const TIMELINE_EVERY: f64 = 1.0;
 /// What the page says until a preset is chosen.
-const FIRST_HINT: &str = "Try: choose Fig. 4a to see a leg held and the others wait, the experiment \u{201c}rule 1 off\u{201d} to watch the slow wave break, or click a lift-off on the step pattern to see which rules timed it.";
+const FIRST_HINT: &str = "Try: choose Fig. 4a to see a leg held and the others wait, the experiment \u{201c}rule 1 off\u{201d} to see legs kept on the ground by their load instead, or click a small circle on the step pattern (open: a lift-off, filled: a touchdown) to see what timed it.";
 /// Real time between two rewrites of the address bar's link, s.
 const LINK_EVERY: f64 = 0.3;
 

@@ -136,15 +136,14 @@ fn wire_explain(app: &Shared, doc: &web_sys::Document) -> Result<(), JsValue> {
             return;
         };
         let r = svg.get_bounding_client_rect();
-        let (w, h) = carausius_session::explain::STEP_PATTERN;
-        let x = (e.client_x() as f64 - r.left()) * w / r.width().max(1.0);
-        let y = (e.client_y() as f64 - r.top()) * h / r.height().max(1.0);
+        let bbox = (r.left(), r.top(), r.width(), r.height());
         let mut a = app.borrow_mut();
-        let text = match a.session.why_at(x, y) {
+        let text = match a
+            .session
+            .why_at_click(bbox, e.client_x() as f64, e.client_y() as f64)
+        {
             Some(why) => why.to_string(),
-            None => {
-                "No lift-off or touchdown there: click on a leg's trace where it turns.".to_string()
-            }
+            None => "No lift-off or touchdown there: click on one of the small circles, open where a leg lifts off, filled where it touches down.".to_string(),
         };
         set_text(&a.doc, "why", &text);
         a.explained = Some(text);
