@@ -91,6 +91,20 @@ test('compare: rule 1 off on B changes B, not A; the link reopens both', async (
     const [svgA, svgB] = await Promise.all(['#step-pattern', '#step-pattern-b'].map((id) => page.innerHTML(id)));
     assert.notEqual(svgA, svgB, 'the step patterns differ');
     assert.match(await page.textContent('#step-pattern-b-text'), /^B: \w+ gait; .* lift in turn/);
+    // Both patterns on one time axis, in pixels: the same box, the same ticks at the same places.
+    const axes = await page.evaluate(() => ['#step-pattern svg', '#step-pattern-b svg'].map((q) => {
+      const svg = document.querySelector(q);
+      const b = svg.getBoundingClientRect();
+      const ticks = [...svg.querySelectorAll('text')].filter((t) => /^\d+(\.\d+)?$/.test(t.textContent))
+        .map((t) => [t.textContent, Math.round(t.getBoundingClientRect().x)]);
+      return { x: Math.round(b.x), width: Math.round(b.width), ticks };
+    }));
+    assert.ok(axes[0].ticks.length >= 4, JSON.stringify(axes[0]));
+    assert.deepEqual(axes[1], axes[0], 'A and B on one time axis');
+    // The difference in words, not in the link's syntax.
+    const label = await page.textContent('#compare-difference');
+    assert.match(label, /B: rule 1 off from \d+\.\d s/);
+    assert.doesNotMatch(label, /=|defaults/);
     if (shots) await page.screenshot({ path: path.join(shots, 'compare.png') });
     await axe(page, 'compare mode');
     // A alone walks exactly as A in the comparison.
@@ -184,6 +198,17 @@ test('embed: the view plays inside an <iframe> of another origin and asks for no
     const box = await frame.$eval('#view', (c) => c.getBoundingClientRect().width);
     const inner = await frame.evaluate(() => window.innerWidth);
     assert.ok(box <= inner, 'sized to its frame');
+    // At the size the Share box offers, the whole step pattern is in the frame, its text 11 px
+    // or more.
+    const plot = await frame.evaluate(() => {
+      const svg = document.querySelector('#step-pattern svg');
+      const b = svg.getBoundingClientRect();
+      const px = Math.min(...[...svg.querySelectorAll('text')].map((t) => parseFloat(t.getAttribute('font-size')) * svg.getScreenCTM().a));
+      return { right: b.right, bottom: b.bottom, px, w: innerWidth, h: innerHeight };
+    });
+    assert.equal(plot.w, 720);
+    assert.ok(plot.px >= 11, `the plot's text at ${plot.px.toFixed(1)} px`);
+    assert.ok(plot.right <= plot.w + 0.5 && plot.bottom <= plot.h + 0.5, `the step pattern within the frame: ${JSON.stringify(plot)}`);
     await frame.click('#embed-play');
     assert.equal((await frame.evaluate(() => window.wasmBindings.carausius_state())).playing, false);
     assert.equal(await frame.textContent('#embed-play'), 'Play');
@@ -208,8 +233,13 @@ test('a phone: the 3D view in the first screen, controls in a drawer, a leg held
     const order = await page.evaluate(() => ['#step-pattern', '.plot-bar'].map((q) => document.querySelector(q).getBoundingClientRect().top));
     assert.ok(order[0] > view.bottom && order[0] < order[1], `the step pattern right under the view: ${order}`);
     assert.ok(await page.evaluate(() => document.documentElement.scrollWidth <= 390), 'nothing wider than the screen');
+    // Play and pause at hand under the view; the step pattern shows its live end.
+    assert.equal(await page.isVisible('#embed-play'), true, 'a play button under the view');
+    assert.ok(await page.$eval('#step-pattern', (e) => e.scrollLeft + e.clientWidth >= e.scrollWidth - 2), 'the step pattern at its live end');
     await page.tap('#drawer');
     assert.equal(await page.isVisible('#controls'), true);
+    const panel = await page.$eval('#controls', (e) => e.getBoundingClientRect().top);
+    assert.ok(panel >= 0 && panel < 844 / 2, `the drawer brought into sight: its top at ${panel}`);
     // Text at least 12 px, targets at least 24 px, for everything shown.
     const small = await page.evaluate(() => {
       const out = [];

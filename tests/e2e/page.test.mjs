@@ -559,6 +559,25 @@ for (const backend of ['webgpu', 'webgl']) {
   });
 }
 
+for (const backend of ['webgpu', 'webgl']) {
+  test(`${backend}: each preset plays when chosen after any other, paused or not`, async () => {
+    const { browser, page, errors, state, pause } = await open(backend);
+    try {
+      const ids = await page.$$eval('#preset option', (os) => os.map((o) => o.value).filter(Boolean));
+      assert.ok(ids.length >= 8, ids.join(' '));
+      // Each after the one before it, paused, and the first after the last.
+      for (const id of [...ids, ids[0]]) {
+        await pause();
+        await page.selectOption('#preset', id);
+        const t0 = (await state()).t;
+        await until(page, (t0) => window.wasmBindings.carausius_state().t > t0, t0);
+        assert.equal((await state()).playing, true, `${id} plays`);
+      }
+      assert.deepEqual(errors, []);
+    } finally { await browser.close(); }
+  });
+}
+
 test('Space and Enter press a focused button instead of toggling the walk', async () => {
   const { browser, page, errors, state } = await open('webgpu');
   try {

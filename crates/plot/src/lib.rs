@@ -32,6 +32,8 @@ pub struct Figure {
     pub width: f64,
     pub height: f64,
     pub title: String,
+    /// The time axis of a plot against time, s; the samples' own span if None.
+    pub time: Option<(f64, f64)>,
 }
 
 impl Figure {
@@ -40,6 +42,15 @@ impl Figure {
             width,
             height,
             title: title.into(),
+            time: None,
+        }
+    }
+
+    /// This figure with its time axis from `t0` to `t1` s, whatever the samples cover.
+    pub fn over(self, t0: f64, t1: f64) -> Self {
+        Figure {
+            time: Some((t0, t1)),
+            ..self
         }
     }
 }
@@ -47,7 +58,8 @@ impl Figure {
 fn time_scale(samples: &[Sample], fig: &Figure) -> Scale {
     let t0 = samples.first().map_or(0.0, |s| s.t);
     let t1 = samples.last().map_or(1.0, |s| s.t);
-    Scale::new((t0, t1), (MARGINS.left, fig.width - MARGINS.right))
+    let span = fig.time.unwrap_or((t0, t1));
+    Scale::new(span, (MARGINS.left, fig.width - MARGINS.right))
 }
 
 fn heading(svg: &mut Svg, fig: &Figure) {
@@ -203,9 +215,9 @@ pub fn step_pattern(
 
 /// A one-line key of the rule colours, ending at `right`.
 fn rule_legend(svg: &mut Svg, right: f64, y: f64) {
-    let mut x = right - 7.0 * 34.0 - 48.0;
-    svg.text(x, y, "start", 11.0, "shifted by rule");
-    x += 82.0;
+    let mut x = right - 7.0 * 30.0 - 96.0;
+    svg.text(x, y, "start", 12.0, "shifted by rule");
+    x += 96.0;
     for ((key, _), colour) in PATHS.iter().zip(RULE_COLOURS) {
         svg.line(
             x,
@@ -214,7 +226,7 @@ fn rule_legend(svg: &mut Svg, right: f64, y: f64) {
             y - 4.0,
             &format!(r#"stroke="{colour}" stroke-width="3""#),
         );
-        svg.text(x + 14.0, y, "start", 11.0, key);
+        svg.text(x + 14.0, y, "start", 12.0, key);
         x += 30.0;
     }
 }

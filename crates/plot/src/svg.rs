@@ -178,7 +178,7 @@ impl Svg {
         for t in x.ticks(8) {
             let px = x.at(t);
             self.line(px, y, px, y + 4.0, r#"stroke="black""#);
-            self.text(px, y + 16.0, "middle", 11.0, &label(t));
+            self.text(px, y + 16.0, "middle", MIN_TEXT_PX, &label(t));
         }
         self.text(0.5 * (x.p0 + x.p1), y + 32.0, "middle", 12.0, label_text);
     }
@@ -189,7 +189,7 @@ impl Svg {
         for t in y.ticks(5) {
             let py = y.at(t);
             self.line(x - 4.0, py, x, py, r#"stroke="black""#);
-            self.text(x - 6.0, py + 4.0, "end", 11.0, &label(t));
+            self.text(x - 6.0, py + 4.0, "end", MIN_TEXT_PX, &label(t));
         }
         let cy = 0.5 * (y.p0 + y.p1);
         let _ = write!(

@@ -148,15 +148,89 @@ pub fn difference(a: &Session, b: &Session) -> String {
         x.iter().filter(|p| !y.contains(p)).cloned().collect()
     };
     let (oa, ob) = (only(&pa, &pb), only(&pb, &pa));
+    let shared: Vec<String> = pa.iter().filter(|p| pb.contains(p)).cloned().collect();
     if oa.is_empty() && ob.is_empty() {
         return "the same experiment".into();
     }
-    let words = |v: Vec<String>| {
-        if v.is_empty() {
-            "defaults".to_string()
-        } else {
-            v.join(" ")
-        }
+    let words = |v: &[String]| v.iter().map(|p| in_words(p)).collect::<Vec<_>>().join(", ");
+    let both = if shared.is_empty() {
+        String::new()
+    } else {
+        format!("both: {} · ", words(&shared))
     };
-    format!("A: {} · B: {}", words(oa), words(ob))
+    match (oa.is_empty(), ob.is_empty()) {
+        (true, _) => format!("{both}B: {}", words(&ob)),
+        (false, true) => format!("{both}A: {} · B: without these", words(&oa)),
+        (false, false) => format!("{both}A: {} · B: {}", words(&oa), words(&ob)),
+    }
+}
+
+/// One part of a link (`key=value`) in words: `off=1` "rule 1 off", `at=1.6:off=1` "rule 1 off
+/// from 1.6 s", `s=20` "20 mm/s"; a part it does not know, as it is.
+pub fn in_words(part: &str) -> String {
+    let (key, value) = part.split_once('=').unwrap_or((part, ""));
+    let paths = |v: &str| v.replace(',', ", ");
+    match key {
+        "s" => format!("{value} mm/s"),
+        "d" => format!("{value} s long"),
+        "seed" => format!("seed {value}"),
+        "variability" => format!("step-to-step variability {value}"),
+        "load" if value == "off" => "without load holds lift-off".into(),
+        "load" => "with load holds lift-off".into(),
+        "off" => format!("rule {} off", paths(value)),
+        "on" => format!("rule {} on", paths(value)),
+        "st" => format!("{} start", value.replace('-', " ")),
+        "t" => format!("terrain {}", value.split(':').next().unwrap_or(value)),
+        "h" => {
+            let f: Vec<&str> = value.split(':').collect();
+            match f[..] {
+                [leg, start, duration] => format!("{leg} held at {start} s for {duration} s"),
+                _ => format!("hold {value}"),
+            }
+        }
+        "at" => match value.split_once(':') {
+            Some((t, change)) => {
+                let t = t
+                    .parse::<f64>()
+                    .map_or(t.to_string(), |t| format!("{t:.1}"));
+                match change.split_once('=') {
+                    Some(("h", hold)) => {
+                        let (leg, d) = hold.split_once(':').unwrap_or((hold, "?"));
+                        format!("{leg} held at {t} s for {d} s")
+                    }
+                    _ => format!("{} from {t} s", in_words(change)),
+                }
+            }
+            None => part.to_string(),
+        },
+        k if k.starts_with('g') => format!("rule {} gain {value}", &k[1..]),
+        _ => part.to_string(),
+    }
+}
+
+#[cfg(test)]
+mod words {
+    use super::*;
+    use crate::Command;
+
+    /// The labels of a comparison say what differs in words, and what both share.
+    #[test]
+    fn a_comparison_is_labelled_in_words() {
+        assert_eq!(in_words("off=1,1c"), "rule 1, 1c off");
+        assert_eq!(in_words("at=1.649:off=1"), "rule 1 off from 1.6 s");
+        assert_eq!(in_words("at=6.4:h=R2:0.5"), "R2 held at 6.4 s for 0.5 s");
+        assert_eq!(in_words("g2=0.5"), "rule 2 gain 0.5");
+        assert_eq!(in_words("load=off"), "without load holds lift-off");
+        let (mut a, _) = open("v2&s=20&load=off");
+        let mut b = begin(&mut a);
+        a.fast_forward(1.649);
+        b.fast_forward(1.649);
+        b.apply(Command::SetRule { path: 0, on: false });
+        let text = difference(&a, &b);
+        assert_eq!(
+            text,
+            "both: 20 mm/s, without load holds lift-off · B: rule 1 off from 1.6 s"
+        );
+        assert!(!text.contains('=') && !text.contains("defaults"));
+    }
 }

@@ -11,7 +11,9 @@ use carausius_sim::Change;
 use crate::{HISTORY, Session, WINDOW};
 
 /// The step pattern's size on the page, px.
-pub const STEP_PATTERN: (f64, f64) = (720.0, 330.0);
+/// Wide and low, so that at 12 px text it fits under the 3D view on a laptop's first screen
+/// (about a third of its height, see the page's style sheet).
+pub const STEP_PATTERN: (f64, f64) = (720.0, 250.0);
 /// The stability-margin trace's size on the page, px.
 pub const MARGIN: (f64, f64) = (720.0, 150.0);
 /// The timeline's size on the page, px.
@@ -42,13 +44,29 @@ pub fn plot_point(
     )
 }
 
+/// A figure's time axis over the window that starts with `samples`, [`WINDOW`] long at least.
+trait OverWindow {
+    fn over_window(self, samples: &[carausius_sim::Sample]) -> Self;
+}
+
+impl OverWindow for Figure {
+    fn over_window(self, samples: &[carausius_sim::Sample]) -> Self {
+        let t0 = samples.first().map_or(0.0, |s| s.t);
+        let t1 = samples.last().map_or(0.0, |s| s.t).max(t0 + WINDOW);
+        self.over(t0, t1)
+    }
+}
+
 impl Session {
-    pub(crate) fn step_pattern_figure() -> Figure {
+    /// The step pattern's figure for `samples` (the window's): its time axis always spans the
+    /// window, so that it does not stretch while the first seconds fill it.
+    pub(crate) fn step_pattern_figure(samples: &[carausius_sim::Sample]) -> Figure {
         Figure::new(
             STEP_PATTERN.0,
             STEP_PATTERN.1,
             "Step pattern: leg-tip x, return stroke up",
         )
+        .over_window(samples)
     }
 
     /// Why the lift-off or touchdown drawn nearest the point (`x`, `y`) of the step pattern
@@ -57,7 +75,7 @@ impl Session {
     pub fn why_at(&self, x: f64, y: f64, reach: f64) -> Option<Why> {
         let samples = self.plot_samples();
         let step = &self.settings().step;
-        let figure = Self::step_pattern_figure();
+        let figure = Self::step_pattern_figure(&samples);
         let drawn =
             step_pattern_switch_at(&samples, self.window_events(), step, &figure, (x, y), reach)?;
         let dt = self.settings().dt;
@@ -87,7 +105,8 @@ impl Session {
                 MARGIN.0,
                 MARGIN.1,
                 "Stability margin: red where support is lost",
-            ),
+            )
+            .over_window(&self.plot_samples()),
         )
     }
 
@@ -172,7 +191,7 @@ mod tests {
             &s.plot_samples(),
             s.window_events(),
             &s.settings().step,
-            &Session::step_pattern_figure(),
+            &Session::step_pattern_figure(&s.plot_samples()),
         );
         assert!(drawn.len() > 40, "{}", drawn.len());
         // Drawn into boxes of several shapes: the plot at its size, shrunk and centred in a
@@ -183,9 +202,10 @@ mod tests {
             (8.0, 90.0, 1400.0, 641.7),
         ];
         for bbox in boxes {
-            let scale = (bbox.2 / 720.0).min(bbox.3 / 330.0);
-            let dx = (bbox.2 - 720.0 * scale) / 2.0;
-            let dy = (bbox.3 - 330.0 * scale) / 2.0;
+            let (w, h) = STEP_PATTERN;
+            let scale = (bbox.2 / w).min(bbox.3 / h);
+            let dx = (bbox.2 - w * scale) / 2.0;
+            let dy = (bbox.3 - h * scale) / 2.0;
             for d in &drawn {
                 let (cx, cy) = (bbox.0 + dx + d.x * scale, bbox.1 + dy + d.y * scale);
                 // On it, and 4 pixels beside it.
@@ -197,7 +217,7 @@ mod tests {
                         &s.plot_samples(),
                         s.window_events(),
                         &s.settings().step,
-                        &Session::step_pattern_figure(),
+                        &Session::step_pattern_figure(&s.plot_samples()),
                         (
                             (cx + ox - bbox.0 - dx) / scale,
                             (cy + oy - bbox.1 - dy) / scale,
@@ -219,6 +239,23 @@ mod tests {
         }
         assert!(s.why_at(5.0, 5.0, 10.0).is_none());
         assert!(s.why_at_click((0.0, 0.0, 0.0, 0.0), 5.0, 5.0).is_none());
+    }
+
+    /// The step pattern's time axis is the window's from the start: it does not stretch while
+    /// the first seconds fill it, and then it moves with the walk.
+    #[test]
+    fn the_time_axis_spans_the_window_from_the_start() {
+        let mut s = Session::new();
+        for t in [0.5, 2.0, 5.0] {
+            s.fast_forward(t - s.sim().t);
+            let fig = Session::step_pattern_figure(&s.plot_samples());
+            assert_eq!(fig.time, Some((0.0, WINDOW)), "at {t} s");
+        }
+        s.fast_forward(10.0);
+        let (t0, t1) = Session::step_pattern_figure(&s.plot_samples())
+            .time
+            .unwrap();
+        assert!((t1 - s.sim().t).abs() < 0.05 && (t1 - t0 - WINDOW).abs() < 0.05);
     }
 
     #[test]

@@ -691,11 +691,12 @@ impl Session {
     }
 
     pub fn step_pattern_svg(&self) -> String {
+        let samples = self.plot_samples();
         carausius_plot::step_pattern(
-            &self.plot_samples(),
+            &samples,
             self.window_events(),
             &self.settings().step,
-            &Self::step_pattern_figure(),
+            &Self::step_pattern_figure(&samples),
         )
     }
 

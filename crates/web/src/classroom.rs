@@ -346,6 +346,11 @@ pub fn start(
         if let Some(b) = p.doc.get_element_by_id("drawer") {
             let _ = b.set_attribute("aria-expanded", if open { "true" } else { "false" });
         }
+        // The drawer opens under the view and the plots: brought into sight, or nothing would
+        // seem to happen.
+        if open && let Some(c) = p.doc.get_element_by_id("controls") {
+            c.scroll_into_view();
+        }
     });
     wire_view_keys(app, doc)?;
     let keys: Vec<String> = query

@@ -51,12 +51,6 @@ pub fn set_text(doc: &Document, id: &str, text: &str) {
     }
 }
 
-pub fn set_html(doc: &Document, id: &str, html: &str) {
-    if let Some(e) = doc.get_element_by_id(id) {
-        e.set_inner_html(html);
-    }
-}
-
 pub fn show(doc: &Document, id: &str, visible: bool) {
     if let Some(e) = element::<HtmlElement>(doc, id) {
         e.set_hidden(!visible);
@@ -87,6 +81,15 @@ pub fn download_url(doc: &Document, name: &str, url: &str) -> Result<(), JsValue
 /// Shows the figure `svg` in plot `id`, as the plot crate made it (its width floor, its white
 /// ground the page's CSS replaces). The plot element is the image (its role, name and text
 /// alternative are in the page), so the drawing inside it is presentational.
+/// Writes a plot's SVG. A plot wider than its box (a phone) scrolls sideways; drawn first, or
+/// left at its right end, where its time axis ends now, it is kept there.
 pub fn set_plot(doc: &Document, id: &str, svg: &str) {
-    set_html(doc, id, svg);
+    if let Some(e) = doc.get_element_by_id(id) {
+        let first = e.child_element_count() == 0;
+        let at_end = e.scroll_left() + e.client_width() >= e.scroll_width() - 2;
+        e.set_inner_html(svg);
+        if first || at_end {
+            e.set_scroll_left(e.scroll_width());
+        }
+    }
 }
