@@ -28,6 +28,7 @@ mod jobs;
 pub mod lesson;
 pub mod moment;
 pub mod notes;
+pub mod readout;
 
 use carausius_plot::{Figure, PathFrame, SweepPoint};
 use carausius_sim::controls::{self, Control};
@@ -180,6 +181,8 @@ pub struct Session {
     /// What could not be read as it was in the last link opened.
     warnings: Vec<String>,
     metrics: Option<GaitMetrics>,
+    /// The readout of the last rule change (see [`readout`]), at the metrics' pace.
+    readout: Option<String>,
     /// Simulated time of the metrics.
     metrics_t: f64,
     since_metrics: f64,
@@ -223,6 +226,7 @@ impl Session {
             status: String::new(),
             warnings: Vec::new(),
             metrics: None,
+            readout: None,
             metrics_t: f64::NAN,
             since_metrics: f64::INFINITY,
             sweep: None,
@@ -516,6 +520,17 @@ impl Session {
         let from = window.samples.first().map_or(0.0, |s| s.t) + 1.0;
         self.metrics = Some(GaitMetrics::compute(&window, from));
         self.metrics_t = self.shown_time();
+        self.readout = readout::readout(
+            self.history(),
+            &self.sim().scenario().timeline,
+            self.metrics_t,
+        );
+    }
+
+    /// What the last rule change did, before and since (see [`readout`]); None while every
+    /// rule path is as the experiment began.
+    pub fn readout(&self) -> Option<&str> {
+        self.readout.as_deref()
     }
 
     /// Finishes the fingerprint now (tests, the CLI's equal).

@@ -209,6 +209,9 @@ pub fn show_page(p: &mut Page) {
         let prefix = if comparing { "A: " } else { "" };
         let text = format!("{prefix}{}", p.session.step_pattern_text());
         set_text(d, "step-pattern-text", &text);
+        let readout = p.session.readout();
+        set_text(d, "readout", readout.unwrap_or(""));
+        show(d, "readout", readout.is_some());
     }
     if let Some(b) = c.b.as_ref() {
         if c.shown.b_metrics != Some(b.metrics_time()) {
