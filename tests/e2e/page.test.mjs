@@ -576,15 +576,17 @@ for (const [backend, viewport] of [['webgpu', { width: 1280, height: 800 }], ['w
         assert.equal(await page.isVisible('#readout'), true, `${key}: the readout is shown`);
         assert.match(text, new RegExp(`^Since rule ${key} went off at 4\\.0 s: rule ${key} `));
         const suggested = /shows most clearly at (\d+) mm\/s/.exec(text);
+        let off = 4;
         if (suggested) {
           // As it suggests: on again, that speed, and off after a few seconds.
           await page.check(`#${id}`);
           await page.fill('#speed', suggested[1]);
           await page.dispatchEvent('#speed', 'input');
-          await runTo(12);
+          // 10 s walked as it now is, the span the readout compares with.
+          await runTo(19);
           await page.uncheck(`#${id}`);
+          off = 19;
         }
-        const off = (await state()).t;
         await runTo(off + 10);
         await frames(page);
         text = await page.textContent('#readout');

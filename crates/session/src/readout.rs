@@ -136,7 +136,14 @@ pub fn readout(history: &Trace, timeline: &[Intervention], now: f64) -> Option<S
         return Some(out);
     }
     let since = GaitMetrics::compute(&part(history, tc, now), tc);
-    let t0 = (tc - BEFORE).max(start);
+    // The span before: up to BEFORE s, after the start and after any change before this one
+    // (and the seconds the walk takes to settle after it), so that it is the walk as it was.
+    let previous = timeline
+        .iter()
+        .filter(|e| e.t < tc)
+        .map(|e| e.t + SETTLE)
+        .fold(start, f64::max);
+    let t0 = (tc - BEFORE).max(previous);
     let before = (tc - t0 >= SETTLE).then(|| GaitMetrics::compute(&part(history, t0, tc), t0));
     let v = measure.of(&since);
     match before {
@@ -270,6 +277,24 @@ mod shows {
             eprintln!("rule {key} off at {speed} mm/s: worse in {n} of 20");
             assert!(n >= 15, "rule {key} at {speed} mm/s: worse in {n} of 20");
             eprintln!("rule {key}: the default seed {}", worse(default_seed));
+            // The page's own flow (its e2e test): the default walk, the rule off at 4 s, the
+            // readout's speed followed at 7 s with the rule on again, off at 19 s.
+            let mut s = Session::new();
+            s.fast_forward(4.0);
+            s.apply(Command::SetRule { path: k, on: false });
+            s.fast_forward(3.0);
+            let mut off = 4.0;
+            if s.readout().unwrap().contains("shows most clearly") {
+                s.apply(Command::SetRule { path: k, on: true });
+                s.apply(Command::SetSpeed { speed });
+                s.fast_forward(19.0 - s.sim().t);
+                s.apply(Command::SetRule { path: k, on: false });
+                off = 19.0;
+            }
+            s.fast_forward(off + 10.0 - s.sim().t);
+            let text = s.readout().unwrap();
+            eprintln!("rule {key}, the page's flow: {}", text.contains(": worse."));
+            assert!(*key == "3" || text.contains(": worse."), "{text}");
         }
     }
 }
