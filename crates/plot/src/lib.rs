@@ -213,6 +213,25 @@ pub fn step_pattern(
     svg.finish()
 }
 
+/// The key of the 3D view's arrows: each rule path's colour, as the step pattern shows them.
+pub fn arrow_key() -> String {
+    let mut svg = Svg::new(238.0, 20.0, "Key of the rule arrows in the 3D view");
+    svg.text(0.0, 14.0, "start", 12.0, "arrows by rule");
+    let mut x = 92.0;
+    for ((key, _), colour) in PATHS.iter().zip(RULE_COLOURS) {
+        svg.line(
+            x,
+            10.0,
+            x + 8.0,
+            10.0,
+            &format!(r#"stroke="{colour}" stroke-width="3""#),
+        );
+        svg.text(x + 9.0, 14.0, "start", 12.0, key);
+        x += 21.0;
+    }
+    svg.finish()
+}
+
 /// A one-line key of the rule colours, ending at `right`.
 fn rule_legend(svg: &mut Svg, right: f64, y: f64) {
     let mut x = right - 7.0 * 30.0 - 96.0;

@@ -398,7 +398,7 @@ pub fn add_rule_arrows(scene: &mut Scene, sim: &Simulation, arrows: &[RuleArrow]
         let d = to - from;
         let side = Vec3::new(d.y, -d.x, 0.0).normalize_or_zero() * (0.8 + 1.1 * slot);
         // Thin, so that the arrows do not bury the insect; a larger shift a little thicker.
-        let r = (0.07 + 0.02 * a.shift.abs() as f32).min(0.3);
+        let r = (0.1 + 0.02 * a.shift.abs() as f32).min(0.35);
         let parts = arrow(
             from + d * 0.12 + side,
             to - d * 0.12 + side,

@@ -8,6 +8,9 @@ use carausius_plot::history::{Mark, MarkKind, marks, timeline, timeline_time};
 use carausius_plot::{Figure, step_pattern_switch_at};
 use carausius_sim::Change;
 
+/// The key of the 3D view's rule arrows (see `carausius_plot::arrow_key`).
+pub use carausius_plot::arrow_key;
+
 use crate::{HISTORY, Session, WINDOW};
 
 /// The step pattern's size on the page, px.

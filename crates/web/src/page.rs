@@ -439,6 +439,9 @@ pub fn start() -> Result<(), JsValue> {
             select.append_child(&option)?;
         }
     }
+    if let Some(key) = doc.get_element_by_id("view-key") {
+        key.set_inner_html(&carausius_session::explain::arrow_key());
+    }
     let app: Shared = Rc::new(RefCell::new(Page::new(doc.clone())));
     APP.with(|a| *a.borrow_mut() = Some(app.clone()));
     wire_controls(&app);
