@@ -19,7 +19,9 @@ pub mod scene;
 
 pub use camera::{Camera, View};
 pub use gpu::{OFFSCREEN_FORMAT, Offscreen, Renderer};
-pub use scene::{RuleArrow, Scene, SceneOptions, add_rule_arrows, pick_leg, rule_arrows, scene};
+pub use scene::{
+    RuleArrow, Scene, SceneOptions, add_rule_arrows, body_segments, pick_leg, rule_arrows, scene,
+};
 
 /// Requests a device on `adapter` with limits the adapter (WebGL2 included) can give.
 pub async fn device_for(adapter: &wgpu::Adapter) -> Result<(wgpu::Device, wgpu::Queue), String> {

@@ -432,8 +432,12 @@ pub fn add_footprints(scene: &mut Scene, footprints: &[(LegId, Vec3)]) {
 /// eye's position: of the legs whose drawn segments pass within `ON_LEG_PX` of the pixel, the
 /// one nearest the eye (where two legs cross on screen, the one in front); otherwise the leg
 /// passing nearest to the pixel, within `radius` pixels.
+///
+/// A click on the body (`body`: its parts as segments with their radius, see
+/// [`body_segments`]) picks a leg only where the leg is drawn in front of it.
 pub fn pick_leg(
     joints: &[[Vec3; 4]; 6],
+    body: &[(Vec3, Vec3, f32)],
     project: impl Fn(Vec3) -> Option<glam::Vec2>,
     eye: Vec3,
     at: glam::Vec2,
@@ -465,9 +469,47 @@ pub fn pick_leg(
         .iter()
         .filter(|(d, _, _)| *d <= ON_LEG_PX)
         .min_by(|a, b| a.1.total_cmp(&b.1));
-    in_front
-        .or_else(|| nearest.iter().min_by(|a, b| a.0.total_cmp(&b.0)))
-        .map(|(_, _, leg)| *leg)
+    // The body under the pointer: the distance from the eye of the nearest part hit.
+    let on_body = body
+        .iter()
+        .filter_map(|&(a, b, r)| {
+            let (pa, pb) = (project(a)?, project(b)?);
+            let ab = pb - pa;
+            let t = ((at - pa).dot(ab) / ab.length_squared().max(1e-6)).clamp(0.0, 1.0);
+            let p = a + (b - a) * t;
+            // The part's radius as drawn there: its centre to a point one radius across.
+            let across = (b - a).cross(p - eye).normalize_or_zero() * r;
+            let drawn = (project(p + across)? - project(p)?).length();
+            ((pa + ab * t - at).length() <= drawn).then(|| p.distance(eye) - r)
+        })
+        .min_by(f32::total_cmp);
+    match (in_front, on_body) {
+        (Some(l), Some(d)) if l.1 <= d => Some(l.2),
+        (_, Some(_)) => None,
+        (Some(l), None) => Some(l.2),
+        (None, None) => nearest
+            .iter()
+            .min_by(|a, b| a.0.total_cmp(&b.0))
+            .map(|(_, _, leg)| *leg),
+    }
+}
+
+/// The body's parts as segments along its axis with their radius, world mm (as [`scene`]
+/// draws them): what a click on the body falls on.
+pub fn body_segments(sim: &Simulation) -> Vec<(Vec3, Vec3, f32)> {
+    let frame = sim.frame();
+    sim.scenario()
+        .geometry
+        .body
+        .parts()
+        .iter()
+        .zip(RADII)
+        .map(|((front, back), r)| {
+            let a = v(frame.to_world(DVec3::new(*front, 0.0, 0.0)));
+            let b = v(frame.to_world(DVec3::new(*back, 0.0, 0.0)));
+            (a, b, r)
+        })
+        .collect()
 }
 
 #[cfg(test)]
@@ -716,13 +758,33 @@ mod tests {
         let mid = (r3[2] + r3[3]) * 0.5;
         let eye = Vec3::new(0.0, 0.0, 1000.0);
         assert_eq!(
-            pick_leg(&joints, project, eye, project(mid).unwrap(), 8.0),
+            pick_leg(&joints, &[], project, eye, project(mid).unwrap(), 8.0),
             Some(LegId::R3)
         );
         assert_eq!(
-            pick_leg(&joints, project, eye, glam::Vec2::new(1e4, 1e4), 8.0),
+            pick_leg(&joints, &[], project, eye, glam::Vec2::new(1e4, 1e4), 8.0),
             None
         );
+    }
+
+    /// A click on the body, as the page's first view draws it, holds no leg (the page's reach
+    /// is 14 px): along its axis from the hind legs' roots to the front legs'.
+    #[test]
+    fn a_click_on_the_body_picks_no_leg() {
+        let (sim, _, camera) = crate::reference_view();
+        let size = glam::Vec2::new(900.0, 320.0);
+        let joints = leg_joints(&sim);
+        for x in [-20.0, -15.0, -10.0, -5.0, 0.0, 5.0] {
+            let p = sim
+                .frame()
+                .to_world(glam::DVec3::new(x, 0.0, 0.0))
+                .as_vec3();
+            let at = camera.project(p, size).unwrap();
+            let body = body_segments(&sim);
+            let project = |p| camera.project(p, size);
+            let picked = pick_leg(&joints, &body, project, camera.eye(), at, 14.0);
+            assert_eq!(picked, None, "body x = {x}");
+        }
     }
 
     /// Where two legs cross on screen, a click there picks the one in front.
@@ -738,7 +800,7 @@ mod tests {
         joints[l2] = joints[r2].map(|p| p + Vec3::new(0.01, 40.0, 0.0));
         let mid = (joints[r2][2] + joints[r2][3]) * 0.5 + Vec3::new(0.01, 0.0, 0.0);
         assert_eq!(
-            pick_leg(&joints, project, eye, project(mid).unwrap(), 8.0),
+            pick_leg(&joints, &[], project, eye, project(mid).unwrap(), 8.0),
             Some(LegId::R2)
         );
     }

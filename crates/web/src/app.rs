@@ -481,8 +481,13 @@ impl Page {
         let size = view.css_size();
         let pick = |sim: &carausius_sim::Simulation, shift: glam::Vec3| {
             let joints = carausius_render::scene::leg_joints(sim).map(|l| l.map(|p| p + shift));
+            let body: Vec<_> = carausius_render::body_segments(sim)
+                .into_iter()
+                .map(|(a, b, r)| (a + shift, b + shift, r))
+                .collect();
             carausius_render::pick_leg(
                 &joints,
+                &body,
                 |p| view.camera.project(p, size),
                 view.camera.eye(),
                 glam::Vec2::new(x, y),
