@@ -276,7 +276,9 @@ test('a phone: the 3D view in the first screen, controls in a drawer, a leg held
     await touch('touchStart');
     await page.waitForTimeout(700);
     await touch('touchEnd');
-    await page.waitForFunction(() => window.wasmBindings.carausius_state().held.length > 0, null, { timeout: patience }).catch(() => {});
+    // L2 swings at 4 s: held when it touches down.
+    await page.waitForFunction(() => /L2 is swinging/.test(document.getElementById('status').textContent), null, { timeout: patience });
+    for (let t = 4.01; t < 4.5 && (await page.evaluate(() => window.wasmBindings.carausius_state())).held.length === 0; t += 0.01) await runTo(page, t);
     assert.deepEqual((await page.evaluate(() => window.wasmBindings.carausius_state())).held, ['L2'], 'a long press holds the leg');
     if (shots) await page.screenshot({ path: path.join(shots, 'phone.png') });
     assert.deepEqual(errors, []);
@@ -288,6 +290,7 @@ test('reduced motion starts paused; a dark scheme is dark and passes axe; the ca
   try {
     const s = await page.evaluate(() => window.wasmBindings.carausius_state());
     assert.equal(s.playing, false, 'paused for prefers-reduced-motion');
+    assert.match(await page.textContent('#status'), /reduced motion: press Play/, 'and says why');
     const bg = await page.evaluate(() => getComputedStyle(document.documentElement).backgroundColor);
     assert.equal(bg, 'rgb(23, 25, 28)');
     await page.focus('#view');

@@ -272,7 +272,11 @@ test('a click on a leg in the 3D view holds that leg', async () => {
     const [x, y] = await at('R2');
     const box = await page.locator('#view').boundingBox();
     await page.mouse.click(box.x + x, box.y + y);
-    await until(page, () => window.wasmBindings.carausius_state().held.length > 0).catch(() => {});
+    // R2 is in its return stroke at 2 s: it is held when it touches down, in its power stroke
+    // as in Fig. 4a.
+    await until(page, () => /R2 is swinging/.test(document.getElementById('status').textContent));
+    assert.deepEqual((await state()).held, []);
+    for (let t = 2.01; t < 2.5 && !(await state()).held.includes('R2'); t += 0.01) await runTo(t);
     const s = await state();
     assert.ok(s.held.includes('R2'), `held: ${s.held}`);
     assert.match(await page.textContent('#status'), /R2 held/);

@@ -89,6 +89,7 @@ fn shared(c: &Command) -> bool {
         c,
         Command::Play
             | Command::Pause
+            | Command::ReducedMotion
             | Command::TogglePlay
             | Command::Step
             | Command::SetRate { .. }

@@ -51,6 +51,10 @@ pub const WINDOW: f64 = 6.0;
 pub const HISTORY: f64 = 60.0;
 /// Time between recorded samples, s.
 pub const SAMPLE: f64 = 0.01;
+/// The status line of a walk paused because the system asks for reduced motion.
+pub const REDUCED_MOTION: &str =
+    "Paused, as your system asks for reduced motion: press Play to start the walk.";
+
 /// Simulated time between two updates of the gait metrics, s.
 const METRICS_EVERY: f64 = 0.5;
 /// How many footprints the trails show.
@@ -112,6 +116,8 @@ pub enum Command {
     Step,
     Play,
     Pause,
+    /// The system asks for reduced motion: paused, with a status line that says why.
+    ReducedMotion,
     TogglePlay,
     /// Playback rate, simulated seconds per real second.
     SetRate {
@@ -183,6 +189,8 @@ pub struct Session {
     metrics: Option<GaitMetrics>,
     /// The readout of the last rule change (see [`readout`]), at the metrics' pace.
     readout: Option<String>,
+    /// A hold asked of a leg in its return stroke, made when it touches down: leg, duration.
+    pending_hold: Option<(LegId, f64)>,
     /// Simulated time of the metrics.
     metrics_t: f64,
     since_metrics: f64,
@@ -227,6 +235,7 @@ impl Session {
             warnings: Vec::new(),
             metrics: None,
             readout: None,
+            pending_hold: None,
             metrics_t: f64::NAN,
             since_metrics: f64::INFINITY,
             sweep: None,
@@ -291,10 +300,15 @@ impl Session {
             }
             Command::Hold { leg, duration } => {
                 let duration = self.checked(&controls::HOLD_DURATION, duration);
-                let e = self.intervene(Change::Hold { leg, duration });
                 self.view.leg = leg;
-                if self.status.is_empty() {
-                    self.status = format!("{leg} held for {duration} s at t = {:.2} s", e.t);
+                // A leg is held in its power stroke, as in Fig. 4a: one in its return stroke
+                // is held when it touches down.
+                if self.sim().legs[leg.index()].contact {
+                    self.hold_now(leg, duration);
+                } else {
+                    self.pending_hold = Some((leg, duration));
+                    self.status =
+                        format!("{leg} is swinging: it will be held when it touches down");
                 }
             }
             Command::SetStart { start } => {
@@ -351,6 +365,10 @@ impl Session {
             }
             Command::Play => self.clock.playing = true,
             Command::Pause => self.clock.playing = false,
+            Command::ReducedMotion => {
+                self.clock.playing = false;
+                self.status = REDUCED_MOTION.into();
+            }
             Command::TogglePlay => self.clock.playing = !self.clock.playing,
             Command::SetRate { rate } => self.clock.rate = self.checked(&controls::RATE, rate),
             Command::SelectLeg { leg } => self.view.leg = leg,
@@ -439,6 +457,7 @@ impl Session {
         }
         self.recorder = recorder;
         self.warnings.clear();
+        self.pending_hold = None;
         self.metrics = None;
         self.since_metrics = f64::INFINITY;
         self.applied = 0;
@@ -489,16 +508,36 @@ impl Session {
         self.run_steps(steps);
     }
 
+    /// Holds `leg` for `duration` s from now, and says so.
+    fn hold_now(&mut self, leg: LegId, duration: f64) {
+        let e = self.intervene(Change::Hold { leg, duration });
+        if self.status.is_empty() || self.pending_hold.is_some() {
+            self.status = format!("{leg} held for {duration} s at t = {:.2} s", e.t);
+        }
+        self.pending_hold = None;
+    }
+
     fn run_steps(&mut self, steps: u64) {
         // Whole sample intervals at a time, so the metrics keep their pace.
         let chunk = (libm_round(METRICS_EVERY / self.sim().settings().dt)).max(1);
         let mut left = steps;
         while left > 0 {
-            // ... and never past a snapshot due.
+            // ... and never past a snapshot due; a step at a time while a hold waits for its
+            // leg to touch down.
             let n = left
                 .min(chunk)
-                .min(self.snapshots.steps_to_next(self.sim()));
+                .min(self.snapshots.steps_to_next(self.sim()))
+                .min(if self.pending_hold.is_some() {
+                    1
+                } else {
+                    u64::MAX
+                });
             self.recorder.advance(n);
+            if let Some((leg, duration)) = self.pending_hold
+                && self.sim().legs[leg.index()].contact
+            {
+                self.hold_now(leg, duration);
+            }
             let kept_from = self.history().samples.first().map_or(0.0, |s| s.t);
             self.snapshots.take(self.recorder.sim(), kept_from);
             left -= n;

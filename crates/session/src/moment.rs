@@ -209,6 +209,59 @@ mod tests {
         assert_eq!(s.clock().rate, 1.0);
     }
 
+    /// A leg asked to be held while it swings is held when it touches down, in its power
+    /// stroke as in Fig. 4a, and the link replays the hold where it was made.
+    #[test]
+    fn a_swinging_leg_is_held_when_it_touches_down() {
+        let mut s = Session::new();
+        s.fast_forward(3.0);
+        while s.sim().legs[LegId::R2.index()].contact {
+            s.run_for(0.001);
+        }
+        let asked = s.sim().t;
+        s.apply(Command::Hold {
+            leg: LegId::R2,
+            duration: 0.5,
+        });
+        assert!(
+            s.status().contains("will be held when it touches down"),
+            "{}",
+            s.status()
+        );
+        assert!(s.sim().scenario().timeline.is_empty());
+        s.fast_forward(0.4);
+        let hold = s.sim().scenario().timeline[0];
+        assert!(
+            hold.t > asked && hold.t < asked + 0.3,
+            "{} after {asked}",
+            hold.t
+        );
+        assert!(s.status().starts_with("R2 held for 0.5 s"));
+        // Held in stance: on the ground through the hold.
+        let during: Vec<_> = s
+            .history()
+            .samples
+            .iter()
+            .filter(|x| x.t > hold.t + 0.02 && x.t <= s.sim().t)
+            .collect();
+        assert!(!during.is_empty() && during.iter().all(|x| x.legs[LegId::R2.index()].contact));
+        // The link replays it.
+        let mut again = Session::from_link(&s.link());
+        again.run_to(s.sim().t);
+        assert_eq!(again.history().digest(), s.history().digest());
+    }
+
+    /// Reduced motion: paused, and the status line says why, until Play.
+    #[test]
+    fn reduced_motion_pauses_and_says_why() {
+        let mut s = Session::new();
+        s.apply(Command::ReducedMotion);
+        assert!(!s.clock().playing);
+        assert_eq!(s.status(), crate::REDUCED_MOTION);
+        s.apply(Command::Play);
+        assert!(s.clock().playing && s.status().is_empty());
+    }
+
     /// Every preset plays when chosen after any other, paused at that one's key moment or by
     /// hand.
     #[test]

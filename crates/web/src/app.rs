@@ -140,6 +140,7 @@ impl Page {
             c,
             Command::Play
                 | Command::Pause
+                | Command::ReducedMotion
                 | Command::TogglePlay
                 | Command::Step
                 | Command::Scrub { .. }

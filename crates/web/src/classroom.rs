@@ -153,7 +153,8 @@ pub fn show_share(doc: &Document, url: &str) {
     let (path, query) = base.split_once('?').unwrap_or((base, ""));
     let mut keys: Vec<&str> = query
         .split('&')
-        .filter(|k| !k.is_empty() && *k != "embed")
+        // The renderer a machine was forced to is its own, not the experiment's.
+        .filter(|k| !k.is_empty() && *k != "embed" && !k.starts_with("renderer="))
         .collect();
     let full = format!(
         "{path}{}#{fragment}",
@@ -386,7 +387,7 @@ pub fn start(
         })
         .is_some_and(|m| m.matches());
     if reduced {
-        p.command(Command::Pause);
+        p.command(Command::ReducedMotion);
     }
     p.show();
     Ok(())
