@@ -129,6 +129,49 @@ test('compare: rule 1 off on B changes B, not A; the link reopens both', async (
   } finally { await context.close(); }
 });
 
+test('compare at 1280×800: both step patterns in the first screen, the margins of both, B beside A in every view', async () => {
+  const { context, page, errors } = await open(base, { viewport: { width: 1280, height: 800 } });
+  try {
+    await page.click('#compare');
+    await pause(page);
+    await runTo(page, 7);
+    await frames(page);
+    const boxes = await page.evaluate(() => ['#step-pattern svg', '#step-pattern-b svg'].map((q) => {
+      const svg = document.querySelector(q);
+      const b = svg.getBoundingClientRect();
+      const px = Math.min(...[...svg.querySelectorAll('text')].map((t) => parseFloat(t.getAttribute('font-size')) * svg.getScreenCTM().a));
+      return { top: b.top + scrollY, bottom: b.bottom + scrollY, width: b.width, px };
+    }));
+    for (const [k, b] of boxes.entries()) {
+      assert.ok(b.top >= 0 && b.bottom <= 800, `step pattern ${'AB'[k]} within the first screen: ${JSON.stringify(b)}`);
+      assert.ok(b.px >= 10, `its text at ${b.px.toFixed(1)} px`);
+    }
+    assert.equal(boxes[0].width, boxes[1].width, 'the same width');
+    await page.evaluate(() => window.scrollTo(0, 0));
+    const margin = await page.innerHTML('#margin');
+    assert.match(margin, />A<\/text>/, 'the margin of A');
+    assert.match(margin, />B<\/text>/, 'and of B, on the same axes');
+    // In each view both insects' labels are on the canvas and apart.
+    for (const view of ['side', 'top', 'orbit']) {
+      await page.click(`#view-${view}`);
+      await frames(page);
+      const tags = await page.evaluate(() => {
+        const c = document.getElementById('view').getBoundingClientRect();
+        return [...document.querySelectorAll('#view-labels .insect')].map((e) => {
+          const r = e.getBoundingClientRect();
+          return { shown: !e.hidden, inside: r.left >= c.left && r.right <= c.right && r.top >= c.top && r.bottom <= c.bottom, x: r.x, y: r.y, w: r.width, h: r.height };
+        });
+      });
+      assert.ok(tags.every((t) => t.shown && t.inside), `${view}: A and B labelled in the view ${JSON.stringify(tags)}`);
+      const [a, b] = tags;
+      const apart = a.x + a.w <= b.x || b.x + b.w <= a.x || a.y + a.h <= b.y || b.y + b.h <= a.y;
+      assert.ok(apart, `${view}: A's and B's labels apart ${JSON.stringify(tags)}`);
+    }
+    if (shots) await page.screenshot({ path: path.join(shots, 'compare-1280x800.png') });
+    assert.deepEqual(errors, []);
+  } finally { await context.close(); }
+});
+
 test('a lesson: every step sets up its experiment, and the link to step 3 opens step 3', async () => {
   const lesson = JSON.parse(fs.readFileSync(path.join(lessonsDir, 'paper.json'), 'utf8'));
   const { context, page, errors } = await open(base + '?lesson=paper');
@@ -146,6 +189,15 @@ test('a lesson: every step sets up its experiment, and the link to step 3 opens 
       await runTo(page, step.watch_at + 0.05);
       await frames(page);
       assert.match(await page.getAttribute('#lesson-watch', 'class'), /now/, `step ${k + 1}: the moment to watch`);
+      // The lesson stands beside the view, and the plot the step asks about is in the first
+      // screen (1280 × 1000): the tarsus path for Fig. 2, the step pattern otherwise.
+      const plot = step.preset === 'fig2' ? '#tarsus-path svg' : '#step-pattern svg';
+      const place = await page.evaluate((q) => ({
+        view: document.getElementById('view').getBoundingClientRect().top + scrollY,
+        plot: document.querySelector(q).getBoundingClientRect().bottom + scrollY,
+      }), plot);
+      assert.ok(place.view < 260, `step ${k + 1}: the 3D view at ${place.view}`);
+      assert.ok(place.plot <= 1000, `step ${k + 1}: ${plot} ends at ${place.plot}`);
       if (k === 2) {
         await page.click('#lesson-answer summary');
         assert.equal(await page.isVisible('#lesson-seen'), true);

@@ -636,7 +636,7 @@ test('Space and Enter press a focused button instead of toggling the walk', asyn
     await frames(page);
     const s = await state();
     assert.equal(s.playing, false, 'still paused');
-    assert.ok(Math.abs(s.t - t0 - 0.02) < 1e-6, `two single steps: ${t0} → ${s.t}`);
+    assert.ok(Math.abs(s.t - t0 - 0.1) < 1e-6, `two single steps of 50 ms: ${t0} → ${s.t}`);
     await page.focus('#play');
     await page.keyboard.press('Enter');
     await frames(page);
@@ -747,6 +747,34 @@ for (const backend of ['webgpu', 'webgl']) {
       assert.equal(rows.length, 6);
       assert.ok(rows.every((b) => b <= 800), `step pattern rows end at ${rows.map(Math.round)}`);
       assert.match(await page.textContent('#caption'), /^Try:/);
+      // Each leg named next to it in the view, and the head; A and B only in compare mode.
+      const labels = await page.evaluate(() => {
+        const c = document.getElementById('view').getBoundingClientRect();
+        return [...document.querySelectorAll('#view-labels span')].map((e) => {
+          const r = e.getBoundingClientRect();
+          const at = ['L1', 'L2', 'L3', 'R1', 'R2', 'R3'].includes(e.textContent) ? window.wasmBindings.carausius_screen_position(e.textContent) : null;
+          return { text: e.textContent, shown: !e.hidden, x: r.x + r.width / 2 - c.x, y: r.bottom - c.y, at };
+        });
+      });
+      for (const l of labels.slice(0, 6)) {
+        assert.ok(l.shown && Math.hypot(l.x - l.at[0], l.y - l.at[1]) < 60, `${l.text} labelled by its leg: ${JSON.stringify(l)}`);
+      }
+      assert.ok(labels[6].text === 'head' && labels[6].shown, 'the head labelled');
+      assert.ok(labels.slice(7).every((l) => !l.shown), 'no A or B outside compare mode');
+      // The first Tab stop skips to the 3D view.
+      await page.evaluate(() => document.activeElement?.blur());
+      await page.keyboard.press('Tab');
+      assert.equal(await page.evaluate(() => document.activeElement.id), 'skip');
+      await page.keyboard.press('Enter');
+      assert.equal(await page.evaluate(() => document.activeElement.id), 'view', 'Enter on the skip button focuses the 3D view');
+      // Fig. 2 is about the tarsus path: it comes first under the view, in the first screen.
+      await page.selectOption('#preset', 'fig2');
+      await frames(page);
+      const tarsus = await page.evaluate(() => ({
+        view: document.getElementById('view').getBoundingClientRect().bottom,
+        plot: document.querySelector('#tarsus-path svg').getBoundingClientRect().toJSON(),
+      }));
+      assert.ok(tarsus.plot.top >= tarsus.view && tarsus.plot.bottom <= 800, `the tarsus path under the view, above the fold: ${JSON.stringify(tarsus)}`);
       await page.selectOption('#preset', 'fig3a');
       assert.match(await page.textContent('#caption'), /tripod/);
       await page.fill('#speed', '0');

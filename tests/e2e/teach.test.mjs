@@ -146,6 +146,21 @@ test('texts: the start-and-ground settings say they restart the walk, and do; fi
     await page.selectOption('#preset', 'no-targeting');
     assert.match(await page.textContent('#caption'), /touchdown points spread/);
     assert.equal(await page.isChecked('#trails'), true, 'its footprints are on');
+
+    // The terrain's fields show the experiment's own terrain, never an earlier one's.
+    await page.selectOption('#preset', 'fig5');
+    assert.equal(await page.inputValue('#terrain'), 'obstacle');
+    assert.equal(await page.isDisabled('#terrain-x0'), false);
+    assert.equal(await page.textContent('#terrain-size-name'), 'height');
+    const box = await page.inputValue('#terrain-x0');
+    await page.selectOption('#preset', 'fig3a');
+    assert.equal(await page.inputValue('#terrain'), 'flat');
+    for (const id of ['#terrain-x0', '#terrain-length', '#terrain-size']) {
+      assert.equal(await page.isDisabled(id), true, `${id} is not a setting of flat ground`);
+    }
+    await page.selectOption('#preset', 'fig2');
+    assert.equal(await page.textContent('#terrain-size-name'), 'depth');
+    assert.notEqual(await page.inputValue('#terrain-x0'), box, "the hole's own x0, not the box's");
     assert.deepEqual(errors, []);
   } finally { await browser.close(); }
 });

@@ -333,12 +333,19 @@ pub(crate) fn leg_band(step: &StepParams, leg: LegId, y0: f64, band: f64) -> Sca
 /// polygon, or fewer than three legs on the ground) the trace is red; a margin of −∞ is drawn
 /// at the bottom of the axes.
 pub fn stability_margin(samples: &[Sample], fig: &Figure) -> String {
+    stability_margins(&[("", samples)], fig)
+}
+
+/// [`stability_margin`] of several insects on one pair of axes (compare mode): the first solid,
+/// the others dashed, each named by its label at its trace's end.
+pub fn stability_margins(series: &[(&str, &[Sample])], fig: &Figure) -> String {
     let mut svg = Svg::new(fig.width, fig.height, &fig.title);
     heading(&mut svg, fig);
-    let time = time_scale(samples, fig);
-    let finite = samples
+    let first = series.first().map_or(&[][..], |(_, s)| *s);
+    let time = time_scale(first, fig);
+    let finite = series
         .iter()
-        .map(|s| s.stability_margin)
+        .flat_map(|(_, s)| s.iter().map(|s| s.stability_margin))
         .filter(|m| m.is_finite());
     let (lo, hi) = finite.fold((0.0f64, 1.0f64), |(a, b), m| (a.min(m), b.max(m)));
     let pad = 0.05 * (hi - lo);
@@ -357,22 +364,37 @@ pub fn stability_margin(samples: &[Sample], fig: &Figure) -> String {
         y.at(0.0),
         r##"stroke="#999" stroke-dasharray="3 3""##,
     );
-    // Runs of samples on one side of zero, each drawn in its colour; a run includes the first
-    // sample of the next, so that the trace is unbroken.
-    let mut start = 0;
-    for k in 1..=samples.len() {
-        let negative = |j: usize| samples[j].stability_margin < 0.0;
-        if k == samples.len() || negative(k) != negative(start) {
-            let style = if negative(start) {
-                r##"stroke="#d7191c" stroke-width="2" class="margin-negative""##
-            } else {
-                r##"stroke="#1a9641" stroke-width="1.5" class="margin-positive""##
-            };
-            svg.polyline(
-                samples[start..(k + 1).min(samples.len())].iter().map(at),
-                style,
-            );
-            start = k;
+    for (k, (label, samples)) in series.iter().enumerate() {
+        let dash = if k == 0 {
+            ""
+        } else {
+            r#" stroke-dasharray="6 3""#
+        };
+        // Runs of samples on one side of zero, each drawn in its colour; a run includes the
+        // first sample of the next, so that the trace is unbroken.
+        let mut start = 0;
+        for j in 1..=samples.len() {
+            let negative = |i: usize| samples[i].stability_margin < 0.0;
+            if j == samples.len() || negative(j) != negative(start) {
+                let style = if negative(start) {
+                    format!(r##"stroke="#d7191c" stroke-width="2" class="margin-negative"{dash}"##)
+                } else {
+                    format!(
+                        r##"stroke="#1a9641" stroke-width="1.5" class="margin-positive"{dash}"##
+                    )
+                };
+                svg.polyline(
+                    samples[start..(j + 1).min(samples.len())].iter().map(at),
+                    &style,
+                );
+                start = j;
+            }
+        }
+        if let Some(last) = samples.last().filter(|_| !label.is_empty()) {
+            let (px, py) = at(last);
+            if py.is_finite() {
+                svg.text(px + 4.0, py + 4.0, "start", 12.0, label);
+            }
         }
     }
     svg.x_axis(&time, fig.height - MARGINS.bottom, "time (s)");
@@ -530,10 +552,12 @@ pub fn tarsus_path(
         }),
         &format!(r#"stroke="{colour}" stroke-width="1.2""#),
     );
+    // A lift-off where the foot last stood, a touchdown where it first stands: both on the
+    // ground, however far apart the samples are.
     for w in samples.windows(2) {
         let (a, b) = (w[0].legs[i].contact, w[1].legs[i].contact);
-        let (px, pz) = point(&w[1]);
         if a && !b {
+            let (px, pz) = point(&w[0]);
             svg.circle(
                 x.at(px),
                 z.at(pz),
@@ -541,6 +565,7 @@ pub fn tarsus_path(
                 &format!(r#"fill="white" stroke="{colour}""#),
             );
         } else if !a && b {
+            let (px, pz) = point(&w[1]);
             svg.circle(x.at(px), z.at(pz), 3.0, &format!(r#"fill="{colour}""#));
         }
     }
@@ -863,6 +888,63 @@ mod tests {
         assert_eq!(windows, 10 * 4);
     }
 
+    /// Fig. 2's circles stand on the ground: each lift-off where the foot last stood, each
+    /// touchdown where it first stands (at the plot's sampling, one sample in three), over
+    /// the preset's walk and rough ground.
+    #[test]
+    fn tarsus_path_marks_lift_offs_and_touchdowns_where_the_foot_stands() {
+        let fig = Figure::new(360.0, 260.0, "x");
+        let fig2 = carausius_sim::presets::find("fig2").unwrap();
+        let rough = Scenario {
+            terrain: Terrain::Rough {
+                amplitude: 2.5,
+                wavelength: 12.0,
+                seed: 3,
+            },
+            ..Scenario::default()
+        };
+        let mut marks = 0;
+        for (mut s, leg) in [((fig2.scenario)(), fig2.leg), (rough, LegId::L2)] {
+            s.duration = 12.0;
+            let t = Trace::record(&s, 0.01).unwrap();
+            let plot: Vec<Sample> = t.samples.iter().step_by(3).copied().collect();
+            let out = tarsus_path(&plot, &t.events, leg, PathFrame::Body, &s.terrain, &fig);
+            let colour = LEG_COLOURS[leg.index()];
+            let trace = out
+                .split("<path ")
+                .find(|p| p.contains(&format!(r#"stroke="{colour}" stroke-width="1.2""#)))
+                .unwrap();
+            let d = trace.split(r#"d=""#).nth(1).unwrap();
+            let vertices: Vec<(f64, f64)> = d[..d.find('"').unwrap()]
+                .split(['M', 'L'])
+                .filter(|p| !p.is_empty())
+                .map(|p| {
+                    let (x, y) = p.split_once(',').unwrap();
+                    (x.parse().unwrap(), y.parse().unwrap())
+                })
+                .collect();
+            assert_eq!(vertices.len(), plot.len());
+            for c in out.split("<circle ").skip(1) {
+                let at = |k: &str| -> f64 {
+                    let v = c.split(&format!(r#"{k}=""#)).nth(1).unwrap();
+                    v[..v.find('"').unwrap()].parse().unwrap()
+                };
+                let (cx, cy) = (at("cx"), at("cy"));
+                let k = vertices
+                    .iter()
+                    .position(|(x, y)| (x - cx).abs() < 0.06 && (y - cy).abs() < 0.06)
+                    .unwrap_or_else(|| panic!("a circle at ({cx}, {cy}) off the path"));
+                assert!(
+                    plot[k].legs[leg.index()].contact,
+                    "a circle in the air at {}",
+                    plot[k].t
+                );
+                marks += 1;
+            }
+        }
+        assert!(marks > 20, "{marks}");
+    }
+
     #[test]
     fn step_pattern_thresholds_stay_in_their_band() {
         let (s, t) = trace();
@@ -914,6 +996,11 @@ mod tests {
         assert_eq!(out.matches("margin-negative").count(), runs);
         assert!(!out.contains("NaN") && !out.contains("inf"));
         assert!(!stability_margin(&[], &fig).contains("NaN"));
+        // Two insects on one pair of axes: each named at its end, the second dashed.
+        let both = stability_margins(&[("A", &t.samples), ("B", &samples)], &fig);
+        assert!(both.contains(">A</text>") && both.contains(">B</text>"));
+        assert!(both.contains(r#"stroke-dasharray="6 3""#));
+        assert!(!both.contains("NaN"));
     }
 
     #[test]

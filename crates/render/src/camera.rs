@@ -61,6 +61,25 @@ pub const MIN_DISTANCE: f32 = 30.0;
 pub const MAX_DISTANCE: f32 = 600.0;
 
 impl Camera {
+    /// The first orbit for an image of aspect `aspect` (width / height): nearly from the side
+    /// in a wide view (the default), where the insect's long axis lies along the width; more
+    /// from the front and from above in a squarer one (a phone), where from the side the
+    /// insect would fill a band across the middle and leave the rest to the ground's far end.
+    pub fn first_orbit(self, aspect: f32) -> Camera {
+        let d = Camera::default();
+        // 0 from an aspect of 2.4 up (the page's wide view), 1 at a square and below.
+        let k = if aspect.is_finite() {
+            ((2.4 - aspect) / 1.4).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        Camera {
+            yaw: d.yaw - 0.55 * k,
+            pitch: d.pitch + 0.3 * k,
+            ..self
+        }
+    }
+
     /// Where the eye is.
     pub fn eye(&self) -> Vec3 {
         let (yaw, pitch) = match self.view {
@@ -223,6 +242,47 @@ pub fn perspective(fov_y: f32, aspect: f32, near: f32, far: f32) -> Mat4 {
         Vec4::new(0.0, 0.0, r, -1.0),
         Vec4::new(0.0, 0.0, r * near, 0.0),
     )
+}
+
+#[cfg(test)]
+mod first_orbit_tests {
+    use super::*;
+
+    /// The share of an image of aspect `aspect` that the bounding box of the insect's outline
+    /// covers, framed from `camera`'s angles.
+    fn covered(camera: Camera, aspect: f32) -> f32 {
+        let (_, s, _) = crate::reference_view();
+        let mut c = Camera {
+            target: s.focus,
+            ..camera
+        };
+        c.frame(&s.outline, aspect, crate::FIRST_VIEW_FILL);
+        let size = Vec2::new(aspect * 400.0, 400.0);
+        let (lo, hi) = s.outline.iter().filter_map(|p| c.project(*p, size)).fold(
+            (Vec2::splat(f32::MAX), Vec2::splat(f32::MIN)),
+            |(lo, hi), p| (lo.min(p), hi.max(p)),
+        );
+        let d = (hi.min(size) - lo.max(Vec2::ZERO)).max(Vec2::ZERO);
+        d.x * d.y / (size.x * size.y)
+    }
+
+    /// On a phone's nearly square view the first orbit shows the insect larger than the wide
+    /// view's angles would; on the page's wide view it is the default.
+    #[test]
+    fn a_square_view_sees_the_insect_from_higher_and_more_from_the_front() {
+        let wide = 900.0 / 320.0;
+        assert_eq!(Camera::default().first_orbit(wide), Camera::default());
+        for aspect in [390.0 / 388.0, 1.2, 4.0 / 3.0] {
+            let (side, turned) = (
+                covered(Camera::default(), aspect),
+                covered(Camera::default().first_orbit(aspect), aspect),
+            );
+            assert!(
+                turned > 1.2 * side,
+                "aspect {aspect}: {side:.2} of the view from the side, {turned:.2} turned"
+            );
+        }
+    }
 }
 
 #[cfg(test)]

@@ -8,7 +8,7 @@ use glam::{Mat4, Vec3};
 
 use crate::camera::Camera;
 use crate::mesh::{self, MeshData, Vertex};
-use crate::scene::{BACKGROUND, GROUND_COLOUR, Scene, Shape};
+use crate::scene::{BACKGROUND, BESIDE, GROUND_COLOUR, Scene, Shape};
 
 const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;
 
@@ -69,6 +69,7 @@ impl Mesh {
 struct Ground {
     mesh: Mesh,
     centre: f32,
+    y: (f32, f32),
     terrain: Terrain,
 }
 
@@ -83,7 +84,8 @@ pub struct Renderer {
     cylinder: Mesh,
     cone: Mesh,
     sphere: Mesh,
-    ground: Option<Ground>,
+    /// The ground under the insect, and in compare mode under the second one.
+    ground: [Option<Ground>; 2],
     instances: wgpu::Buffer,
     capacity: usize,
     depth: Option<(wgpu::TextureView, u32, u32)>,
@@ -176,7 +178,7 @@ impl Renderer {
             cylinder: Mesh::new(&device, &queue, &mesh::cylinder(16), "cylinder"),
             cone: Mesh::new(&device, &queue, &mesh::cone(12), "cone"),
             sphere: Mesh::new(&device, &queue, &mesh::sphere(10, 16), "sphere"),
-            ground: None,
+            ground: [None, None],
             instances,
             capacity,
             depth: None,
@@ -212,7 +214,20 @@ impl Renderer {
         camera: &Camera,
     ) {
         let (width, height) = (width.max(1), height.max(1));
-        self.prepare_ground(&scene.terrain, scene.focus.x);
+        // A's ground, and in compare mode B's beside it (in B's own coordinates, drawn moved
+        // by BESIDE), split halfway between the two so that they never overlap.
+        let w = mesh::GROUND_HALF_WIDTH;
+        let split = BESIDE.y * 0.5;
+        match &scene.beside {
+            None => {
+                self.prepare_ground(0, &scene.terrain, scene.focus.x, (-w, w));
+                self.ground[1] = None;
+            }
+            Some(b) => {
+                self.prepare_ground(0, &scene.terrain, scene.focus.x, (split, w));
+                self.prepare_ground(1, b, scene.focus.x - BESIDE.x, (-w, -split));
+            }
+        }
         let depth = self.depth_view(width, height);
         let eye = camera.eye();
         let uniform = CameraUniform {
@@ -227,11 +242,13 @@ impl Renderer {
 
         // Instances: the ground first, then each shape's parts in turn.
         const SHAPES: [Shape; 3] = [Shape::Cylinder, Shape::Cone, Shape::Sphere];
-        let mut data = Vec::with_capacity(scene.parts.len() + 1);
-        data.push(Instance {
-            model: Mat4::IDENTITY.to_cols_array_2d(),
-            colour: [GROUND_COLOUR[0], GROUND_COLOUR[1], GROUND_COLOUR[2], 0.0],
-        });
+        let mut data = Vec::with_capacity(scene.parts.len() + 2);
+        for model in [Mat4::IDENTITY, Mat4::from_translation(BESIDE)] {
+            data.push(Instance {
+                model: model.to_cols_array_2d(),
+                colour: [GROUND_COLOUR[0], GROUND_COLOUR[1], GROUND_COLOUR[2], 0.0],
+            });
+        }
         let mut ranges = [0..0, 0..0, 0..0];
         for (shape, range) in SHAPES.iter().zip(&mut ranges) {
             let start = data.len() as u32;
@@ -293,7 +310,8 @@ impl Renderer {
             pass.set_vertex_buffer(1, self.instances.slice(..));
             let [cylinders, cones, spheres] = ranges;
             let draws = [
-                (self.ground.as_ref().map(|g| &g.mesh), 0..1),
+                (self.ground[0].as_ref().map(|g| &g.mesh), 0..1),
+                (self.ground[1].as_ref().map(|g| &g.mesh), 1..2),
                 (Some(&self.cylinder), cylinders),
                 (Some(&self.cone), cones),
                 (Some(&self.sphere), spheres),
@@ -311,23 +329,24 @@ impl Renderer {
         self.queue.submit([encoder.finish()]);
     }
 
-    /// Rebuilds the ground mesh when the terrain changed or the insect walked far from its
-    /// centre.
-    fn prepare_ground(&mut self, terrain: &Terrain, focus_x: f32) {
-        let stale = match &self.ground {
+    /// Rebuilds ground mesh `k` when its terrain or strip changed or the insect walked far
+    /// from its centre.
+    fn prepare_ground(&mut self, k: usize, terrain: &Terrain, focus_x: f32, y: (f32, f32)) {
+        let stale = match &self.ground[k] {
             None => true,
-            Some(g) => g.terrain != *terrain || (g.centre - focus_x).abs() > 50.0,
+            Some(g) => g.terrain != *terrain || g.y != y || (g.centre - focus_x).abs() > 50.0,
         };
         if stale {
             let centre = (focus_x / 10.0).round() * 10.0;
-            self.ground = Some(Ground {
+            self.ground[k] = Some(Ground {
                 mesh: Mesh::new(
                     &self.device,
                     &self.queue,
-                    &mesh::ground(terrain, centre),
+                    &mesh::ground(terrain, centre, y),
                     "ground",
                 ),
                 centre,
+                y,
                 terrain: terrain.clone(),
             });
         }

@@ -129,18 +129,19 @@ pub fn sphere(rings: u32, segments: u32) -> MeshData {
     MeshData { vertices, indices }
 }
 
-/// Extent of the ground mesh around its centre, mm.
+/// Extent of the ground mesh around its centre, mm: wide enough across that the top view shows
+/// ground, not sky, on both sides of the insect.
 pub const GROUND_HALF_LENGTH: f32 = 160.0;
-pub const GROUND_HALF_WIDTH: f32 = 60.0;
+pub const GROUND_HALF_WIDTH: f32 = 200.0;
 
-/// The ground from x = centre ± 160 mm and y = ±60 mm as a height field: 1 mm along x, so box
-/// edges stay sharp, 4 mm across.
-pub fn ground(terrain: &Terrain, centre_x: f32) -> MeshData {
+/// The ground from x = centre ± [`GROUND_HALF_LENGTH`] and y from `y.0` to `y.1` (mm) as a
+/// height field: 1 mm along x, so box edges stay sharp, 4 mm across.
+pub fn ground(terrain: &Terrain, centre_x: f32, y: (f32, f32)) -> MeshData {
     let (dx, dy) = (1.0f32, 4.0f32);
     let nx = (2.0 * GROUND_HALF_LENGTH / dx) as u32;
-    let ny = (2.0 * GROUND_HALF_WIDTH / dy) as u32;
+    let ny = ((y.1 - y.0).max(dy) / dy).ceil() as u32;
     let x0 = centre_x - GROUND_HALF_LENGTH;
-    let y0 = -GROUND_HALF_WIDTH;
+    let y0 = y.0;
     let h = |x: f32, y: f32| terrain.height(x as f64, y as f64) as f32;
     let mut vertices = Vec::with_capacity(((nx + 1) * (ny + 1)) as usize);
     for j in 0..=ny {
@@ -178,7 +179,7 @@ mod tests {
             cylinder(16),
             cone(12),
             sphere(10, 16),
-            ground(&Terrain::Flat, 0.0),
+            ground(&Terrain::Flat, 0.0, (-GROUND_HALF_WIDTH, GROUND_HALF_WIDTH)),
         ] {
             assert!(m.indices.iter().all(|&i| (i as usize) < m.vertices.len()));
             assert_eq!(m.indices.len() % 3, 0);
@@ -192,7 +193,7 @@ mod tests {
             length: 20.0,
             height: 4.0,
         };
-        let m = ground(&t, 0.0);
+        let m = ground(&t, 0.0, (-GROUND_HALF_WIDTH, GROUND_HALF_WIDTH));
         let on_box = m.vertices.iter().filter(|v| v.position[2] == 4.0).count();
         assert!(on_box > 0);
         assert!(

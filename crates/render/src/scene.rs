@@ -100,6 +100,31 @@ pub struct Scene {
     pub arrows: Vec<RuleArrow>,
     /// The support polygon's edges drawn.
     pub support_edges: usize,
+    /// In compare mode, the terrain of the second insect, whose ground is drawn beside this
+    /// one's (moved by [`BESIDE`]).
+    pub beside: Option<Terrain>,
+}
+
+/// Where a second insect (compare mode's B) walks, relative to the first, world mm: more than a
+/// body length with its legs' reach ahead and a little to the right, so that in no view (orbit,
+/// side, top) one hides the other (the test `a_second_insect_is_never_hidden_by_the_first`),
+/// and both are seen at about the same distance.
+pub const BESIDE: Vec3 = Vec3::new(130.0, -20.0, 0.0);
+
+impl Scene {
+    /// Adds `other`, the scene of a second insect on its own ground, moved by [`BESIDE`]: the
+    /// view then follows and frames both.
+    pub fn add_beside(&mut self, other: Scene) {
+        let shift = Mat4::from_translation(BESIDE);
+        self.parts.extend(other.parts.into_iter().map(|mut p| {
+            p.model = shift * p.model;
+            p
+        }));
+        self.focus = (self.focus + other.focus + BESIDE) * 0.5;
+        self.beside = Some(other.terrain);
+        self.outline
+            .extend(other.outline.into_iter().map(|p| p + BESIDE));
+    }
 }
 
 /// Body radii of each part, mm: head, prothorax, mesothorax, metathorax, abdomen.
@@ -180,6 +205,19 @@ pub fn leg_joints(sim: &Simulation) -> [[Vec3; 4]; 6] {
         let p = sim.kinematics()[leg.index()].pose(q);
         [p.insertion, p.coxa_end, p.knee, p.tarsus].map(|x| v(frame.to_world(x)))
     })
+}
+
+/// Where the view's labels stand, world mm: each leg's name a little above its knee (the
+/// leg's highest joint) and "head" just in front of the head.
+pub fn label_points(sim: &Simulation) -> [(&'static str, Vec3); 7] {
+    let joints = leg_joints(sim);
+    let frame = sim.frame();
+    let (front, _) = sim.scenario().geometry.body.extent();
+    let mut out = [("head", v(frame.to_world(DVec3::new(front + 3.0, 0.0, 2.0)))); 7];
+    for leg in LegId::ALL {
+        out[leg.index()] = (leg.name(), joints[leg.index()][2] + Vec3::Z * 3.0);
+    }
+    out
 }
 
 /// Each leg's joints (world mm) with its tarsus along its step: from its plan's PEP to its AEP,
@@ -292,6 +330,7 @@ pub fn scene(sim: &Simulation, options: &SceneOptions) -> Scene {
         outline,
         arrows: Vec::new(),
         support_edges,
+        beside: None,
     };
     if options.rule_arrows {
         let shifts = LegId::ALL.map(|leg| sim.rule_shifts(leg));
@@ -516,6 +555,56 @@ pub fn body_segments(sim: &Simulation) -> Vec<(Vec3, Vec3, f32)> {
 mod tests {
     use super::*;
     use carausius_sim::Scenario;
+
+    /// In compare mode, framed on both, the second insect's image never overlaps the first's,
+    /// in any view, at any moment of the walk and at any speed.
+    #[test]
+    fn a_second_insect_is_never_hidden_by_the_first() {
+        use crate::{Camera, FIRST_VIEW_FILL, View};
+        use glam::Vec2;
+        let size = Vec2::new(900.0, 320.0);
+        let mut closest = f32::MAX;
+        for speed in [10.0, 40.0, 100.0] {
+            let mut sim = Simulation::new(&Scenario {
+                speed,
+                ..Scenario::default()
+            })
+            .unwrap();
+            for step in 0..4000 {
+                if step % 400 == 0 {
+                    let a = scene(&sim, &SceneOptions::default());
+                    let b = a.clone();
+                    let mut both = a.clone();
+                    both.add_beside(b.clone());
+                    for view in [View::Orbit, View::Side, View::Top] {
+                        let mut c = Camera {
+                            view,
+                            target: both.focus,
+                            ..Camera::default()
+                        };
+                        c.frame(&both.outline, size.x / size.y, FIRST_VIEW_FILL);
+                        let bbox = |points: &mut dyn Iterator<Item = Vec3>| {
+                            points.filter_map(|p| c.project(p, size)).fold(
+                                (Vec2::splat(f32::MAX), Vec2::splat(f32::MIN)),
+                                |(lo, hi), p| (lo.min(p), hi.max(p)),
+                            )
+                        };
+                        let (lo_a, hi_a) = bbox(&mut a.outline.iter().copied());
+                        let (lo_b, hi_b) = bbox(&mut b.outline.iter().map(|p| p + BESIDE));
+                        // The gap between the two boxes, along the axis they are apart on.
+                        let gap = (lo_b - hi_a).max(lo_a - hi_b).max_element();
+                        assert!(
+                            gap > 0.0,
+                            "{speed} mm/s, step {step}, {view:?}: A {lo_a}–{hi_a}, B {lo_b}–{hi_b}"
+                        );
+                        closest = closest.min(gap);
+                    }
+                }
+                sim.step();
+            }
+        }
+        println!("closest gap between A and B on screen: {closest:.0} px");
+    }
 
     /// The page frames its view once, on whatever pose the first frame shows; the outline's
     /// step reach makes that framing hold every later pose of the walk, at any speed, in a wide

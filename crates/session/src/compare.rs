@@ -48,12 +48,14 @@ pub fn link(a: &Session, b: &Session) -> String {
 /// The sessions of a link (as a fresh page opened from it): A, and B for a comparison.
 pub fn open(link: &str) -> (Session, Option<Session>) {
     let (la, lb) = split(link);
-    let a = Session::from_link(la);
+    let mut a = Session::from_link(la);
     let b = lb.map(|lb| {
         let mut b = Session::from_link(lb);
         follow_clock(&a, &mut b);
+        b.set_compared(true);
         b
     });
+    a.set_compared(b.is_some());
     (a, b)
 }
 
@@ -67,6 +69,8 @@ pub fn begin(a: &mut Session) -> Session {
     }
     let mut b = Session::from_link(&link);
     follow_clock(a, &mut b);
+    a.set_compared(true);
+    b.set_compared(true);
     b
 }
 

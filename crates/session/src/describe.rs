@@ -3,8 +3,22 @@
 
 use carausius_sim::GaitMetrics;
 
-/// Legs whose mean phases are closer than this (fraction of a step cycle) lift together.
+/// Legs whose mean phases are closer than this (fraction of a step cycle) lift together, if
+/// they are also in the air together for most of a swing (see [`together`]).
 const TOGETHER: f64 = 0.08;
+
+/// The phase difference under which two legs lift together: [`TOGETHER`], or half a swing's
+/// share of the step cycle if that is less. A slow walk's swings are short against its long
+/// power strokes, so that legs lifting one after the other are close in phase, yet never in
+/// the air together.
+fn together(m: &GaitMetrics) -> f64 {
+    let swing = m.swing_duration / m.period;
+    if swing.is_finite() && swing > 0.0 {
+        TOGETHER.min(0.5 * swing)
+    } else {
+        TOGETHER
+    }
+}
 
 /// The order in which the legs lift, as groups that lift together, starting with the group of
 /// a hind leg: `["L3", "L2", "L1 R3", …]`.
@@ -16,10 +30,11 @@ pub fn lift_order(m: &GaitMetrics) -> Vec<String> {
         .map(|l| (l.phase.rem_euclid(1.0), l.leg.name()))
         .collect();
     carausius_sim::order::sort_by(&mut legs, |p, q| p.0.total_cmp(&q.0));
+    let together = together(m);
     let mut groups: Vec<(f64, Vec<&str>)> = Vec::new();
     for (phase, leg) in legs {
         match groups.last_mut() {
-            Some((last, g)) if phase - *last < TOGETHER => {
+            Some((last, g)) if phase - *last < together => {
                 *last = phase;
                 g.push(leg);
             }
@@ -30,7 +45,7 @@ pub fn lift_order(m: &GaitMetrics) -> Vec<String> {
     if groups.len() > 1 {
         let first = groups[0].0;
         if let Some((last, _)) = groups.last()
-            && first + 1.0 - last < TOGETHER
+            && first + 1.0 - last < together
         {
             let (_, g) = groups.pop().unwrap_or_default();
             groups[0].1.splice(0..0, g);
@@ -100,5 +115,37 @@ mod tests {
             later.contains(" gait; ") && later.contains("lift in turn"),
             "{later}"
         );
+    }
+
+    /// Legs named as lifting together are in the air together: a group of n legs only where
+    /// n legs swing at once, at every speed of the slider and from several seeds.
+    #[test]
+    fn legs_named_together_swing_together() {
+        // From the slowest walk (0 is standing) to the top, every 5 mm/s.
+        let (_, top) = carausius_sim::controls::SPEED.range;
+        let mut speed = 5.0;
+        while speed <= top {
+            for seed in 0..3 {
+                let s = Scenario {
+                    duration: 14.0,
+                    speed,
+                    seed,
+                    ..Scenario::default()
+                };
+                let m = GaitMetrics::compute(&Trace::record(&s, 0.01).unwrap(), 8.0);
+                let biggest = super::lift_order(&m)
+                    .iter()
+                    .map(|g| g.split(' ').count())
+                    .max()
+                    .unwrap_or(0);
+                assert!(
+                    biggest <= m.max_legs_in_swing,
+                    "{speed} mm/s, seed {seed}: {:?} with {} in swing at most",
+                    super::lift_order(&m),
+                    m.max_legs_in_swing
+                );
+            }
+            speed += 5.0;
+        }
     }
 }

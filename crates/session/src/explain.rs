@@ -11,12 +11,15 @@ use carausius_sim::Change;
 /// The key of the 3D view's rule arrows (see `carausius_plot::arrow_key`).
 pub use carausius_plot::arrow_key;
 
-use crate::{HISTORY, Session, WINDOW};
+use crate::{HISTORY, Session};
 
 /// The step pattern's size on the page, px.
 /// Wide and low, so that at 12 px text it fits under the 3D view on a laptop's first screen
 /// (about a third of its height, see the page's style sheet).
 pub const STEP_PATTERN: (f64, f64) = (720.0, 250.0);
+/// The step pattern's size in compare mode, px: lower, so that A's and B's, one above the
+/// other, both fit the first screen of a laptop at 12 px text.
+pub const STEP_PATTERN_COMPARED: (f64, f64) = (720.0, 176.0);
 /// The stability-margin trace's size on the page, px.
 pub const MARGIN: (f64, f64) = (720.0, 150.0);
 /// The timeline's size on the page, px.
@@ -47,29 +50,43 @@ pub fn plot_point(
     )
 }
 
-/// A figure's time axis over the window that starts with `samples`, [`WINDOW`] long at least.
+/// A figure's time axis over the window that starts with `samples`, `span` seconds long at
+/// least.
 trait OverWindow {
-    fn over_window(self, samples: &[carausius_sim::Sample]) -> Self;
+    fn over_window(self, samples: &[carausius_sim::Sample], span: f64) -> Self;
 }
 
 impl OverWindow for Figure {
-    fn over_window(self, samples: &[carausius_sim::Sample]) -> Self {
+    fn over_window(self, samples: &[carausius_sim::Sample], span: f64) -> Self {
         let t0 = samples.first().map_or(0.0, |s| s.t);
-        let t1 = samples.last().map_or(0.0, |s| s.t).max(t0 + WINDOW);
+        let t1 = samples.last().map_or(0.0, |s| s.t).max(t0 + span);
         self.over(t0, t1)
     }
 }
 
 impl Session {
+    /// Marks this session as one of two compared (or no longer): its step pattern is drawn at
+    /// [`STEP_PATTERN_COMPARED`].
+    pub fn set_compared(&mut self, on: bool) {
+        self.compared = on;
+    }
+
+    /// The step pattern's size, px: [`STEP_PATTERN`], or [`STEP_PATTERN_COMPARED`] in compare
+    /// mode.
+    pub fn step_pattern_size(&self) -> (f64, f64) {
+        if self.compared {
+            STEP_PATTERN_COMPARED
+        } else {
+            STEP_PATTERN
+        }
+    }
+
     /// The step pattern's figure for `samples` (the window's): its time axis always spans the
     /// window, so that it does not stretch while the first seconds fill it.
-    pub(crate) fn step_pattern_figure(samples: &[carausius_sim::Sample]) -> Figure {
-        Figure::new(
-            STEP_PATTERN.0,
-            STEP_PATTERN.1,
-            "Step pattern: leg-tip x, return stroke up",
-        )
-        .over_window(samples)
+    pub(crate) fn step_pattern_figure(&self, samples: &[carausius_sim::Sample]) -> Figure {
+        let (width, height) = self.step_pattern_size();
+        Figure::new(width, height, "Step pattern: leg-tip x, return stroke up")
+            .over_window(samples, self.plot_span())
     }
 
     /// Why the lift-off or touchdown drawn nearest the point (`x`, `y`) of the step pattern
@@ -78,7 +95,7 @@ impl Session {
     pub fn why_at(&self, x: f64, y: f64, reach: f64) -> Option<Why> {
         let samples = self.plot_samples();
         let step = &self.settings().step;
-        let figure = Self::step_pattern_figure(&samples);
+        let figure = self.step_pattern_figure(&samples);
         let drawn =
             step_pattern_switch_at(&samples, self.window_events(), step, &figure, (x, y), reach)?;
         let dt = self.settings().dt;
@@ -96,21 +113,35 @@ impl Session {
     /// [`Session::why_at`] for a click at (`cx`, `cy`) on a step pattern drawn into the box
     /// `bbox` on screen (CSS pixels, see [`plot_point`]), within [`CLICK_REACH`] pixels.
     pub fn why_at_click(&self, bbox: (f64, f64, f64, f64), cx: f64, cy: f64) -> Option<Why> {
-        let ((x, y), units) = plot_point(bbox, STEP_PATTERN, (cx, cy));
+        let ((x, y), units) = plot_point(bbox, self.step_pattern_size(), (cx, cy));
         self.why_at(x, y, CLICK_REACH * units)
     }
 
     /// The stability margin of the window, red where support is lost.
     pub fn margin_svg(&self) -> String {
-        carausius_plot::stability_margin(
-            &self.plot_samples(),
-            &Figure::new(
-                MARGIN.0,
-                MARGIN.1,
-                "Stability margin: red where support is lost",
-            )
-            .over_window(&self.plot_samples()),
+        self.margins_svg(None)
+    }
+
+    /// [`Session::margin_svg`], and in compare mode insect `b`'s on the same axes (dashed,
+    /// each named at its end).
+    pub fn margins_svg(&self, b: Option<&Session>) -> String {
+        let a = self.plot_samples();
+        let figure = Figure::new(
+            MARGIN.0,
+            MARGIN.1,
+            match b {
+                None => "Stability margin: red where support is lost",
+                Some(_) => "Stability margin of A and B (dashed): red where support is lost",
+            },
         )
+        .over_window(&a, self.plot_span());
+        match b {
+            None => carausius_plot::stability_margin(&a, &figure),
+            Some(b) => {
+                let b = b.plot_samples();
+                carausius_plot::stability_margins(&[("A", &a), ("B", &b)], &figure)
+            }
+        }
     }
 
     /// The marks of the history: those the run shows by itself (holds of the settings, speed
@@ -164,7 +195,7 @@ impl Session {
             kept,
             &self.settings().step,
             &self.marks(),
-            (t - WINDOW, t),
+            (t - self.plot_span(), t),
             &Figure::new(
                 TIMELINE.0,
                 TIMELINE.1,
@@ -183,8 +214,21 @@ impl Session {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::Command;
+    use crate::{Command, WINDOW};
     use carausius_sim::LegId;
+
+    #[test]
+    fn compare_draws_both_margins_on_one_pair_of_axes() {
+        let mut a = Session::new();
+        let mut b = Session::new();
+        b.apply(Command::SetRule { path: 0, on: false });
+        a.fast_forward(8.0);
+        b.fast_forward(8.0);
+        let both = a.margins_svg(Some(&b));
+        assert!(both.contains(">A</text>") && both.contains(">B</text>"));
+        assert!(both.contains(r#"stroke-dasharray="6 3""#));
+        assert!(!a.margin_svg().contains(">B</text>"));
+    }
 
     #[test]
     fn a_click_on_the_step_pattern_explains_the_switch_under_it() {
@@ -194,7 +238,7 @@ mod tests {
             &s.plot_samples(),
             s.window_events(),
             &s.settings().step,
-            &Session::step_pattern_figure(&s.plot_samples()),
+            &s.step_pattern_figure(&s.plot_samples()),
         );
         assert!(drawn.len() > 40, "{}", drawn.len());
         // Drawn into boxes of several shapes: the plot at its size, shrunk and centred in a
@@ -220,7 +264,7 @@ mod tests {
                         &s.plot_samples(),
                         s.window_events(),
                         &s.settings().step,
-                        &Session::step_pattern_figure(&s.plot_samples()),
+                        &s.step_pattern_figure(&s.plot_samples()),
                         (
                             (cx + ox - bbox.0 - dx) / scale,
                             (cy + oy - bbox.1 - dy) / scale,
@@ -251,13 +295,11 @@ mod tests {
         let mut s = Session::new();
         for t in [0.5, 2.0, 5.0] {
             s.fast_forward(t - s.sim().t);
-            let fig = Session::step_pattern_figure(&s.plot_samples());
+            let fig = s.step_pattern_figure(&s.plot_samples());
             assert_eq!(fig.time, Some((0.0, WINDOW)), "at {t} s");
         }
         s.fast_forward(10.0);
-        let (t0, t1) = Session::step_pattern_figure(&s.plot_samples())
-            .time
-            .unwrap();
+        let (t0, t1) = s.step_pattern_figure(&s.plot_samples()).time.unwrap();
         assert!((t1 - s.sim().t).abs() < 0.05 && (t1 - t0 - WINDOW).abs() < 0.05);
     }
 

@@ -259,11 +259,11 @@ impl Session {
         }
         self.status = match dropped {
             0 => format!(
-                "going on from t = {:.2} s ({lost:.2} s after it dropped)",
+                "going on from t = {:.2} s: the {lost:.2} s that followed are replaced by a new run",
                 self.sim().t
             ),
             n => format!(
-                "going on from t = {:.2} s ({lost:.2} s after it dropped, with {n} change{} of the timeline)",
+                "going on from t = {:.2} s: the {lost:.2} s that followed are replaced by a new run, without the {n} later change{} you made",
                 self.sim().t,
                 if n == 1 { "" } else { "s" }
             ),

@@ -33,7 +33,7 @@ pub mod readout;
 use carausius_plot::{Figure, PathFrame, SweepPoint};
 use carausius_sim::controls::{self, Control};
 use carausius_sim::coordination::PATHS;
-use carausius_sim::presets::{self, ViewHint};
+use carausius_sim::presets::{self, PlotHint, ViewHint};
 use carausius_sim::trace::{Recorder, samples_csv};
 use carausius_sim::{
     Change, EventKind, GaitMetrics, LegId, Sample, Scenario, Simulation, StartPosture, StepEvent,
@@ -44,13 +44,22 @@ use serde::{Deserialize, Serialize};
 pub use clock::Clock;
 pub use jobs::{FingerprintJob, SweepJob};
 
-/// Seconds of walking the live plots and the metrics show.
+/// Seconds of walking the gait metrics measure, and the live plots show at most.
 pub const WINDOW: f64 = 6.0;
+
+/// Seconds of walking the live plots show at `speed` (mm/s): about nine step cycles, so that a
+/// fast tripod's steps stay apart on screen (a step cycle lasts about a third of a second at
+/// 100 mm/s), [`WINDOW`] from 50 mm/s down.
+pub fn plot_window(speed: f64) -> f64 {
+    (300.0 / speed.max(1.0)).clamp(3.0, WINDOW)
+}
 /// Seconds of the run kept (for the CSV download and a history to go back through; up to a
 /// tenth more before older samples are dropped).
 pub const HISTORY: f64 = 60.0;
 /// Time between recorded samples, s.
 pub const SAMPLE: f64 = 0.01;
+/// What one press of Step (or →) walks, s: five samples, enough to see a swinging leg move.
+pub const STEP: f64 = 0.05;
 /// The status line of a walk paused because the system asks for reduced motion.
 pub const REDUCED_MOTION: &str =
     "Paused, as your system asks for reduced motion: press Play to start the walk.";
@@ -112,7 +121,7 @@ pub enum Command {
     ApplyPreset {
         id: String,
     },
-    /// Pauses and simulates one sample interval.
+    /// Pauses and walks on by [`STEP`] (or, viewing the past, shows the moment [`STEP`] later).
     Step,
     Play,
     Pause,
@@ -161,6 +170,8 @@ pub struct ViewState {
     pub follow: bool,
     pub contacts: bool,
     pub footprints: bool,
+    /// The plot shown first under the 3D view: the one the preset's caption is about.
+    pub plot: PlotHint,
 }
 
 impl Default for ViewState {
@@ -171,6 +182,7 @@ impl Default for ViewState {
             follow: true,
             contacts: true,
             footprints: false,
+            plot: PlotHint::StepPattern,
         }
     }
 }
@@ -201,6 +213,8 @@ pub struct Session {
     revision: u64,
     /// Bumped whenever the walk starts again from t = 0.
     restarts: u64,
+    /// One of two insects compared (compare mode): its step pattern is drawn lower.
+    compared: bool,
     applied: usize,
     /// Simulated time owed to the clock, less than one time step.
     owed: f64,
@@ -240,6 +254,7 @@ impl Session {
             since_metrics: f64::INFINITY,
             sweep: None,
             revision: 0,
+            compared: false,
             restarts: 0,
             applied: 0,
             owed: 0.0,
@@ -266,7 +281,7 @@ impl Session {
                 | Command::SetGain { .. }
                 | Command::Hold { .. } => self.go_on(),
                 Command::Step => {
-                    let t = self.shown_time() + SAMPLE;
+                    let t = self.shown_time() + STEP;
                     return self.scrub_to(t);
                 }
                 Command::Play | Command::TogglePlay => return self.live(true),
@@ -341,6 +356,7 @@ impl Session {
             Command::OpenLink { link } => {
                 let d = carausius_sim::link::decode(&link);
                 self.preset = None;
+                self.view.plot = PlotHint::StepPattern;
                 self.start(d.scenario);
                 self.warnings = d.warnings;
             }
@@ -350,6 +366,7 @@ impl Session {
                     self.view.view = p.view;
                     self.view.follow = true;
                     self.view.footprints = p.footprints;
+                    self.view.plot = p.plot;
                     self.start((p.scenario)());
                     self.preset = Some(p);
                     self.moment = p.moment.map(moment::Playing::new);
@@ -361,7 +378,7 @@ impl Session {
             },
             Command::Step => {
                 self.clock.playing = false;
-                self.run_for(SAMPLE);
+                self.run_for(STEP);
             }
             Command::Play => self.clock.playing = true,
             Command::Pause => self.clock.playing = false,
@@ -606,29 +623,43 @@ impl Session {
         self.recorder.trace()
     }
 
-    /// The [`WINDOW`] seconds ending at the time shown (see [`Session::shown_time`]).
+    /// The [`WINDOW`] seconds ending at the time shown (see [`Session::shown_time`]): what
+    /// the gait metrics measure.
     pub fn window(&self) -> Trace {
         let h = self.history();
         Trace {
             dt: h.dt,
             sample_interval: h.sample_interval,
-            samples: self.window_samples().to_vec(),
-            events: self.window_events().to_vec(),
+            samples: self.samples_over(WINDOW).to_vec(),
+            events: self.events_over(WINDOW).to_vec(),
         }
     }
 
-    /// The samples of the [`WINDOW`] seconds ending at the time shown.
+    /// The seconds the live plots show now: [`plot_window`] at the speed shown.
+    pub fn plot_span(&self) -> f64 {
+        plot_window(self.shown().speed())
+    }
+
+    /// The samples the live plots show: the [`Session::plot_span`] ending at the time shown.
     pub fn window_samples(&self) -> &[Sample] {
+        self.samples_over(self.plot_span())
+    }
+
+    /// The events the live plots show (those of the steps up to the time shown: an event
+    /// carries the time its step started from).
+    pub fn window_events(&self) -> &[StepEvent] {
+        self.events_over(self.plot_span())
+    }
+
+    fn samples_over(&self, span: f64) -> &[Sample] {
         let t = self.shown_time();
-        let s = self.history().samples_since(t - WINDOW);
+        let s = self.history().samples_since(t - span);
         &s[..s.partition_point(|s| s.t <= t)]
     }
 
-    /// The events of the [`WINDOW`] seconds ending at the time shown (those of the steps up
-    /// to it: an event carries the time its step started from).
-    pub fn window_events(&self) -> &[StepEvent] {
+    fn events_over(&self, span: f64) -> &[StepEvent] {
         let t = self.shown_time();
-        let e = self.history().events_since(t - WINDOW);
+        let e = self.history().events_since(t - span);
         &e[..e.partition_point(|e| e.t < t)]
     }
 
@@ -750,7 +781,7 @@ impl Session {
             &samples,
             self.window_events(),
             &self.settings().step,
-            &Self::step_pattern_figure(&samples),
+            &self.step_pattern_figure(&samples),
         )
     }
 

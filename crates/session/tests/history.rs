@@ -239,8 +239,8 @@ fn a_moment_beyond_the_history_is_clamped_with_a_note() {
     assert_eq!(s.shown().step_index(), 50_000);
     assert_eq!(Sample::of(s.shown()), recorded(&s, 50.0));
     s.apply(Command::Step);
-    assert_eq!(s.shown().step_index(), 50_010);
-    assert_eq!(Sample::of(s.shown()), recorded(&s, 50.01));
+    assert_eq!(s.shown().step_index(), 50_050);
+    assert_eq!(Sample::of(s.shown()), recorded(&s, 50.05));
     // Going on, or anything that restarts, leaves the past.
     s.apply(Command::Reset);
     assert!(!s.scrubbing() && s.sim().t == 0.0);

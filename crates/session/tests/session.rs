@@ -248,3 +248,40 @@ fn the_load_switch_is_a_change_that_the_link_replays_and_reset_keeps() {
     let c: Command = serde_json::from_str(r#"{"command":"set_load","on":false}"#).unwrap();
     assert_eq!(c, Command::SetLoad { on: false });
 }
+
+/// The live plots show a readable number of steps at every speed: from 50 mm/s up, where six
+/// seconds would crowd a fast tripod's steps together (18 of them at 100 mm/s), the window
+/// narrows with speed (see `plot_window`) and holds 6 to 16 steps of every leg (a step cycle
+/// at least 41 px wide of the step pattern's 664; the default walk at 40 mm/s shows 13), from
+/// several seeds.
+#[test]
+fn the_plots_show_a_readable_number_of_steps_at_every_speed() {
+    let (_, top) = carausius_sim::controls::SPEED.range;
+    let mut counts = Vec::new();
+    let mut speed = 50.0;
+    while speed <= top {
+        for seed in [21, 22, 23] {
+            let mut s = Session::from_link(&format!("v2&s={speed}&seed={seed}"));
+            s.fast_forward(12.0);
+            for leg in LegId::ALL {
+                let n = s
+                    .window_events()
+                    .iter()
+                    .filter(|e| e.leg == leg && e.kind == carausius_sim::EventKind::LiftOff)
+                    .count();
+                assert!(
+                    (6..=16).contains(&n),
+                    "{speed} mm/s, seed {seed}: {leg} steps {n} times in {} s",
+                    s.plot_span()
+                );
+                counts.push(n);
+            }
+        }
+        speed += 10.0;
+    }
+    println!(
+        "steps of a leg in the window: {} to {}",
+        counts.iter().min().unwrap(),
+        counts.iter().max().unwrap()
+    );
+}

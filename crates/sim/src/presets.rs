@@ -18,6 +18,16 @@ pub enum ViewHint {
     Top,
 }
 
+/// The plot a preset's caption is about: the page shows it first, under the 3D view.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PlotHint {
+    /// The step pattern (Fig. 3): the gait.
+    StepPattern,
+    /// The tarsus path of the preset's leg in side view (Fig. 2): one step cycle.
+    TarsusPath,
+}
+
 /// The moment of a preset its caption is about (a leg held, the first steps from a hard start,
 /// the climb over an obstacle): the page plays into it slowed and pauses at its end, so that
 /// the event is on screen, in the step pattern's last seconds, when the walk stops.
@@ -50,6 +60,8 @@ pub struct Preset {
     /// The 3D view's footprints (the last touchdowns) shown: where the caption is about where
     /// the legs touch down.
     pub footprints: bool,
+    /// The plot the caption is about.
+    pub plot: PlotHint,
     /// The moment the caption names, where it is a moment and not the whole walk.
     pub moment: Option<KeyMoment>,
 }
@@ -65,7 +77,7 @@ pub const PRESETS: &[Preset] = &[
     Preset {
         id: "fig2",
         name: "Fig. 2: one step of a leg",
-        caption: "Follow R1's tarsus: it lifts at thPEP, turns beyond thAEP, touches down slower than the body and glides; over the hole it reaches down until it finds the floor.",
+        caption: "Follow R1's tarsus: at thPEP (dashed) the leg switches to its return stroke and, its movement smoothed, the foot leaves the ground (\u{25cb}) a little behind it; it swings forward, turns beyond thAEP, touches down (\u{25cf}) slower than the body and glides; over the hole it reaches down until it finds the floor.",
         scenario: || Scenario {
             terrain: Terrain::Hole {
                 x0: 80.0,
@@ -77,6 +89,7 @@ pub const PRESETS: &[Preset] = &[
         leg: LegId::R1,
         view: ViewHint::Side,
         footprints: false,
+        plot: PlotHint::TarsusPath,
         moment: None,
     },
     Preset {
@@ -87,6 +100,7 @@ pub const PRESETS: &[Preset] = &[
         leg: LegId::R2,
         view: ViewHint::Orbit,
         footprints: false,
+        plot: PlotHint::StepPattern,
         moment: None,
     },
     Preset {
@@ -97,6 +111,7 @@ pub const PRESETS: &[Preset] = &[
         leg: LegId::R2,
         view: ViewHint::Orbit,
         footprints: false,
+        plot: PlotHint::StepPattern,
         moment: None,
     },
     Preset {
@@ -114,6 +129,7 @@ pub const PRESETS: &[Preset] = &[
         leg: LegId::R2,
         view: ViewHint::Orbit,
         footprints: false,
+        plot: PlotHint::StepPattern,
         // From a step before the hold to a step after its release at 6.93 s.
         moment: Some(KeyMoment {
             from: 6.0,
@@ -136,6 +152,7 @@ pub const PRESETS: &[Preset] = &[
         leg: LegId::L2,
         view: ViewHint::Top,
         footprints: false,
+        plot: PlotHint::StepPattern,
         // The first six or so steps of each leg.
         moment: Some(KeyMoment {
             from: 0.0,
@@ -159,6 +176,7 @@ pub const PRESETS: &[Preset] = &[
         leg: LegId::R1,
         view: ViewHint::Side,
         footprints: false,
+        plot: PlotHint::StepPattern,
         // The front legs touch the box's top at about 1.7 s, the hind legs at about 4.4 s.
         moment: Some(KeyMoment {
             from: 1.4,
@@ -175,6 +193,7 @@ pub const PRESETS: &[Preset] = &[
         leg: LegId::L3,
         view: ViewHint::Orbit,
         footprints: false,
+        plot: PlotHint::StepPattern,
         moment: None,
     },
     Preset {
@@ -195,6 +214,7 @@ pub const PRESETS: &[Preset] = &[
         leg: LegId::L2,
         view: ViewHint::Orbit,
         footprints: false,
+        plot: PlotHint::StepPattern,
         moment: None,
     },
     Preset {
@@ -209,6 +229,7 @@ pub const PRESETS: &[Preset] = &[
         leg: LegId::L3,
         view: ViewHint::Top,
         footprints: true,
+        plot: PlotHint::StepPattern,
         moment: None,
     },
     Preset {
@@ -226,6 +247,7 @@ pub const PRESETS: &[Preset] = &[
         leg: LegId::R1,
         view: ViewHint::Side,
         footprints: false,
+        plot: PlotHint::StepPattern,
         moment: None,
     },
 ];

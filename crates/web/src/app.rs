@@ -8,7 +8,7 @@ use carausius_render::{SceneOptions, View};
 use carausius_session::compare::{self, Side};
 use carausius_session::{Command, Session, ViewState};
 use carausius_sim::LegId;
-use carausius_sim::presets::ViewHint;
+use carausius_sim::presets::{PlotHint, ViewHint};
 use web_sys::Document;
 
 use crate::classroom::{self, Classroom};
@@ -78,6 +78,10 @@ pub struct Page {
     /// that a fast drag costs one scrub a frame).
     pub pending_scrub: Option<f64>,
     shown_scrubbing: Option<bool>,
+    /// The plot last shown first under the 3D view.
+    shown_plot: Option<PlotHint>,
+    /// Where each of the 3D view's labels was last placed (whole CSS pixels; None: hidden).
+    shown_labels: Vec<Option<(i32, i32)>>,
 }
 
 fn now_ms() -> f64 {
@@ -120,6 +124,8 @@ impl Page {
             frame_parts: [0.0; 4],
             pending_scrub: None,
             shown_scrubbing: None,
+            shown_labels: Vec::new(),
+            shown_plot: None,
         };
         page.show();
         page
@@ -277,6 +283,7 @@ impl Page {
     /// Shows what changed in the session since it was last shown: controls, link, status,
     /// fingerprint, metrics, sweep, and the camera's view.
     pub fn show(&mut self) {
+        self.mark_compared();
         let s = &self.session;
         let d = &self.doc;
         let revision = self.class.revision(s);
@@ -380,6 +387,15 @@ impl Page {
                 self.shown_view = Some(v);
             }
         }
+        let plot = s.view().plot;
+        if self.shown_plot != Some(plot) {
+            self.shown_plot = Some(plot);
+            if let Some(body) = d.body() {
+                let _ = body
+                    .class_list()
+                    .toggle_with_force("tarsus-first", plot == PlotHint::TarsusPath);
+            }
+        }
         classroom::show_page(self);
         if self.link_written != Some(self.class.revision(&self.session))
             && self.since_link >= LINK_EVERY
@@ -434,6 +450,63 @@ impl Page {
                 self.first_insect_frame = Some(now_ms());
             }
         }
+        self.place_labels();
+    }
+
+    /// Moves the 3D view's labels (`#view-labels`: the six legs, the head, then A and B) to
+    /// where their points are drawn; a label whose point is off the view, or A and B outside
+    /// compare mode, is hidden. Only labels that moved by a pixel are written.
+    fn place_labels(&mut self) {
+        let Some(view) = self.view.as_ref() else {
+            return;
+        };
+        let Some(box_) = self.doc.get_element_by_id("view-labels") else {
+            return;
+        };
+        let size = view.css_size();
+        let a = carausius_render::scene::label_points(self.session.shown());
+        let mut points: Vec<Option<glam::Vec3>> = a.iter().map(|(_, p)| Some(*p)).collect();
+        let head = a[6].1;
+        let b_head = self.class.b.as_ref().map(|b| {
+            carausius_render::scene::label_points(b.shown())[6].1 + carausius_render::scene::BESIDE
+        });
+        points.push(b_head.map(|_| head + glam::Vec3::Z * 8.0));
+        points.push(b_head.map(|p| p + glam::Vec3::Z * 8.0));
+        let children = box_.children();
+        self.shown_labels.resize(points.len(), Some((i32::MIN, 0)));
+        for (k, p) in points.into_iter().enumerate() {
+            let at = p
+                .and_then(|p| view.camera.project(p, size))
+                .filter(|q| q.x >= 0.0 && q.y >= 0.0 && q.x <= size.x && q.y <= size.y)
+                .map(|q| (q.x as i32, q.y as i32));
+            if self.shown_labels[k] == at {
+                continue;
+            }
+            self.shown_labels[k] = at;
+            let Some(e) = children
+                .item(k as u32)
+                .and_then(|e| wasm_bindgen::JsCast::dyn_into::<web_sys::HtmlElement>(e).ok())
+            else {
+                continue;
+            };
+            e.set_hidden(at.is_none());
+            if let Some((x, y)) = at {
+                let _ = e.style().set_property(
+                    "transform",
+                    &format!("translate({x}px, {y}px) translate(-50%, -120%)"),
+                );
+            }
+        }
+    }
+
+    /// Tells A and B whether they are compared, however B came or went (the button, a link, a
+    /// lesson's step): their step patterns' size follows.
+    fn mark_compared(&mut self) {
+        let on = self.class.b.is_some();
+        self.session.set_compared(on);
+        if let Some(b) = self.class.b.as_mut() {
+            b.set_compared(true);
+        }
     }
 
     /// Redraws every plot.
@@ -446,6 +519,7 @@ impl Page {
     /// Redraws plot `k` (0 step pattern, 1 tarsus path, 2 joint angles, 3 stability margin,
     /// 4 timeline) and the clock.
     fn draw_plot(&mut self, k: usize) {
+        self.mark_compared();
         let s = &self.session;
         match k {
             0 => {
@@ -456,7 +530,7 @@ impl Page {
             }
             1 => set_plot(&self.doc, "tarsus-path", &s.tarsus_svg()),
             2 => set_plot(&self.doc, "joint-angles", &s.angles_svg()),
-            3 => set_plot(&self.doc, "margin", &s.margin_svg()),
+            3 => set_plot(&self.doc, "margin", &s.margins_svg(self.class.b.as_ref())),
             _ => {
                 set_plot(&self.doc, "timeline", &s.timeline_svg());
                 if let Some(e) = self.doc.get_element_by_id("timeline") {
@@ -500,7 +574,7 @@ impl Page {
             .class
             .b
             .as_ref()
-            .and_then(|b| pick(b.sim(), classroom::B_SHIFT));
+            .and_then(|b| pick(b.sim(), carausius_render::scene::BESIDE));
         a.or(b.map(|l| (Side::B, l)))
     }
 

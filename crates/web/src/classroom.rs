@@ -12,7 +12,6 @@ use carausius_render::{Scene, SceneOptions};
 use carausius_session::compare::{self, Side};
 use carausius_session::lesson::{self, Place};
 use carausius_session::{Command, Session};
-use glam::{Mat4, Vec3};
 use wasm_bindgen::JsCast;
 use wasm_bindgen::prelude::*;
 use web_sys::{Document, KeyboardEvent};
@@ -23,8 +22,6 @@ use crate::page::on;
 
 type Shared = Rc<RefCell<Page>>;
 
-/// Where insect B walks, relative to A, world mm: beside it on its right, clear of A's legs.
-pub const B_SHIFT: Vec3 = Vec3::new(0.0, -70.0, 0.0);
 /// A finger must rest this long on a leg to hold it, ms (a tap only turns the view).
 pub const LONG_PRESS_MS: f64 = 500.0;
 /// The query keys the classroom writes itself.
@@ -132,19 +129,9 @@ fn page_base() -> String {
         .unwrap_or_default()
 }
 
-/// Adds insect B to the scene of A, beside it.
+/// Adds insect B to the scene of A, beside it (see [`carausius_render::scene::BESIDE`]).
 pub fn add_b(scene: &mut Scene, b: &Session, options: &SceneOptions) {
-    let shift = Mat4::from_translation(B_SHIFT);
-    let other = carausius_render::scene(b.shown(), options);
-    scene.parts.extend(other.parts.into_iter().map(|mut p| {
-        p.model = shift * p.model;
-        p
-    }));
-    scene.focus = (scene.focus + other.focus + B_SHIFT) * 0.5;
-    // The view frames both.
-    scene
-        .outline
-        .extend(other.outline.into_iter().map(|p| p + B_SHIFT));
+    scene.add_beside(carausius_render::scene(b.shown(), options));
 }
 
 /// The share panel: the link and the code that embeds this experiment in another page.
@@ -192,6 +179,9 @@ pub fn show_page(p: &mut Page) {
         show(d, "compare-b", comparing);
         show(d, "side-label", comparing);
         show(d, "label-a", comparing);
+        if let Some(body) = d.body() {
+            let _ = body.class_list().toggle_with_force("comparing", comparing);
+        }
         if let Some(e) = d.get_element_by_id("compare") {
             let _ = e.set_attribute("aria-pressed", if comparing { "true" } else { "false" });
         }

@@ -183,14 +183,22 @@ pub fn show(doc: &Document, session: &Session) {
         Terrain::Rough { amplitude, .. } => ("rough", None, None, Some(amplitude)),
     };
     set_select(doc, "terrain", kind);
-    if let Some(v) = x0 {
-        set_number(doc, "terrain-x0", v);
-    }
-    if let Some(v) = length {
-        set_number(doc, "terrain-length", v);
-    }
-    if let Some(v) = size {
-        set_number(doc, "terrain-size", v);
+    // The fields this terrain has show its values; the others are disabled and hold the
+    // defaults a switch to another terrain starts from, never a value of an earlier experiment.
+    let name = match now.terrain {
+        Terrain::Obstacle { .. } => "height",
+        Terrain::Hole { .. } => "depth",
+        Terrain::Rough { .. } => "amplitude",
+        Terrain::Flat => "height / depth",
+    };
+    set_text(doc, "terrain-size-name", name);
+    for (id, v, default) in [
+        ("terrain-x0", x0, controls::TERRAIN_X0.default),
+        ("terrain-length", length, controls::TERRAIN_LENGTH.default),
+        ("terrain-size", size, controls::OBSTACLE_HEIGHT.default),
+    ] {
+        set_number(doc, id, v.unwrap_or(default));
+        set_disabled(doc, id, v.is_none());
     }
     let view = session.view();
     set_select(doc, "leg", view.leg.name());

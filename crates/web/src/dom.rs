@@ -25,6 +25,12 @@ pub fn set_number(doc: &Document, id: &str, v: f64) {
     }
 }
 
+pub fn set_disabled(doc: &Document, id: &str, disabled: bool) {
+    if let Some(i) = input(doc, id) {
+        i.set_disabled(disabled);
+    }
+}
+
 pub fn checked(doc: &Document, id: &str) -> bool {
     input(doc, id).is_none_or(|i| i.checked())
 }

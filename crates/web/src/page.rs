@@ -51,6 +51,12 @@ fn wire_controls(app: &Shared) {
     on(app, "step", "click", |p| p.command(Command::Step));
     on(app, "reset", "click", |p| p.command(Command::Reset));
     on(app, "warning-close", "click", |p| p.dismiss_warnings());
+    // The first Tab stop: past the header and the controls, to the 3D view and its keys.
+    on(app, "skip", "click", |p| {
+        if let Some(v) = element::<web_sys::HtmlElement>(&p.doc, "view") {
+            let _ = v.focus();
+        }
+    });
     on(app, "sweep-run", "click", |p| {
         p.command(Command::ToggleSweep)
     });

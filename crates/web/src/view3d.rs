@@ -121,6 +121,9 @@ impl View3d {
         self.camera.track(scene.focus);
         if !self.framed {
             let aspect = self.config.width as f32 / self.config.height.max(1) as f32;
+            if self.frames_drawn == 0 && self.camera.view == carausius_render::View::Orbit {
+                self.camera = self.camera.first_orbit(aspect);
+            }
             self.camera
                 .frame(&scene.outline, aspect, carausius_render::FIRST_VIEW_FILL);
             self.framed = true;
