@@ -408,8 +408,9 @@ test('live changes are in the link: a fresh page replays the run, same fingerpri
     const [x, y] = await first.at('R2');
     const box = await p.locator('#view').boundingBox();
     await p.mouse.click(box.x + x, box.y + y);
-    await until(p, () => /R2 held/.test(document.getElementById('status').textContent)).catch(() => {});
-    assert.match(await p.textContent('#status'), /R2 held/);
+    // Held at once in its power stroke, or, swinging at this pose, when it touches down.
+    await until(p, () => /R2 held|R2 is swinging: it will be held/.test(document.getElementById('status').textContent)).catch(() => {});
+    assert.match(await p.textContent('#status'), /R2 held|R2 is swinging: it will be held when it touches down/);
     await first.forward(5);
     await p.click('#copy-link');
     link = await p.inputValue('#link');
@@ -724,12 +725,15 @@ for (const backend of ['webgpu', 'webgl']) {
       // pose, and the pose here would otherwise depend on how fast the page started).
       await page.evaluate(() => window.wasmBindings.carausius_run_to(2));
       await frames(page);
+      // The image alone: the labels and the clock over it are hidden for the measure.
+      const overlays = await page.addStyleTag({ content: '.view-labels, .view-box .clock-bar { visibility: hidden !important; }' });
       const insect = decodePng(await page.locator('#view').screenshot());
       fs.writeFileSync(path.join(artifacts, `first-view-${backend}.png`), await page.locator('#view').screenshot());
       await page.evaluate(() => window.wasmBindings.carausius_show_insect(false));
       await frames(page);
       const empty = decodePng(await page.locator('#view').screenshot());
       await page.evaluate(() => window.wasmBindings.carausius_show_insect(true));
+      await overlays.evaluate((e) => e.remove());
       let differ = 0;
       for (let i = 0; i < insect.rgba.length; i += 4) {
         const d = Math.max(...[0, 1, 2].map((k) => Math.abs(insect.rgba[i + k] - empty.rgba[i + k])));
@@ -752,12 +756,14 @@ for (const backend of ['webgpu', 'webgl']) {
         const c = document.getElementById('view').getBoundingClientRect();
         return [...document.querySelectorAll('#view-labels span')].map((e) => {
           const r = e.getBoundingClientRect();
-          const at = ['L1', 'L2', 'L3', 'R1', 'R2', 'R3'].includes(e.textContent) ? window.wasmBindings.carausius_screen_position(e.textContent) : null;
+          const at = ['L1', 'L2', 'L3', 'R1', 'R2', 'R3'].includes(e.textContent) ? window.wasmBindings.carausius_screen_position(`${e.textContent}.knee`) : null;
           return { text: e.textContent, shown: !e.hidden, x: r.x + r.width / 2 - c.x, y: r.bottom - c.y, at };
         });
       });
+      // Each label just above its leg's knee (the leg's highest joint).
       for (const l of labels.slice(0, 6)) {
-        assert.ok(l.shown && Math.hypot(l.x - l.at[0], l.y - l.at[1]) < 60, `${l.text} labelled by its leg: ${JSON.stringify(l)}`);
+        const [dx, dy] = [l.x - l.at[0], l.at[1] - l.y];
+        assert.ok(l.shown && Math.abs(dx) <= 20 && dy >= 0 && dy <= 40, `${l.text} labelled over its knee: ${JSON.stringify(l)}`);
       }
       assert.ok(labels[6].text === 'head' && labels[6].shown, 'the head labelled');
       assert.ok(labels.slice(7).every((l) => !l.shown), 'no A or B outside compare mode');

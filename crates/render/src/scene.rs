@@ -53,6 +53,9 @@ pub const RULE_COLOURS: [[f32; 3]; 7] = [
 /// The support polygon's edges while the centre of mass is inside it, and when it is not.
 pub const SUPPORT_COLOUR: [f32; 3] = [0.10, 0.55, 0.25];
 pub const UNSTABLE_COLOUR: [f32; 3] = [0.84, 0.10, 0.11];
+/// A stance foot its load holds on the ground past its thPEP, as the step pattern's orange
+/// squares (`#f28e2b`): its contact dot, larger.
+pub const LOAD_HELD_COLOUR: [f32; 3] = [0.949, 0.557, 0.169];
 
 /// Options of what to draw.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -283,11 +286,16 @@ pub fn scene(sim: &Simulation, options: &SceneOptions) -> Scene {
         let state = &sim.legs[leg.index()];
         if options.contacts && state.contact {
             let t = joints[3];
+            let (r, colour) = if state.load_held {
+                (2.4, LOAD_HELD_COLOUR)
+            } else {
+                (1.3, [0.1, 0.1, 0.1])
+            };
             parts.push(ball(
                 Vec3::new(t.x, t.y, t.z + 0.05),
-                Vec3::new(1.3, 1.3, 0.15),
+                Vec3::new(r, r, 0.15),
                 Quat::IDENTITY,
-                [0.1, 0.1, 0.1],
+                colour,
             ));
         }
     }
@@ -701,6 +709,32 @@ mod tests {
             .iter()
             .filter(|p| p.colour[..3] == colour[..])
             .count()
+    }
+
+    /// A foot its load holds in stance is marked in the step pattern's orange, and only then.
+    #[test]
+    fn a_foot_held_by_its_load_is_marked_orange() {
+        let mut sim = Simulation::new(&Scenario::default()).unwrap();
+        for _ in 0..3000 {
+            sim.step();
+        }
+        let leg = LegId::ALL
+            .into_iter()
+            .find(|l| sim.legs[l.index()].contact)
+            .unwrap();
+        let orange = |sim: &Simulation| {
+            scene(sim, &SceneOptions::default())
+                .parts
+                .iter()
+                .filter(|p| p.colour[..3] == LOAD_HELD_COLOUR)
+                .count()
+        };
+        for l in &mut sim.legs {
+            l.load_held = false;
+        }
+        assert_eq!(orange(&sim), 0);
+        sim.legs[leg.index()].load_held = true;
+        assert_eq!(orange(&sim), 1);
     }
 
     #[test]

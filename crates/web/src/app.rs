@@ -475,10 +475,14 @@ impl Page {
         let children = box_.children();
         self.shown_labels.resize(points.len(), Some((i32::MIN, 0)));
         for (k, p) in points.into_iter().enumerate() {
+            // A point in the view, its label kept inside it (a label stands above its point).
             let at = p
                 .and_then(|p| view.camera.project(p, size))
                 .filter(|q| q.x >= 0.0 && q.y >= 0.0 && q.x <= size.x && q.y <= size.y)
-                .map(|q| (q.x as i32, q.y as i32));
+                .map(|q| {
+                    let x = q.x.clamp(16.0, (size.x - 16.0).max(16.0));
+                    (x as i32, q.y.max(22.0) as i32)
+                });
             if self.shown_labels[k] == at {
                 continue;
             }
@@ -594,11 +598,12 @@ impl Page {
         view.camera.project((j[2] + j[3]) * 0.5, view.css_size())
     }
 
-    /// Where `leg`'s tarsus is drawn, CSS pixels on the canvas.
-    pub fn tarsus_position(&self, leg: LegId) -> Option<glam::Vec2> {
+    /// Where joint `k` of `leg` is drawn (0 insertion, 1 coxa end, 2 knee, 3 tarsus), CSS
+    /// pixels on the canvas.
+    pub fn joint_position(&self, leg: LegId, k: usize) -> Option<glam::Vec2> {
         let view = self.view.as_ref()?;
         let j = carausius_render::scene::leg_joints(self.session.shown())[leg.index()];
-        view.camera.project(j[3], view.css_size())
+        view.camera.project(*j.get(k)?, view.css_size())
     }
 
     /// Where the middle of the body is drawn, CSS pixels on the canvas.

@@ -634,7 +634,9 @@ pub fn carausius_screen_position(what: &str) -> JsValue {
         let p = if what == "body" {
             a.body_position()
         } else if let Some(leg) = what.strip_suffix(".tarsus") {
-            LegId::parse(leg).and_then(|l| a.tarsus_position(l))
+            LegId::parse(leg).and_then(|l| a.joint_position(l, 3))
+        } else if let Some(leg) = what.strip_suffix(".knee") {
+            LegId::parse(leg).and_then(|l| a.joint_position(l, 2))
         } else {
             LegId::parse(what).and_then(|l| a.leg_position(l))
         }?;
