@@ -44,6 +44,9 @@ pub struct Classroom {
     pub embed: bool,
     /// The page's query keys other than the lesson's (`embed`, `renderer=webgl`).
     query: Vec<String>,
+    /// The readout was closed at this revision of A's experiment (it comes back with the next
+    /// change).
+    readout_closed: Option<u64>,
     shown: Shown,
 }
 
@@ -202,7 +205,8 @@ pub fn show_page(p: &mut Page) {
         set_text(d, "step-pattern-text", &text);
         let readout = p.session.readout();
         set_text(d, "readout", readout.unwrap_or(""));
-        show(d, "readout", readout.is_some());
+        let closed = c.readout_closed == Some(p.session.revision());
+        show(d, "readout-box", readout.is_some() && !closed);
     }
     if let Some(b) = c.b.as_ref() {
         if c.shown.b_metrics != Some(b.metrics_time()) {
@@ -330,6 +334,13 @@ pub fn start(
     on(app, "lesson-close", "click", |p| {
         p.class.lesson = None;
         p.show();
+    });
+    on(app, "why-close", "click", |p| {
+        show(&p.doc, "why-box", false)
+    });
+    on(app, "readout-close", "click", |p| {
+        p.class.readout_closed = Some(p.session.revision());
+        show(&p.doc, "readout-box", false);
     });
     on(app, "embed-play", "click", |p| {
         p.command(Command::TogglePlay)

@@ -152,6 +152,7 @@ fn wire_explain(app: &Shared, doc: &web_sys::Document) -> Result<(), JsValue> {
             None => "No lift-off or touchdown there: click on one of the small circles, open where a leg lifts off, filled where it touches down.".to_string(),
         };
         set_text(&a.doc, "why", &text);
+        show(&a.doc, "why-box", true);
         a.explained = Some(text);
     });
     plot.add_event_listener_with_callback("click", click.as_ref().unchecked_ref())?;
