@@ -1,7 +1,7 @@
 //! Plots in words: the text alternative of the step pattern, from the gait metrics of the
 //! window (what a screen reader says, and what the page shows under the plot).
 
-use carausius_sim::GaitMetrics;
+use carausius_sim::{GaitMetrics, Simulation, Wait};
 
 /// Legs whose mean phases are closer than this (fraction of a step cycle) lift together, if
 /// they are also in the air together for most of a swing (see [`together`]).
@@ -18,6 +18,21 @@ fn together(m: &GaitMetrics) -> f64 {
     } else {
         TOGETHER
     }
+}
+
+/// The body's speed, and why it waits where it walks slower than commanded: `40 mm/s`, or
+/// `12 of 40 mm/s · waiting for L2: …`.
+pub fn walking(sim: &Simulation) -> String {
+    let (body, commanded) = (sim.body_speed(), sim.speed());
+    let why = match sim.wait() {
+        Wait::No => return format!("{commanded:.0} mm/s"),
+        Wait::Support => "waiting: one step on, the legs on the ground would no longer carry it"
+            .to_string(),
+        Wait::Extended(leg) => {
+            format!("waiting for {leg}: at full extension, it carries load until another leg lands")
+        }
+    };
+    format!("{body:.0} of {commanded:.0} mm/s · {why}")
 }
 
 /// The order in which the legs lift, as groups that lift together, starting with the group of

@@ -753,12 +753,12 @@ impl Session {
     pub fn clock_text(&self) -> String {
         let shown = self.shown();
         match self.scrubbing() {
-            false => format!("t = {:.2} s · {:.0} mm/s", shown.t, shown.speed()),
+            false => format!("t = {:.2} s · {}", shown.t, describe::walking(shown)),
             true => format!(
-                "t = {:.2} s of {:.2} s · {:.0} mm/s · viewing the past",
+                "t = {:.2} s of {:.2} s · {} · viewing the past",
                 shown.t,
                 self.sim().t,
-                shown.speed()
+                describe::walking(shown)
             ),
         }
     }

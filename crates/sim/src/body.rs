@@ -38,6 +38,9 @@ pub struct BodyParams {
     /// A weak restoring stiffness of pitch and roll (mm² per leg stiffness), so that the pose
     /// stays defined when the stance legs are collinear. Small against Σx² ≈ 10³ mm².
     pub tilt_regularisation: f64,
+    /// The margin below which the body slows for its legs, mm (the soft velocity controller,
+    /// [`walking_speed`]).
+    pub wait_margin: f64,
 }
 
 impl Default for BodyParams {
@@ -48,6 +51,7 @@ impl Default for BodyParams {
             centre_of_mass_x: -5.0,
             settling_time: 0.02,
             tilt_regularisation: 1.0,
+            wait_margin: 1.0,
         }
     }
 }
@@ -113,6 +117,14 @@ impl Frame {
         DVec3::new(self.pose.x + x, y, self.pose.height + z)
     }
 
+    /// World → body frame: the inverse of [`Self::to_world`].
+    pub fn to_body(&self, w: DVec3) -> DVec3 {
+        let (x, z) = (w.x - self.pose.x, w.z - self.pose.height);
+        let (x, z) = (x * self.cp + z * self.sp, z * self.cp - x * self.sp);
+        let (y, z) = (w.y * self.cr + z * self.sr, z * self.cr - w.y * self.sr);
+        DVec3::new(x, y, z)
+    }
+
     /// World height of the point (x, 0, 0) of the body's long axis: [`Self::to_world`]'s z,
     /// the same bits without its terms of y and z (each adds a zero, which changes no sum
     /// that is later taken from a nonzero radius or height).
@@ -124,6 +136,24 @@ impl Frame {
     pub fn body_z_at(&self, x: f64, y: f64, world_z: f64) -> f64 {
         ((world_z - self.pose.height - x * self.sp) / self.cp - y * self.sr) / self.cr
     }
+}
+
+/// The body's walking speed for a commanded one, with the load condition (the soft velocity
+/// controller the paper plans: "we plan to use a soft velocity controller for the movement in
+/// the x direction", section 2). The legs on the ground carry the body; it walks only as
+/// far as they carry it with static support. `margin_ahead` is the centre of mass's stability
+/// margin after one time step at the commanded speed, `margin_now` its margin now: where the
+/// step takes it towards an edge of the support polygon and leaves less than `wait_margin`,
+/// the body slows in proportion and stops with half of `wait_margin` left: the rest is a
+/// reserve for what moves the polygon while the body stands (its feet follow the body's
+/// settling pitch and roll). So it never walks off its legs; a touchdown widens the polygon
+/// and it goes on. Away from the edges, or moving into the polygon, it walks as commanded.
+pub fn walking_speed(commanded: f64, margin_now: f64, margin_ahead: f64, wait_margin: f64) -> f64 {
+    if margin_ahead >= wait_margin || margin_ahead >= margin_now {
+        return commanded;
+    }
+    let reserve = 0.5 * wait_margin;
+    commanded * ((margin_ahead - reserve) / reserve).clamp(0.0, 1.0)
 }
 
 /// A stance leg as the equilibrium sees it: body-frame tarsus (x, y) and the ground height
@@ -387,6 +417,7 @@ mod tests {
         let p = DVec3::new(12.0, -5.0, -7.0);
         let w = f.to_world(p);
         assert!((f.body_z_at(p.x, p.y, w.z) - p.z).abs() < 1e-12);
+        assert!((f.to_body(w) - p).length() < 1e-12);
     }
 
     #[test]

@@ -41,6 +41,6 @@ pub mod trace;
 pub use geometry::{Geometry, JointAngles, LegId};
 pub use metrics::GaitMetrics;
 pub use scenario::{Change, Hold, Intervention, Scenario, ScenarioError, StartPosture};
-pub use simulation::{EventKind, Simulation, StartError, StepEvent};
+pub use simulation::{EventKind, Simulation, StartError, StepEvent, Wait};
 pub use terrain::Terrain;
 pub use trace::{Sample, Trace};

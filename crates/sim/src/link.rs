@@ -577,6 +577,7 @@ fn fields(s: &mut Scenario, visit: &mut dyn FnMut(&str, Field<'_>)) {
         ("centre_of_mass_x", &mut b.centre_of_mass_x),
         ("settling_time", &mut b.settling_time),
         ("tilt_regularisation", &mut b.tilt_regularisation),
+        ("wait_margin", &mut b.wait_margin),
     ] {
         f(&["body.", name], N(v));
     }

@@ -197,6 +197,9 @@ pub struct GaitMetrics {
     pub body_height_min: f64,
     pub body_height_max: f64,
     pub body_height_mean: f64,
+    /// The body's mean walking speed over the window, mm/s: the commanded speed, less where
+    /// the body waited for its legs ([`crate::Simulation::body_speed`]).
+    pub mean_speed: f64,
     /// Pairs of ipsilateral neighbours swinging at the same time, counted once per overlap.
     pub ipsilateral_overlaps: usize,
     /// How far the two legs of a segment are from alternating: the mean over their steps of
@@ -490,6 +493,7 @@ mod tests {
             body_height_min: heights.clone().fold(f64::INFINITY, f64::min),
             body_height_max: heights.clone().fold(f64::NEG_INFINITY, f64::max),
             body_height_mean: mean(heights),
+            mean_speed: mean(window.iter().map(|s| s.speed)),
             ipsilateral_overlaps,
             gait: String::new(),
         };
@@ -636,6 +640,7 @@ mod tests {
                         m.body_height_min,
                         m.body_height_max,
                         m.body_height_mean,
+                        m.mean_speed,
                     ]);
                     for l in &m.legs {
                         v.extend([

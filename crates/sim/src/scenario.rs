@@ -744,6 +744,12 @@ impl Scenario {
             (0.01, 1e4),
             "",
         )?;
+        v(
+            &|| "body.wait_margin".into(),
+            &mut b.wait_margin,
+            (0.1, 10.0),
+            "mm",
+        )?;
         for (i, m) in self.geometry.legs.iter_mut().enumerate() {
             for (name, x) in [
                 ("coxa", &mut m.coxa),

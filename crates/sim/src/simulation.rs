@@ -9,7 +9,10 @@
 //!    [`crate::step_generator::LoadGate`]); until then it goes on pushing. This fixed
 //!    order is the only asymmetry between left and right: it is what lets a perfectly
 //!    symmetric start (contralateral neighbours at the same x) break its symmetry.
-//! 2. **walk**: the body advances at the commanded speed.
+//! 2. **walk**: the body advances at the commanded speed, or, with the load condition, as far as
+//!    its legs carry it ([`body::walking_speed`], [`Wait`]): the stance legs then move back as
+//!    fast as the body moves on. The speed is taken at the start of the step, from the support
+//!    as the last step left it.
 //! 3. **balance**: the stance springs set height, pitch and roll ([`crate::body`]); stance tarsi
 //!    stay on the surface.
 //! 4. **touch**: swing tarsi that meet the surface while descending touch down (the touchdown
@@ -60,6 +63,19 @@ pub struct LegState {
     pub load_held: bool,
     /// Held by a perturbation this step.
     pub held: bool,
+    /// How far the tarsus has risen along a wall in this return stroke, mm (the elevator
+    /// reflex, [`Simulation::touch`]).
+    pub climb: f64,
+    /// How much further ahead than thAEP this swing now steps, mm: it grows each time the
+    /// search for the ground finds none within reach ([`SEARCH_STEP`]).
+    pub reach_ahead: f64,
+    /// At full extension in its power stroke and held there by its load: it can neither push
+    /// further nor lift, and the body waits for it ([`Wait::Extended`]).
+    pub extended: bool,
+    /// Held in the world at an edge of the ground this step ([`Simulation::touch`],
+    /// `stand_on_ground`): where the leg could not follow the body further from there, the
+    /// body waits for it ([`Wait::Extended`]).
+    pub pinned: bool,
     /// This step's random offsets of thPEP and thAEP (step-to-step variability), mm.
     pub pep_noise: f64,
     pub aep_noise: f64,
@@ -138,6 +154,24 @@ impl EventKind {
     }
 }
 
+/// Why the body walked slower than commanded in the last time step: with the load condition
+/// the body walks only as far as its legs carry it ([`body::walking_speed`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Wait {
+    /// It walked as commanded.
+    #[default]
+    No,
+    /// The legs on the ground carry it no further: a step on would take the centre of mass
+    /// within [`body::BodyParams::wait_margin`] of their polygon's edge (a leg held up, the
+    /// neighbours of a swinging leg near the end of their power strokes).
+    Support,
+    /// This leg cannot follow the body further: at full extension in its power stroke, held
+    /// there by its load (the others would not carry the body without it) until another leg
+    /// lands; or held at an edge of the ground (a foot at a wall's foot) at the end of its
+    /// reach.
+    Extended(LegId),
+}
+
 /// One event of one leg.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct StepEvent {
@@ -173,6 +207,10 @@ struct LegEvents {
 
 /// Speed of the downward search of a tarsus whose descent ended above the ground, mm/s.
 const SEARCH_SPEED: f64 = 50.0;
+
+/// How much further ahead a leg steps each time its search finds no ground within reach, mm
+/// (the model's choice: an eighth of a step).
+const SEARCH_STEP: f64 = 2.0;
 
 /// Largest pitch or roll the small-angle balance is trusted for, radians (about 20°).
 const MAX_TILT: f64 = 0.35;
@@ -224,6 +262,9 @@ pub struct Simulation {
     leg_offset: [f64; 6],
     /// The centre of mass projects inside the support polygon (stage 5 of the last step).
     supported: bool,
+    /// The body's speed in the last step, mm/s, and why it was below the commanded one.
+    body_speed: f64,
+    wait: Wait,
     /// Static stability margin, mm, as last computed exactly, with the pose and the tarsi on
     /// the ground at that moment (see `support_may_change`).
     margin: f64,
@@ -330,6 +371,10 @@ impl Simulation {
                 dragging: false,
                 load_held: false,
                 held: false,
+                extended: false,
+                pinned: false,
+                climb: 0.0,
+                reach_ahead: 0.0,
                 pep_noise: vary * s.step.pep_scatter * gauss(&mut noise[l.index()]),
                 aep_noise: vary * s.step.aep_scatter * gauss(&mut noise[l.index()]),
                 foothold: pos.x,
@@ -366,6 +411,8 @@ impl Simulation {
             noise,
             leg_offset,
             supported: true,
+            body_speed: scenario.speed_at(0.0),
+            wait: Wait::No,
             margin: 0.0,
             margin_pose: Pose::default(),
             margin_contacts: 0,
@@ -529,9 +576,20 @@ impl Simulation {
         self.events[..self.n_events].iter().flatten()
     }
 
-    /// Walking speed now.
+    /// The commanded walking speed now.
     pub fn speed(&self) -> f64 {
         self.scenario.speed_at(self.t)
+    }
+
+    /// The speed the body walked at in the last time step, mm/s: the commanded one, or less
+    /// where it waited for its legs ([`Self::wait`]).
+    pub fn body_speed(&self) -> f64 {
+        self.body_speed
+    }
+
+    /// Why the body walked slower than commanded in the last time step.
+    pub fn wait(&self) -> Wait {
+        self.wait
     }
 
     /// Joint angles of a leg now, by inverse kinematics of its tarsus. Always finite: a
@@ -703,6 +761,7 @@ impl Simulation {
         if v != self.at_speed.0 {
             self.at_speed = (v, self.scenario.coordination.at_speed(v));
         }
+        let vb = self.walking_speed(v);
         // The signals are as the legs' last steps left them, with what changed since (touchdowns
         // and time, kept where they change): the same as taken afresh from the legs.
         let mut swinging = self.swinging;
@@ -716,7 +775,7 @@ impl Simulation {
             let held = self.is_held(i, self.t);
             self.legs[i].held = held;
             if !held {
-                self.step_leg(i, v, swinging, &mut events);
+                self.step_leg(i, v, vb, swinging, &mut events);
             }
             // Its signal after its step: what a step changes of it (its time since touchdown and
             // its plan's thPEP change only outside the legs' steps).
@@ -728,12 +787,13 @@ impl Simulation {
         }
         self.swinging = swinging;
         // 2. walk
-        self.pose.x += v * dt;
+        self.pose.x += vb * dt;
         // 3. balance
         self.balance();
         // 4. touch
-        self.touch(v);
+        self.touch(vb);
         self.keep_body_above_ground();
+        self.wait_for_pinned(v);
         // 5. support
         if self.support_may_change() {
             self.update_margin();
@@ -758,7 +818,7 @@ impl Simulation {
                 EventKind::SupportLost
             };
             let (pos, margin) = (self.legs[leg].pos, self.margin.max(-1e3));
-            self.push(leg, kind, pos, margin, 0.0, v);
+            self.push(leg, kind, pos, margin, 0.0, vb);
         }
         for (leg, s) in self.legs.iter_mut().zip(&mut self.signals) {
             leg.since_touchdown += dt;
@@ -768,11 +828,57 @@ impl Simulation {
         self.t = self.step_index as f64 * dt;
     }
 
+    /// The body's speed in this step for the commanded `v` (stage 2, taken first): zero while
+    /// a leg cannot follow it ([`Wait::Extended`]), and with the load condition as far as the
+    /// tarsi on the ground carry it ([`body::walking_speed`]); in both cases only while some
+    /// leg is in the air.
+    fn walking_speed(&mut self, v: f64) -> f64 {
+        self.wait = Wait::No;
+        self.body_speed = v;
+        // It waits only for a leg in the air to land: with every foot down and the body
+        // still, nothing would change (two legs at full extension would wait for each other).
+        if v <= 0.0 || self.legs.iter().all(|l| l.contact) {
+            return v;
+        }
+        if let Some(i) = self.legs.iter().position(|l| l.extended) {
+            self.wait = Wait::Extended(LegId::from_index(i));
+            self.body_speed = 0.0;
+            return 0.0;
+        }
+        if !self.scenario.step.load_gate.enabled {
+            return v;
+        }
+        let w = self.scenario.body.wait_margin;
+        let ahead = v * self.scenario.dt;
+        // Surely far enough inside: no polygon (the bound is the margin less what moved).
+        if self.stability_margin_unless_above(w + ahead) > w + ahead {
+            return v;
+        }
+        let mut pts = [(0.0, 0.0); 6];
+        let mut n = 0;
+        for leg in self.legs.iter().filter(|l| l.contact) {
+            pts[n] = (leg.world.x, leg.world.y);
+            n += 1;
+        }
+        let mut hull = [(0.0, 0.0); 6];
+        let n = body::convex_hull(&pts[..n], &mut hull);
+        let c = self.centre_of_mass();
+        let now = body::hull_margin((c.x, c.y), &hull[..n]);
+        let next = body::hull_margin((c.x + ahead, c.y), &hull[..n]);
+        let vb = body::walking_speed(v, now, next, w);
+        if vb < v {
+            self.wait = Wait::Support;
+        }
+        self.body_speed = vb;
+        vb
+    }
+
     /// Stage 1 for one leg: thresholds from the neighbours, state switches, filters, movement
-    /// in the body frame and the reach strategies.
+    /// in the body frame and the reach strategies. `v` is the commanded speed, `vb` the body's
+    /// in this step (the stance legs move back at it).
     /// `swinging`: the legs in their return stroke, a bit mask over `LegId::index` (as in
     /// the signals).
-    fn step_leg(&mut self, i: usize, v: f64, swinging: u8, events: &mut LegEvents) {
+    fn step_leg(&mut self, i: usize, v: f64, vb: f64, swinging: u8, events: &mut LegEvents) {
         let leg_id = LegId::from_index(i);
         let plan = *self.scenario.step.plan(leg_id.segment());
         // This leg's own plan for this step: its fixed offset and this step's scatter.
@@ -825,7 +931,9 @@ impl Simulation {
         leg.th_aep = aep;
         leg.th_pep = pep;
         leg.dragging = false;
-        let vx_before = leg.filters.velocity(swing_speed, v);
+        leg.extended = false;
+        leg.pinned = false;
+        let vx_before = leg.filters.velocity(swing_speed, vb);
 
         // State switches at the thresholds.
         let mut load_held = false;
@@ -839,7 +947,7 @@ impl Simulation {
                     lifted = true;
                 }
             }
-            Stroke::Return if leg.pos.x >= aep => {
+            Stroke::Return if leg.pos.x >= aep + leg.reach_ahead => {
                 leg.stroke = Stroke::Power;
                 note(EventKind::AepReached, aep, leg.pos);
             }
@@ -847,11 +955,14 @@ impl Simulation {
         }
 
         leg.filters.advance(leg.stroke, gain_x, gain_z);
-        let vx = leg.filters.velocity(swing_speed, v);
+        let vx = leg.filters.velocity(swing_speed, vb);
         let mut next = leg.pos;
         next.x += vx * dt;
         if !leg.contact {
             next.z = leg.lift_level + self.scenario.step.swing_height * leg.filters.rz;
+            if leg.climb != 0.0 {
+                next.z += leg.climb;
+            }
             if leg.stroke == Stroke::Power && leg.filters.rz < -0.95 {
                 // The descent has run its course without finding the ground (the body was
                 // lower at lift-off, or the ground fell away): the tarsus keeps searching
@@ -859,7 +970,13 @@ impl Simulation {
                 next.z = min(next.z, leg.pos.z - SEARCH_SPEED * dt);
             }
         }
-        if !self.reach[i].within_reach(kin, next) {
+        // Whether a stance leg is at full extension is asked of the commanded walk: a leg the
+        // body waits for still tries to lift each step.
+        let mut probe = next;
+        if leg.contact && vb != v {
+            probe.x = leg.pos.x + leg.filters.velocity(swing_speed, v) * dt;
+        }
+        if !self.reach[i].within_reach(kin, probe) {
             if leg.contact {
                 // Full extension in stance: start the return stroke if no neighbour is in its
                 // return stroke; otherwise drag along the ground until it may.
@@ -875,6 +992,7 @@ impl Simulation {
                     )
                 {
                     leg.dragging = true;
+                    leg.extended = true;
                     load_held = true;
                 } else {
                     lift_off(leg);
@@ -882,17 +1000,27 @@ impl Simulation {
                     lifted = true;
                 }
             } else if leg.stroke == Stroke::Return {
-                // Full extension in the return stroke: thAEP is set to where the leg is.
+                // Full extension in the return stroke: thAEP is set to where the leg is. (Not
+                // at its start, while the tarsus still moves back: it stays until it turns.)
                 leg.th_aep = leg.pos.x;
                 leg.stroke = Stroke::Power;
                 note(EventKind::AepReached, leg.pos.x, leg.pos);
+            } else if leg.stroke == Stroke::Power && leg.filters.rz < -0.95 {
+                // The search found no ground within reach (a hole deeper than the leg reaches,
+                // a gap): the leg lifts and steps again, further ahead each time, as the stick
+                // insect's searching movements do (Dürr 2001; Bläsing & Cruse 2004, gap
+                // crossing). Its height reference starts where the tarsus is: no jump.
+                leg.stroke = Stroke::Return;
+                let height = leg.pos.z - leg.climb - leg.lift_level;
+                leg.filters.rz = height / self.scenario.step.swing_height;
+                leg.reach_ahead += SEARCH_STEP;
             }
             next.x = leg.pos.x;
             if !kin.within_reach(next) {
                 next = leg.pos;
                 if !leg.contact && !kin.within_reach(next) {
                     // Lost outside the workspace (the body moved under a lifted leg): the leg
-                    // draws back towards the middle of its step.
+                    // draws back towards the middle of its step, at its swing speed.
                     let home = DVec3::new(0.5 * (plan.aep + plan.pep), leg.pos.y, leg.lift_level);
                     next += (home - next) * 0.1;
                 }
@@ -920,7 +1048,7 @@ impl Simulation {
             leg.aep_noise = sd * gauss(&mut self.noise[i]);
         }
         for k in 0..n_events {
-            self.push(i, kinds[k], places[k], thresholds[k], vx, v);
+            self.push(i, kinds[k], places[k], thresholds[k], vx, vb);
         }
     }
 
@@ -963,6 +1091,7 @@ impl Simulation {
         self.frame = self.frame.moved_to(self.pose);
         let frame = self.frame;
         let terrain = &self.scenario.terrain;
+        let swing_height = self.scenario.step.swing_height;
         if let Terrain::Flat = terrain {
             // The same as `place_on_ground`, without its call for each leg.
             for leg in &mut self.legs {
@@ -973,41 +1102,88 @@ impl Simulation {
         } else {
             for leg in &mut self.legs {
                 if leg.contact {
-                    place_on_ground(terrain, &frame, leg);
+                    stand_on_ground(terrain, &frame, leg, swing_height);
                 }
             }
         }
     }
 
-    /// Stage 4: swing tarsi against the surface.
+    /// Stage 4: swing tarsi against the surface. A tarsus that comes down onto the ground
+    /// touches down there in its power stroke (the touchdown signal) and is kept on it in its
+    /// return stroke. One that meets a wall of a box or a trench from the side (the ground under
+    /// its new place is above where the tarsus was) is stopped there, in front of the wall: it
+    /// goes on with its own height movement and, in its return stroke, rises along the wall at
+    /// its swing speed until it clears it (the elevator reflex of insects walking over obstacles: Pearson &
+    /// Franklin 1984 in the locust, Schumm & Cruse 2006 in the stick insect); it touches down
+    /// at the wall's foot if it comes down there.
     fn touch(&mut self, v: f64) {
         // The pose as balanced (stage 3), whose frame `balance` keeps.
         let frame = self.frame;
         let swing_speed = self.scenario.step.swing_speed;
+        let terrain = &self.scenario.terrain.clone();
+        let walls = terrain.edges()[0].is_some();
+        let climb = swing_speed * self.scenario.dt;
         for i in 0..6 {
             let leg = &mut self.legs[i];
             if leg.contact {
                 continue;
             }
             let w = frame.to_world(leg.pos);
-            let g = self.scenario.terrain.height(w.x, w.y);
-            if w.z <= g {
-                place_on_ground(&self.scenario.terrain, &frame, leg);
-                if leg.stroke == Stroke::Power {
-                    leg.contact = true;
-                    leg.since_touchdown = 0.0;
-                    let s = &mut self.signals[i];
-                    (s.swinging, s.since_touchdown) = (false, 0.0);
-                    self.swinging &= !(1 << i);
-                    // A new power stroke: where it will end scatters afresh.
-                    let sd = self.scenario.variability * self.scenario.step.pep_scatter;
-                    leg.pep_noise = sd * gauss(&mut self.noise[i]);
-                    let vx = leg.filters.velocity(swing_speed, v);
-                    let (th, at) = (leg.th_aep, leg.pos);
-                    self.push(i, EventKind::TouchDown, at, th, vx, v);
-                }
-            } else {
+            let g = terrain.height(w.x, w.y);
+            if w.z > g {
                 leg.world = w;
+                continue;
+            }
+            let was = leg.world;
+            let at_wall = walls && g > was.z;
+            let ground = if at_wall {
+                // Stopped in front of the wall, where it was.
+                let low = terrain.height(was.x, was.y);
+                leg.pinned = true;
+                if w.z > low {
+                    leg.world = DVec3::new(was.x, was.y, w.z);
+                    leg.pos = frame.to_body(leg.world);
+                    if leg.stroke == Stroke::Return {
+                        leg.climb += climb;
+                    }
+                    continue;
+                }
+                leg.world = DVec3::new(was.x, was.y, low);
+                leg.pos = frame.to_body(leg.world);
+                false
+            } else {
+                place_on_ground(terrain, &frame, leg)
+            };
+            if !ground && !at_wall {
+                // At an edge (see `place_on_ground`): on the surface where it came down.
+                leg.world = DVec3::new(w.x, w.y, g);
+                leg.pos = frame.to_body(leg.world);
+            }
+            if leg.stroke == Stroke::Power {
+                leg.contact = true;
+                leg.since_touchdown = 0.0;
+                leg.reach_ahead = 0.0;
+                let s = &mut self.signals[i];
+                (s.swinging, s.since_touchdown) = (false, 0.0);
+                self.swinging &= !(1 << i);
+                // A new power stroke: where it will end scatters afresh.
+                let sd = self.scenario.variability * self.scenario.step.pep_scatter;
+                leg.pep_noise = sd * gauss(&mut self.noise[i]);
+                let vx = leg.filters.velocity(swing_speed, v);
+                let (th, at) = (leg.th_aep, leg.pos);
+                self.push(i, EventKind::TouchDown, at, th, vx, v);
+            }
+        }
+    }
+
+    /// A leg held at an edge of the ground (`pinned`) that could not follow the body one more
+    /// step at the commanded speed `v` makes the body wait for it: a foot is never left behind
+    /// beyond its reach.
+    fn wait_for_pinned(&mut self, v: f64) {
+        let back = DVec3::X * (v * self.scenario.dt);
+        for (leg, kin) in self.legs.iter_mut().zip(&self.kinematics) {
+            if leg.pinned && !kin.within_reach(leg.pos - back) {
+                leg.extended = true;
             }
         }
     }
@@ -1061,11 +1237,12 @@ impl Simulation {
     /// stance tarsi onto the ground again.
     fn rest_body_on_ground(&mut self, deficit: f64) {
         let terrain = &self.scenario.terrain;
+        let swing_height = self.scenario.step.swing_height;
         self.pose.height += deficit;
         let frame = self.frame();
         for leg in self.legs.iter_mut() {
             if leg.contact {
-                place_on_ground(terrain, &frame, leg);
+                stand_on_ground(terrain, &frame, leg, swing_height);
             } else {
                 leg.world = frame.to_world(leg.pos);
             }
@@ -1073,14 +1250,20 @@ impl Simulation {
     }
 }
 
+/// How far a tarsus may be from the surface and still stand on it, mm: the rounding of the
+/// search below.
+const ON_SURFACE: f64 = 1e-6;
+
 /// Puts a tarsus on the surface below (or above) its body-frame x, y: finds its body-frame z
 /// such that its world height is the ground's at its world position. The world position moves
 /// a little with z when the body is tilted, so the search repeats; a last correction keeps the
-/// tarsus from ending a hair below the surface.
-fn place_on_ground(terrain: &Terrain, frame: &Frame, leg: &mut LegState) {
+/// tarsus from ending a hair below the surface. Returns false where no such z was found: at an
+/// edge of a box or a trench, where the tilt moves the tarsus over another level as it rises
+/// or sinks; it is then at the height of the last level tried.
+fn place_on_ground(terrain: &Terrain, frame: &Frame, leg: &mut LegState) -> bool {
     if let Terrain::Flat = terrain {
         place_on_flat(frame, leg);
-        return;
+        return true;
     }
     // Up to three rounds. A round whose ground height is the last round's gives the same z
     // (`body_z_at` depends only on x, y and that height), so the search has settled without
@@ -1108,10 +1291,17 @@ fn place_on_ground(terrain: &Terrain, frame: &Frame, leg: &mut LegState) {
         ground = next;
     }
     leg.world = world;
+    let g = under.unwrap_or_else(|| terrain.height(world.x, world.y));
+    // Boxes and trenches are level between their edges; rough ground is smooth, and the
+    // correction below settles it.
+    if terrain.edges()[0].is_some() && (g - world.z).abs() > ON_SURFACE {
+        return false;
+    }
     // Raising the tarsus in the body frame moves it a little sideways when the body is tilted,
     // onto ground of another height: repeat, overshooting, until it is not below.
+    let mut g = Some(g);
     for _ in 0..12 {
-        let g = under
+        let g = g
             .take()
             .unwrap_or_else(|| terrain.height(leg.world.x, leg.world.y));
         let below = g - leg.world.z;
@@ -1120,6 +1310,36 @@ fn place_on_ground(terrain: &Terrain, frame: &Frame, leg: &mut LegState) {
         }
         leg.pos.z += 1.5 * below + 1e-12;
         leg.world = frame.to_world(leg.pos);
+    }
+    true
+}
+
+/// Keeps a stance tarsus on the surface under it ([`place_on_ground`]). At an edge of the
+/// ground, where its body-frame place would be over another level than the one it stands on
+/// (a box's top or its foot, a trench's floor: the tarsus slid across the edge early in its
+/// power stroke, or a tilt of the body moved it), it stays where it stood, in the world, and
+/// its body-frame position follows: a foot on a box's rim or at a wall's foot neither floats
+/// nor sinks into the box, nor jumps onto it. One that the body drags along (held by a
+/// perturbation, or at full extension) over a rim loses its foothold there instead: it leaves
+/// the ground at the height it stood and searches down for the lower level.
+fn stand_on_ground(terrain: &Terrain, frame: &Frame, leg: &mut LegState, swing_height: f64) {
+    let stood = leg.world;
+    let placed = place_on_ground(terrain, frame, leg);
+    // Boxes and trenches are level between their edges: a change of level is an edge.
+    let levels = terrain.edges()[0].is_some();
+    if placed && !(levels && (leg.world.z - stood.z).abs() > ON_SURFACE) {
+        return;
+    }
+    if (leg.held || leg.dragging) && leg.world.z < stood.z {
+        leg.contact = false;
+        leg.pos.z = frame.body_z_at(leg.pos.x, leg.pos.y, stood.z);
+        leg.world = stood;
+        // Its height reference goes on from where it is (the search then takes it down).
+        leg.lift_level = leg.pos.z - swing_height * leg.filters.rz;
+    } else {
+        leg.world = DVec3::new(stood.x, stood.y, terrain.height(stood.x, stood.y));
+        leg.pos = frame.to_body(leg.world);
+        leg.pinned = true;
     }
 }
 
@@ -1183,11 +1403,17 @@ fn gauss(rng: &mut SplitMix64) -> f64 {
 /// True if it was on the ground (a lift-off, PEP).
 fn lift_off(leg: &mut LegState) -> bool {
     leg.stroke = Stroke::Return;
+    leg.climb = 0.0;
+    leg.reach_ahead = 0.0;
     leg.filters.rectify_for_lift_off();
     let was_down = leg.contact;
     if was_down {
         leg.contact = false;
         leg.lift_level = leg.pos.z;
+    } else {
+        // A leg already off the ground (searching below its lift-off level, in a hole) steps
+        // again from where it is, not from above.
+        leg.lift_level = min(leg.lift_level, leg.pos.z);
     }
     was_down
 }

@@ -36,7 +36,8 @@ pub struct Sample {
     /// Radians, nose up / left side up positive.
     pub pitch: f64,
     pub roll: f64,
-    /// Walking speed, mm/s.
+    /// The body's walking speed, mm/s: the commanded one, or less where it waited for its
+    /// legs ([`crate::Simulation::body_speed`]).
     pub speed: f64,
     /// Static stability margin, mm (negative outside the support polygon; −∞ on fewer than
     /// three legs).
@@ -68,7 +69,7 @@ impl Sample {
             body_z: sim.pose.height,
             pitch: sim.pose.pitch,
             roll: sim.pose.roll,
-            speed: sim.speed(),
+            speed: sim.body_speed(),
             stability_margin: sim.stability_margin(),
             supported: sim.supported(),
             legs,
@@ -101,7 +102,7 @@ impl Sample {
             body_z: sim.pose.height,
             pitch: 0.0,
             roll: 0.0,
-            speed: 0.0,
+            speed: sim.body_speed(),
             stability_margin: sim.stability_margin_unless_above(floor),
             supported: sim.supported(),
             legs,

@@ -102,6 +102,7 @@ pub struct GaitAccumulator {
     height_min: f64,
     height_max: f64,
     height: Mean,
+    speed: Mean,
     /// Contralateral phase error, per segment: the left leg's last lift-off, the right leg's
     /// first since, and the errors so far.
     left_lift_off: [Option<f64>; 3],
@@ -146,6 +147,7 @@ impl GaitAccumulator {
             height_min: f64::INFINITY,
             height_max: f64::NEG_INFINITY,
             height: Mean::default(),
+            speed: Mean::default(),
             left_lift_off: [None; 3],
             right_first: [None; 3],
             contralateral: [Mean::default(); 3],
@@ -206,6 +208,7 @@ impl GaitAccumulator {
             self.height_min = self.height_min.min(s.body_z);
             self.height_max = self.height_max.max(s.body_z);
             self.height.add(s.body_z);
+            self.speed.add(s.speed);
         }
         let open = self.legs.iter().filter_map(|l| l.open).fold(s.t, f64::min);
         self.sweep(open, None);
@@ -305,6 +308,7 @@ impl GaitAccumulator {
             body_height_min: self.height_min,
             body_height_max: self.height_max,
             body_height_mean: self.height.value(),
+            mean_speed: self.speed.value(),
             ipsilateral_overlaps: self.overlaps,
             gait: String::new(),
         };
