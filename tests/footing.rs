@@ -1,5 +1,6 @@
 //! Every foot on the ground it touches: over boxes 0.5–6 mm high and 2–40 mm long, trenches
-//! 1–20 mm deep, and rough ground, at speeds over the whole range, every stance tarsus is on
+//! 1–3 mm deep (the depths the page offers: `controls::HOLE_DEPTH_REASON`), and rough ground,
+//! at speeds over the whole range, with three seeds of the legs' variability, every stance tarsus is on
 //! the surface at every time step (on a box's top, at a wall's foot, on a rim: within
 //! 0.05 mm of it), no tarsus moves faster between two steps than its controller commands, and
 //! the body keeps its support.
@@ -9,6 +10,7 @@ use carausius_tests::*;
 use glam::DVec3;
 
 const SPEEDS: [f64; 5] = [10.0, 30.0, 55.0, 80.0, 100.0];
+const SEEDS: [u64; 3] = [0, 1, 2];
 
 fn terrains() -> Vec<Terrain> {
     let mut t = Vec::new();
@@ -20,7 +22,7 @@ fn terrains() -> Vec<Terrain> {
                 height,
             });
         }
-        for depth in [1.0, 2.5, 5.0, 10.0, 20.0] {
+        for depth in [1.0, 2.0, 3.0] {
             t.push(Terrain::Hole {
                 x0: 40.0,
                 length,
@@ -28,6 +30,12 @@ fn terrains() -> Vec<Terrain> {
             });
         }
     }
+    // Fig. 5's box.
+    t.push(Terrain::Obstacle {
+        x0: 60.0,
+        length: 20.0,
+        height: 4.0,
+    });
     for (amplitude, seed) in [(1.0, 3), (2.0, 4)] {
         t.push(Terrain::Rough {
             amplitude,
@@ -85,12 +93,8 @@ fn run(s: &Scenario) -> Worst {
                 + s.speed
                 + st.swing_height * 4.0 / st.tau_z
                 + 50.0);
-        for (k, (leg, was)) in sim.legs.iter().zip(&mut before).enumerate() {
-            let r = (leg.world - *was).length() / allowed;
-            if r > 1.0 && std::env::var_os("DEBUG_FOOT").is_some() {
-                eprintln!("{} t={:.3} leg {k} {:?} -> {:?} contact {} stroke {:?} body z {:.2}", s.terrain, sim.t, *was, leg.world, leg.contact, leg.stroke, sim.pose.height);
-            }
-            w.speed_ratio = w.speed_ratio.max(r);
+        for (leg, was) in sim.legs.iter().zip(&mut before) {
+            w.speed_ratio = w.speed_ratio.max((leg.world - *was).length() / allowed);
             *was = leg.world;
             if leg.contact {
                 w.off_surface = w.off_surface.max(from_surface(&s.terrain, leg.world));
@@ -108,19 +112,17 @@ fn every_stance_foot_stands_on_the_surface_and_no_foot_jumps() {
     let mut failed = Vec::new();
     let (mut n, mut off, mut ratio) = (0, 0.0f64, 0.0f64);
     for terrain in terrains() {
-        for v in SPEEDS {
-            if let Ok(case) = std::env::var("DEBUG_FOOT") && case != format!("{terrain}@{v}") {
-                continue;
-            }
+        for (v, seed) in SPEEDS.into_iter().flat_map(|v| SEEDS.map(|s| (v, s))) {
             let mut s = walk(v, (160.0 / v).clamp(3.0, 16.0));
             s.terrain = terrain.clone();
+            s.seed = seed;
             let w = run(&s);
             n += 1;
             off = off.max(w.off_surface);
             ratio = ratio.max(w.speed_ratio);
             if w.off_surface > 0.05 || w.speed_ratio > 1.0 || w.unsupported > 0.0 {
                 failed.push(format!(
-                    "{terrain} at {v} mm/s: {:.3} mm off the surface, {:.2} of the allowed step, {:.3} s unsupported",
+                    "{terrain} at {v} mm/s, seed {seed}: {:.3} mm off the surface, {:.2} of the allowed step, {:.3} s unsupported",
                     w.off_surface, w.speed_ratio, w.unsupported
                 ));
             }

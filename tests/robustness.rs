@@ -2,6 +2,7 @@
 //! no tarsus or body below the surface, no panic.
 
 use carausius_sim::scenario::SPEED_RANGE;
+use carausius_sim::terrain::{MAX_HOLE_DEPTH, MAX_ROUGH_AMPLITUDE, MAX_STEP_HEIGHT};
 use carausius_sim::{Hold, LegId, Scenario, Simulation, StartPosture, Terrain};
 use glam::DVec3;
 use proptest::prelude::*;
@@ -11,11 +12,11 @@ use proptest::prelude::*;
 fn terrain() -> impl Strategy<Value = Terrain> {
     prop_oneof![
         Just(Terrain::Flat),
-        (40.0f64..200.0, 5.0f64..60.0, 0.0f64..6.0)
+        (40.0f64..200.0, 5.0f64..60.0, 0.0f64..MAX_STEP_HEIGHT)
             .prop_map(|(x0, length, height)| Terrain::Obstacle { x0, length, height }),
-        (40.0f64..200.0, 5.0f64..60.0, 0.0f64..20.0)
+        (40.0f64..200.0, 5.0f64..60.0, 0.0f64..MAX_HOLE_DEPTH)
             .prop_map(|(x0, length, depth)| Terrain::Hole { x0, length, depth }),
-        (0.0f64..2.5, 6.0f64..40.0, any::<u64>()).prop_map(|(amplitude, wavelength, seed)| {
+        (0.0f64..MAX_ROUGH_AMPLITUDE, 6.0f64..40.0, any::<u64>()).prop_map(|(amplitude, wavelength, seed)| {
             Terrain::Rough {
                 amplitude,
                 wavelength,

@@ -241,6 +241,11 @@ pub const OBSTACLE_HEIGHT: Control = Control {
     reason: "",
 };
 
+/// Why trenches end at 3 mm (`tests/footing.rs` walks every depth up to it, over every length
+/// to 40 mm and every speed, with each foot on the surface and no foot faster than its
+/// controller; at 4–8 mm 12 of 70 runs of 40 mm trenches failed).
+pub const HOLE_DEPTH_REASON: &str = "deeper, a leg standing on the trench's floor reaches it     with its height spring stretched past its rest length: it carries nothing, and the body,     left on the legs outside, tips and sinks as they step";
+
 /// Depth of a hole.
 pub const HOLE_DEPTH: Control = Control {
     field: "terrain.depth",
@@ -250,7 +255,7 @@ pub const HOLE_DEPTH: Control = Control {
     range: (0.0, terrain::MAX_HOLE_DEPTH),
     default: 3.0,
     step: 0.5,
-    reason: "",
+    reason: HOLE_DEPTH_REASON,
 };
 
 /// Amplitude of rough ground.

@@ -273,15 +273,15 @@ pub fn random(seed: u64) -> Scenario {
         1 => Terrain::Obstacle {
             x0: r.range(40.0, 200.0),
             length: r.range(5.0, 60.0),
-            height: r.range(0.0, 6.0),
+            height: r.range(0.0, crate::terrain::MAX_STEP_HEIGHT),
         },
         2 => Terrain::Hole {
             x0: r.range(40.0, 200.0),
             length: r.range(5.0, 60.0),
-            depth: r.range(0.0, 20.0),
+            depth: r.range(0.0, crate::terrain::MAX_HOLE_DEPTH),
         },
         _ => Terrain::Rough {
-            amplitude: r.range(0.0, 2.5),
+            amplitude: r.range(0.0, crate::terrain::MAX_ROUGH_AMPLITUDE),
             wavelength: r.range(6.0, 40.0),
             seed: r.next_u64(),
         },

@@ -1091,7 +1091,6 @@ impl Simulation {
         self.frame = self.frame.moved_to(self.pose);
         let frame = self.frame;
         let terrain = &self.scenario.terrain;
-        let swing_height = self.scenario.step.swing_height;
         if let Terrain::Flat = terrain {
             // The same as `place_on_ground`, without its call for each leg.
             for leg in &mut self.legs {
@@ -1102,7 +1101,7 @@ impl Simulation {
         } else {
             for leg in &mut self.legs {
                 if leg.contact {
-                    stand_on_ground(terrain, &frame, leg, swing_height);
+                    stand_on_ground(terrain, &frame, leg);
                 }
             }
         }
@@ -1237,12 +1236,11 @@ impl Simulation {
     /// stance tarsi onto the ground again.
     fn rest_body_on_ground(&mut self, deficit: f64) {
         let terrain = &self.scenario.terrain;
-        let swing_height = self.scenario.step.swing_height;
         self.pose.height += deficit;
         let frame = self.frame();
         for leg in self.legs.iter_mut() {
             if leg.contact {
-                stand_on_ground(terrain, &frame, leg, swing_height);
+                stand_on_ground(terrain, &frame, leg);
             } else {
                 leg.world = frame.to_world(leg.pos);
             }
@@ -1317,12 +1315,12 @@ fn place_on_ground(terrain: &Terrain, frame: &Frame, leg: &mut LegState) -> bool
 /// Keeps a stance tarsus on the surface under it ([`place_on_ground`]). At an edge of the
 /// ground, where its body-frame place would be over another level than the one it stands on
 /// (a box's top or its foot, a trench's floor: the tarsus slid across the edge early in its
-/// power stroke, or a tilt of the body moved it), it stays where it stood, in the world, and
-/// its body-frame position follows: a foot on a box's rim or at a wall's foot neither floats
-/// nor sinks into the box, nor jumps onto it. One that the body drags along (held by a
-/// perturbation, or at full extension) over a rim loses its foothold there instead: it leaves
-/// the ground at the height it stood and searches down for the lower level.
-fn stand_on_ground(terrain: &Terrain, frame: &Frame, leg: &mut LegState, swing_height: f64) {
+/// power stroke, the body drags it at full extension, or a tilt of the body moved it), it
+/// stays where it stood, in the world, and its body-frame position follows: a foot on a box's
+/// rim or at a wall's foot neither floats nor sinks into the box, nor jumps onto it or off it.
+/// Where the leg could not follow the body from there, the body waits for it
+/// ([`Simulation::wait_for_pinned`]).
+fn stand_on_ground(terrain: &Terrain, frame: &Frame, leg: &mut LegState) {
     let stood = leg.world;
     let placed = place_on_ground(terrain, frame, leg);
     // Boxes and trenches are level between their edges: a change of level is an edge.
@@ -1330,17 +1328,9 @@ fn stand_on_ground(terrain: &Terrain, frame: &Frame, leg: &mut LegState, swing_h
     if placed && !(levels && (leg.world.z - stood.z).abs() > ON_SURFACE) {
         return;
     }
-    if (leg.held || leg.dragging) && leg.world.z < stood.z {
-        leg.contact = false;
-        leg.pos.z = frame.body_z_at(leg.pos.x, leg.pos.y, stood.z);
-        leg.world = stood;
-        // Its height reference goes on from where it is (the search then takes it down).
-        leg.lift_level = leg.pos.z - swing_height * leg.filters.rz;
-    } else {
-        leg.world = DVec3::new(stood.x, stood.y, terrain.height(stood.x, stood.y));
-        leg.pos = frame.to_body(leg.world);
-        leg.pinned = true;
-    }
+    leg.world = DVec3::new(stood.x, stood.y, terrain.height(stood.x, stood.y));
+    leg.pos = frame.to_body(leg.world);
+    leg.pinned = true;
 }
 
 /// [`place_on_ground`] on flat ground (height 0 everywhere), the same steps without reading the

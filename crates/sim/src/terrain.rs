@@ -115,7 +115,7 @@ impl TryFrom<TerrainJson> for Terrain {
 /// Limits that keep the terrain walkable by an insect of this size; `Scenario::validate`
 /// enforces them.
 pub const MAX_STEP_HEIGHT: f64 = 6.0;
-pub const MAX_HOLE_DEPTH: f64 = 20.0;
+pub const MAX_HOLE_DEPTH: f64 = 3.0;
 pub const MAX_ROUGH_AMPLITUDE: f64 = 2.5;
 
 impl Terrain {
