@@ -88,11 +88,7 @@ fn run(s: &Scenario) -> Worst {
         // The fastest a tarsus is commanded to move: forward at the swing speed on a body at
         // walking speed, and up or down as fast as the height filter can turn from a search
         // three swing heights deep (or at the search speed).
-        let allowed = s.dt
-            * (st.swing_speed
-                + s.speed
-                + st.swing_height * 4.0 / st.tau_z
-                + 50.0);
+        let allowed = s.dt * (st.swing_speed + s.speed + st.swing_height * 4.0 / st.tau_z + 50.0);
         for (leg, was) in sim.legs.iter().zip(&mut before) {
             w.speed_ratio = w.speed_ratio.max((leg.world - *was).length() / allowed);
             *was = leg.world;
@@ -128,6 +124,9 @@ fn every_stance_foot_stands_on_the_surface_and_no_foot_jumps() {
             }
         }
     }
-    println!("{n} runs: {} failed; worst {off:.4} mm off the surface, {ratio:.2} of the allowed step", failed.len());
+    println!(
+        "{n} runs: {} failed; worst {off:.4} mm off the surface, {ratio:.2} of the allowed step",
+        failed.len()
+    );
     assert!(failed.is_empty(), "{}", failed.join("\n"));
 }

@@ -16,13 +16,15 @@ fn terrain() -> impl Strategy<Value = Terrain> {
             .prop_map(|(x0, length, height)| Terrain::Obstacle { x0, length, height }),
         (40.0f64..200.0, 5.0f64..60.0, 0.0f64..MAX_HOLE_DEPTH)
             .prop_map(|(x0, length, depth)| Terrain::Hole { x0, length, depth }),
-        (0.0f64..MAX_ROUGH_AMPLITUDE, 6.0f64..40.0, any::<u64>()).prop_map(|(amplitude, wavelength, seed)| {
-            Terrain::Rough {
-                amplitude,
-                wavelength,
-                seed,
+        (0.0f64..MAX_ROUGH_AMPLITUDE, 6.0f64..40.0, any::<u64>()).prop_map(
+            |(amplitude, wavelength, seed)| {
+                Terrain::Rough {
+                    amplitude,
+                    wavelength,
+                    seed,
+                }
             }
-        }),
+        ),
     ]
 }
 

@@ -113,7 +113,10 @@ fn any_leg_held_anywhere_in_its_cycle_leaves_the_insect_standing() {
             }
         }
     }
-    println!("{n} holds: {} failed, {waited_runs} waited, lowest height {lowest:.3} of walking", failed.len());
+    println!(
+        "{n} holds: {} failed, {waited_runs} waited, lowest height {lowest:.3} of walking",
+        failed.len()
+    );
     println!("steps after the release until every leg is back in its phase: {back:?}");
     assert!(failed.is_empty(), "{}", failed.join("\n"));
 }

@@ -20,16 +20,20 @@ fn together(m: &GaitMetrics) -> f64 {
     }
 }
 
-/// The body's speed, and why it waits where it walks slower than commanded: `40 mm/s`, or
-/// `12 of 40 mm/s · waiting for L2: …`.
+/// The body's speed, and why it is below the commanded one where it is: `40 mm/s`, or
+/// `12 of 40 mm/s · the body slows: …`.
 pub fn walking(sim: &Simulation) -> String {
     let (body, commanded) = (sim.body_speed(), sim.speed());
+    let verb = if body < 0.5 { "waits" } else { "slows" };
     let why = match sim.wait() {
         Wait::No => return format!("{commanded:.0} mm/s"),
-        Wait::Support => "waiting: one step on, the legs on the ground would no longer carry it"
-            .to_string(),
+        Wait::Support => {
+            format!("the body {verb}: the legs on the ground carry it no further until a leg lands")
+        }
         Wait::Extended(leg) => {
-            format!("waiting for {leg}: at full extension, it carries load until another leg lands")
+            format!(
+                "the body {verb} for {leg}, which cannot follow further until another leg lands"
+            )
         }
     };
     format!("{body:.0} of {commanded:.0} mm/s · {why}")
@@ -162,5 +166,41 @@ mod tests {
             }
             speed += 5.0;
         }
+    }
+
+    /// A front leg held up at 60 mm/s: the body waits for it, and the clock line says so and
+    /// why; once the leg is released it walks as commanded again.
+    #[test]
+    fn the_clock_line_says_when_and_why_the_body_waits() {
+        use carausius_sim::{Hold, LegId, Simulation, Wait};
+        let s = Scenario {
+            speed: 60.0,
+            seed: 5,
+            duration: 10.0,
+            holds: vec![Hold {
+                leg: LegId::L1,
+                start: 7.3,
+                duration: 1.0,
+            }],
+            ..Scenario::default()
+        };
+        let mut sim = Simulation::new(&s).unwrap();
+        let mut waited = None;
+        while !sim.finished() {
+            sim.step();
+            let line = super::walking(&sim);
+            if sim.wait() == Wait::No {
+                assert_eq!(line, "60 mm/s");
+            } else {
+                assert!(line.contains(" of 60 mm/s · the body "), "{line}");
+                waited.get_or_insert((sim.t, line));
+            }
+        }
+        let (t, line) = waited.expect("the body waits while L1 is held");
+        assert!(
+            (7.3..8.3).contains(&t),
+            "it waits during the hold, not at {t} s"
+        );
+        println!("{t:.3} s: {line}");
     }
 }

@@ -183,8 +183,8 @@ impl Trace {
     /// The trace as CSV: a header row, then one row per sample. Columns: `t`, `body_x`,
     /// `body_z`, `pitch`, `roll`; for each leg L1 … R3: `_state`, `_contact`, `_x`, `_y`, `_z`
     /// (body frame), `_wx`, `_wy`, `_wz` (world), `_alpha`, `_beta`, `_gamma`, `_thaep`,
-    /// `_thpep`; then `speed`, `stability_margin`, `supported` (1 or 0); then for each leg
-    /// L1 … R3 and each rule path of [`crate::coordination::PATHS`] its shift, mm:
+    /// `_thpep`; then `speed` (the body's), `stability_margin`, `supported` (1 or 0); then
+    /// for each leg L1 … R3 and each rule path of [`crate::coordination::PATHS`] its shift, mm:
     /// `L1_shift1`, `L1_shift1c`, … `R3_shift4`. Numbers are written exactly (shortest
     /// round-trip form).
     pub fn to_csv(&self) -> String {
