@@ -284,6 +284,24 @@ test('a click on a leg in the 3D view holds that leg', async () => {
   } finally { await browser.close(); }
 });
 
+test('a front leg held up: the body waits for it, and the clock line says so and why', async () => {
+  const { browser, page, errors, pause, runTo } = await open('webgl', '', '#v2&s=60&seed=5&h=L1:7.3:1');
+  try {
+    await pause();
+    await runTo(7.8);
+    await frames(page);
+    const waiting = await page.textContent('#clock');
+    assert.match(waiting, /^t = 7\.80 s · 0 of 60 mm\/s · the body waits\b/, waiting);
+    // The line stays inside the view.
+    const [bar, view] = await page.evaluate(() => ['.view-box .clock-bar', '#view'].map((q) => document.querySelector(q).getBoundingClientRect().right));
+    assert.ok(bar <= view, `the clock line ends at ${bar}, the view at ${view}`);
+    await runTo(9);
+    await frames(page);
+    assert.equal(await page.textContent('#clock'), 't = 9.00 s · 60 mm/s', 'walking as commanded again');
+    assert.deepEqual(errors, []);
+  } finally { await browser.close(); }
+});
+
 for (const backend of ['webgpu', 'webgl']) {
   test(`${backend}: figures: size, first insect frame, frame time, heap`, async () => {
     const f = (figures[backend] = {});
