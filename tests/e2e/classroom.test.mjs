@@ -323,13 +323,19 @@ test('a phone: the 3D view in the first screen, controls in a drawer, a leg held
     await page.touchscreen.tap(at.x, at.y);
     await frames(page);
     assert.deepEqual((await page.evaluate(() => window.wasmBindings.carausius_state())).held, [], 'a tap holds no leg');
+    // Measured again for the press: the page may have moved since (a line above the view that
+    // changed its length).
+    const [x2, y2] = await page.evaluate(() => window.wasmBindings.carausius_screen_position('L2'));
+    const c2 = await page.$eval('#view', (e) => e.getBoundingClientRect().toJSON());
+    const press = { x: c2.left + x2, y: c2.top + y2 };
     const cdp = await context.newCDPSession(page);
-    const touch = (type) => cdp.send('Input.dispatchTouchEvent', { type, touchPoints: type === 'touchEnd' ? [] : [{ x: at.x, y: at.y }] });
+    const touch = (type) => cdp.send('Input.dispatchTouchEvent', { type, touchPoints: type === 'touchEnd' ? [] : [{ x: press.x, y: press.y }] });
     await touch('touchStart');
     await page.waitForTimeout(700);
     await touch('touchEnd');
     // L2 swings at 4 s: held when it touches down.
-    await page.waitForFunction(() => /L2 is swinging/.test(document.getElementById('status').textContent), null, { timeout: patience });
+    await page.waitForFunction(() => /L2 is swinging/.test(document.getElementById('status').textContent), null, { timeout: patience })
+      .catch(async (e) => { throw new Error(`${e.message}; the status reads "${await page.textContent('#status')}", the press at ${JSON.stringify(press)} of the view ${JSON.stringify(c2)}`); });
     for (let t = 4.01; t < 4.5 && (await page.evaluate(() => window.wasmBindings.carausius_state())).held.length === 0; t += 0.01) await runTo(page, t);
     assert.deepEqual((await page.evaluate(() => window.wasmBindings.carausius_state())).held, ['L2'], 'a long press holds the leg');
     if (shots) await page.screenshot({ path: path.join(shots, 'phone.png') });
