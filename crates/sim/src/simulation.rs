@@ -1000,8 +1000,7 @@ impl Simulation {
                     lifted = true;
                 }
             } else if leg.stroke == Stroke::Return {
-                // Full extension in the return stroke: thAEP is set to where the leg is. (Not
-                // at its start, while the tarsus still moves back: it stays until it turns.)
+                // Full extension in the return stroke: thAEP is set to where the leg is.
                 leg.th_aep = leg.pos.x;
                 leg.stroke = Stroke::Power;
                 note(EventKind::AepReached, leg.pos.x, leg.pos);
@@ -1020,7 +1019,7 @@ impl Simulation {
                 next = leg.pos;
                 if !leg.contact && !kin.within_reach(next) {
                     // Lost outside the workspace (the body moved under a lifted leg): the leg
-                    // draws back towards the middle of its step, at its swing speed.
+                    // draws back towards the middle of its step.
                     let home = DVec3::new(0.5 * (plan.aep + plan.pep), leg.pos.y, leg.lift_level);
                     next += (home - next) * 0.1;
                 }
@@ -1112,9 +1111,9 @@ impl Simulation {
     /// return stroke. One that meets a wall of a box or a trench from the side (the ground under
     /// its new place is above where the tarsus was) is stopped there, in front of the wall: it
     /// goes on with its own height movement and, in its return stroke, rises along the wall at
-    /// its swing speed until it clears it (the elevator reflex of insects walking over obstacles: Pearson &
-    /// Franklin 1984 in the locust, Schumm & Cruse 2006 in the stick insect); it touches down
-    /// at the wall's foot if it comes down there.
+    /// its swing speed until it clears it (the elevator reflex of insects walking over
+    /// obstacles: Pearson & Franklin 1984, in the locust); it touches down at the wall's foot
+    /// if it comes down there.
     fn touch(&mut self, v: f64) {
         // The pose as balanced (stage 3), whose frame `balance` keeps.
         let frame = self.frame;
