@@ -97,12 +97,9 @@ fi
 # The Python tests' virtual environment; pip leaves the pinned packages already there alone.
 if [ "$what" = test ]; then
   [ -x target/py-venv/bin/python ] || python3 -m venv target/py-venv
-  if ! target/py-venv/bin/pip install -q --disable-pip-version-check --dry-run \
-    -r crates/py/requirements-test.txt 2>/dev/null | grep -q "^Would install"; then
-    :
-  else
-    say "installing the Python tests' packages into target/py-venv (about 1 minute)"
-    target/py-venv/bin/pip install -q --disable-pip-version-check -r crates/py/requirements-test.txt
-  fi
+  # pip installs what is missing or of another version, and leaves the rest alone (about
+  # 20 s when all is there, a minute on a fresh machine).
+  say "the Python tests' packages in target/py-venv"
+  target/py-venv/bin/pip install -q --disable-pip-version-check -r crates/py/requirements-test.txt
 fi
 say "tools ready"
