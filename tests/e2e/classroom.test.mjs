@@ -314,7 +314,7 @@ test('a phone: the 3D view in the first screen, controls in a drawer, a leg held
     });
     assert.deepEqual(small, [], 'text ≥ 12 px and targets ≥ 24 px');
     await page.tap('#drawer');
-    await page.evaluate(() => document.getElementById('play').click());
+    await pause(page);
     await runTo(page, 4); // one pose for every run
     await frames(page);
     const [x, y] = await page.evaluate(() => window.wasmBindings.carausius_screen_position('L2'));
