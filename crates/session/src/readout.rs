@@ -4,7 +4,7 @@
 //! (legs held by their load, support lost) and of ipsilateral neighbours swinging together.
 //! Read off the experiment's timeline, so a link that switches a rule replays its readout too.
 
-use carausius_sim::coordination::PATHS;
+use carausius_sim::coordination::path_keys;
 use carausius_sim::{Change, GaitMetrics, Intervention, Trace};
 
 /// The measure a rule path's loss shows in.
@@ -116,12 +116,7 @@ pub fn readout(history: &Trace, timeline: &[Intervention], now: f64) -> Option<S
         Change::On { paths } if e.t <= now => Some((e.t, paths, true)),
         _ => None,
     })?;
-    let keys: Vec<&str> = PATHS
-        .iter()
-        .zip(paths)
-        .filter(|(_, p)| *p)
-        .map(|((k, _), _)| *k)
-        .collect();
+    let keys = path_keys(paths);
     let first = paths.iter().position(|p| *p)?;
     let (does, measure, clearest) = ROLES[first];
     let mut out = format!(
@@ -207,6 +202,7 @@ fn plural(n: usize, one: &str, many: &str) -> String {
 mod tests {
     use super::*;
     use crate::{Command, Session};
+    use carausius_sim::coordination::PATHS;
 
     /// Each rule path switched off at 12 s: the readout names it, what it does and its
     /// measure before and since, from 2 s after the change; with every rule on it says nothing.
@@ -249,6 +245,7 @@ mod tests {
 mod shows {
     use super::*;
     use crate::{Command, Session};
+    use carausius_sim::coordination::PATHS;
 
     /// At its speed of [`ROLES`], each rule path switched off (but 1c, off to begin with) reads
     /// out "worse" within 10 s in at least 15 of 20 seeds the speeds were not chosen on

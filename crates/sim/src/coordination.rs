@@ -302,6 +302,16 @@ pub const PATHS: [(&str, &str); 7] = [
     ("4", "rule4"),
 ];
 
+/// The short keys of the paths marked in `paths` (in the order of [`PATHS`]).
+pub fn path_keys(paths: [bool; 7]) -> Vec<&'static str> {
+    PATHS
+        .iter()
+        .zip(paths)
+        .filter(|(_, marked)| *marked)
+        .map(|((k, _), _)| *k)
+        .collect()
+}
+
 impl Coordination {
     /// The rule paths, in the order of [`PATHS`].
     pub fn paths(&self) -> [&RulePath; 7] {

@@ -1,39 +1,25 @@
 //! Scenarios as links: the whole [`Scenario`] in a URL fragment, so that a link *is* the
-//! experiment (as in Falstad's circuit simulator).
-//!
-//! Format, version 2: `v2` followed by `&key=value` pairs for every field that differs from the
-//! default, so a preset's link is short, then one `at=T:KEY=VALUE` per intervention of the
-//! timeline, in time order. Values are in plain units (mm, s, mm/s):
+//! experiment. Version 2 is `v2`, then `&key=value` for every field that differs from the
+//! default, then one `at=T:KEY=VALUE` per intervention, in time order (plain units: mm, s,
+//! mm/s). Version 1 links (no timeline) are read over [`v1_defaults`], the defaults of their
+//! time. Decoding never fails: a bad value gives a warning naming the field and what was done
+//! (default used, value clamped), and a valid scenario.
 //!
 //! | key | field | example |
 //! | --- | --- | --- |
-//! | `s` | walking speed, mm/s | `s=100` |
-//! | `sp` | speed schedule, `T:V` points | `sp=10:80,20:20` |
-//! | `d`, `dt` | duration and time step, s | `d=60` |
-//! | `seed` | seed | `seed=3` |
+//! | `s`, `sp` | walking speed, mm/s; speed schedule, `T:V` points | `s=100`, `sp=10:80,20:20` |
+//! | `d`, `dt`, `seed` | duration and time step, s; seed | `d=60`, `seed=3` |
 //! | `t` | terrain | `t=obstacle:60:20:4`, `t=hole:80:40:3`, `t=rough:2:12:5` |
 //! | `st` | start posture | `st=random`, `st=contralateral-equal`, `st=x:30,2,-12,25,6,-20` |
 //! | `h` | holds, `LEG:START:DURATION` | `h=R2:6.43:0.5,L1:9:1` |
-//! | `off` | rule paths switched off (of those on by default) | `off=1,4` |
-//! | `on` | rule paths switched on (of those off by default) | `on=1c` |
-//! | `g1` … `g4`, `g1c` … `g3c` | rule path gains (step lengths) | `g2=0.5` |
-//! | `load` | the load condition of lift-off ([`controls::LOAD`], on by default) | `load=off` |
-//! | `at` | an intervention (see [`Intervention`]) | `at=12.5:s=80`, `at=20:off=4`, `at=21:on=1c`, `at=6.4:h=R2:0.5`, `at=8:load=off` |
-//! | any other field, by its path | e.g. `step.swing_speed=150`, `step.plans.0.aep=30`, `coordination.graph.ipsilateral.0.1=L3` |
+//! | `off`, `on` | rule paths switched off (of those on by default), on (of those off) | `off=1,4`, `on=1c` |
+//! | `g1` … `g4`, `g1c` … `g3c` | rule path gains | `g2=0.5` |
+//! | `load` | the load condition of lift-off ([`controls::LOAD`]) | `load=off` |
+//! | `at` | an intervention ([`Intervention`]) | `at=12.5:s=80`, `at=6.4:h=R2:0.5` |
+//! | any other field, by its path | a number, `true`/`false`, a seed or a leg | `step.plans.0.aep=30` |
 //!
-//! A field by its path is a number, `true`/`false`, a seed or a leg; a list of the neighbour
-//! graph is written leg by leg, or whole in its JSON form when it has another length than the
-//! default's (`coordination.graph.contralateral=[["L1","R1"]]`, escaped). The parts of the
-//! fields with a short key (`terrain.x0`, `holds.0.start`) are not fields by path. The codec reads and
-//! writes these fields directly (`fields`), not through the scenario's JSON form: that took a
-//! second copy of the scenario's serde code into the page, about 45 KB of its download.
-//!
-//! Version 1 (no timeline, `st=contra`) still opens: a v1 link meant the defaults of its time,
-//! so it is read over [`v1_defaults`].
-//!
-//! Decoding never fails: an unknown version, garbage, a field out of range or of the wrong type
-//! gives a warning naming the field and what was done (default used, value clamped), and a
-//! valid scenario.
+//! The codec reads and writes the fields directly (`fields`), not through the scenario's JSON
+//! form, which would put a second copy of the serde code into the page.
 
 use crate::controls::{self, Switch};
 use crate::coordination::PATHS;

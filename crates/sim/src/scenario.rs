@@ -288,12 +288,7 @@ impl std::fmt::Display for Change {
                 } else {
                     "off"
                 };
-                let keys: Vec<&str> = PATHS
-                    .iter()
-                    .zip(paths)
-                    .filter(|(_, marked)| *marked)
-                    .map(|((k, _), _)| *k)
-                    .collect();
+                let keys = crate::coordination::path_keys(paths);
                 write!(f, "{key}={}", keys.join(","))
             }
             Change::Gain { path, gain } => {

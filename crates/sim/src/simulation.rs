@@ -64,15 +64,16 @@ pub struct LegState {
     /// Held by a perturbation this step.
     pub held: bool,
     /// How far the tarsus has risen along a wall in this return stroke, mm (the elevator
-    /// reflex, [`Simulation::touch`]).
+    /// reflex, `Simulation::touch`).
     pub climb: f64,
     /// How much further ahead than thAEP this swing now steps, mm: it grows each time the
-    /// search for the ground finds none within reach ([`SEARCH_STEP`]).
+    /// search for the ground finds none within reach (`SEARCH_STEP`).
     pub reach_ahead: f64,
-    /// At full extension in its power stroke and held there by its load: it can neither push
-    /// further nor lift, and the body waits for it ([`Wait::Extended`]).
+    /// The leg cannot follow the body further, which waits for it in the next step
+    /// ([`Wait::Extended`]): at full extension in its power stroke and held there by its load,
+    /// or held at an edge of the ground at the end of its reach.
     pub extended: bool,
-    /// Held in the world at an edge of the ground this step ([`Simulation::touch`],
+    /// Held in the world at an edge of the ground this step (`Simulation::touch`,
     /// `stand_on_ground`): where the leg could not follow the body further from there, the
     /// body waits for it ([`Wait::Extended`]).
     pub pinned: bool,
@@ -854,17 +855,7 @@ impl Simulation {
         if self.stability_margin_unless_above(w + ahead) > w + ahead {
             return v;
         }
-        let mut pts = [(0.0, 0.0); 6];
-        let mut n = 0;
-        for leg in self.legs.iter().filter(|l| l.contact) {
-            pts[n] = (leg.world.x, leg.world.y);
-            n += 1;
-        }
-        let mut hull = [(0.0, 0.0); 6];
-        let n = body::convex_hull(&pts[..n], &mut hull);
-        let c = self.centre_of_mass();
-        let now = body::hull_margin((c.x, c.y), &hull[..n]);
-        let next = body::hull_margin((c.x + ahead, c.y), &hull[..n]);
+        let (now, next) = margins_on(self.legs.iter(), self.centre_of_mass(), ahead);
         let vb = body::walking_speed(v, now, next, w);
         if vb < v {
             self.wait = Wait::Support;
@@ -1119,7 +1110,7 @@ impl Simulation {
         let frame = self.frame;
         let swing_speed = self.scenario.step.swing_speed;
         let terrain = &self.scenario.terrain.clone();
-        let walls = terrain.edges()[0].is_some();
+        let walls = terrain.has_edges();
         let climb = swing_speed * self.scenario.dt;
         for i in 0..6 {
             let leg = &mut self.legs[i];
@@ -1291,7 +1282,7 @@ fn place_on_ground(terrain: &Terrain, frame: &Frame, leg: &mut LegState) -> bool
     let g = under.unwrap_or_else(|| terrain.height(world.x, world.y));
     // Boxes and trenches are level between their edges; rough ground is smooth, and the
     // correction below settles it.
-    if terrain.edges()[0].is_some() && (g - world.z).abs() > ON_SURFACE {
+    if terrain.has_edges() && (g - world.z).abs() > ON_SURFACE {
         return false;
     }
     // Raising the tarsus in the body frame moves it a little sideways when the body is tilted,
@@ -1323,8 +1314,7 @@ fn stand_on_ground(terrain: &Terrain, frame: &Frame, leg: &mut LegState) {
     let stood = leg.world;
     let placed = place_on_ground(terrain, frame, leg);
     // Boxes and trenches are level between their edges: a change of level is an edge.
-    let levels = terrain.edges()[0].is_some();
-    if placed && !(levels && (leg.world.z - stood.z).abs() > ON_SURFACE) {
+    if placed && !(terrain.has_edges() && (leg.world.z - stood.z).abs() > ON_SURFACE) {
         return;
     }
     leg.world = DVec3::new(stood.x, stood.y, terrain.height(stood.x, stood.y));
@@ -1366,19 +1356,26 @@ fn ground_under(terrain: &Terrain, frame: &Frame, p: DVec3) -> f64 {
 /// centre of mass (body x `com_x` in `frame`) at least `margin` inside their polygon, now and
 /// `ahead` mm further on.
 fn carried(others: [&[LegState]; 2], frame: &Frame, com_x: f64, ahead: f64, margin: f64) -> bool {
+    let com = frame.to_world(DVec3::new(com_x, 0.0, 0.0));
+    let (now, later) = margins_on(others[0].iter().chain(others[1]), com, ahead);
+    min(now, later) >= margin
+}
+
+/// The stability margins of the world point `com` in the polygon of the tarsi on the ground of
+/// `legs`, where it is and `ahead` mm further along x.
+fn margins_on<'a>(legs: impl Iterator<Item = &'a LegState>, com: DVec3, ahead: f64) -> (f64, f64) {
     let mut stance = [(0.0, 0.0); 6];
     let mut n_stance = 0;
-    for l in others[0].iter().chain(others[1]).filter(|l| l.contact) {
+    for l in legs.filter(|l| l.contact) {
         stance[n_stance] = (l.world.x, l.world.y);
         n_stance += 1;
     }
-    let com = frame.to_world(DVec3::new(com_x, 0.0, 0.0));
     let mut hull = [(0.0, 0.0); 6];
     let n = body::convex_hull(&stance[..n_stance], &mut hull);
-    min(
+    (
         body::hull_margin((com.x, com.y), &hull[..n]),
         body::hull_margin((com.x + ahead, com.y), &hull[..n]),
-    ) >= margin
+    )
 }
 
 /// A standard normal deviate, approximated by the sum of four uniform ones (Irwin–Hall;

@@ -146,6 +146,11 @@ impl Terrain {
         }
     }
 
+    /// True for boxes and trenches: level between their edges, where the height jumps.
+    pub fn has_edges(&self) -> bool {
+        matches!(self, Terrain::Obstacle { .. } | Terrain::Hole { .. })
+    }
+
     /// World x of the edges where the height jumps (box and trench walls).
     pub fn edges(&self) -> [Option<f64>; 2] {
         match *self {
