@@ -736,9 +736,9 @@ test('when the graphics adapter never comes the view says so after a timeout', a
 
 for (const backend of ['webgpu', 'webgl']) {
   test(`${backend}: the first view at 1280×800: the insect fills the view, the step pattern is above the fold, a hint says what to try`, async () => {
-    const { browser, page, errors } = await open(backend, '', '', { viewport: { width: 1280, height: 800 } });
+    const { browser, page, errors, pause } = await open(backend, '', '', { viewport: { width: 1280, height: 800 } });
     try {
-      await page.keyboard.press(' ');
+      await pause();
       // One pose for every run: the walk at 2 s (the share varies by a few per cent with the
       // pose, and the pose here would otherwise depend on how fast the page started).
       await page.evaluate(() => window.wasmBindings.carausius_run_to(2));
@@ -759,7 +759,7 @@ for (const backend of ['webgpu', 'webgl']) {
       }
       const share = differ / (insect.width * insect.height);
       figures[`first_view_insect_share_${backend}`] = Number(share.toFixed(3));
-      // Framed on its step reach and seen nearly from the side, the insect covers about 14 %
+      // Framed on its step reach and seen nearly from the side, the insect covers about 13 %
       // of this wide view (crates/render/tests/golden.rs measures the same natively): the
       // issue's 12 %.
       assert.ok(share >= 0.12, `the insect covers ${(100 * share).toFixed(1)} % of the view`);

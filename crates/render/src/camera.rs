@@ -42,13 +42,15 @@ impl Default for Camera {
             view: View::Orbit,
             target: Vec3::new(0.0, 0.0, 5.0),
             // Nearly from the side, a little from the front: the insect's long axis lies
-            // along the page's wide view, which it then fills (at -0.6, seen more from the
-            // front, it covered 6 to 9 % of a 900 × 320 view; at -0.15, 14 to 16 %: the
-            // render crate's first-view test).
+            // along the page's wide view, which it then fills. Chosen on the default walk's
+            // poses at 1 to 3 s (2 s left out: the render crate's first-view test) in a
+            // 900 × 320 view: at yaw -0.6 it covered 6 to 9 %, at -0.15 with pitch 0.6 12 to
+            // 15 %, with pitch 0.5 13 to 16 % (the near and far feet leave less ground between
+            // them); at 0.35 more, but the far legs are then drawn behind the body.
             yaw: -0.15,
             // High enough that the legs on the far side are seen against the ground above
-            // the body, not behind it.
-            pitch: 0.6,
+            // the body.
+            pitch: 0.5,
             distance: 140.0,
             fov: 0.7,
             follow: true,

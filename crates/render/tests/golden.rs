@@ -113,9 +113,9 @@ fn the_insect_is_drawn_where_it_stands_and_matches_the_golden_image() {
 /// The page's first view at 1280 × 800 (a canvas of about 900 × 320 CSS pixels) and two less
 /// wide ones: the insect, framed as the page frames it (centred on its step reach, seen nearly
 /// from the side), covers a fair share of the view. At 900 × 320 and 900 × 420 it covers about
-/// 14 %, and the 12 % is asserted; a 4:3 view (a narrow window), where the side view
-/// leaves air above and below, about 10 %, and 8 % is asserted there. (Yaw and pitch were
-/// chosen on the default walk's poses at 1 to 3 s in a 900 × 320 view; this pose is at 2 s.)
+/// 13 %, and the 12 % is asserted; a 4:3 view (a narrow window), where the side view
+/// leaves air above and below, about 9 %, and 8 % is asserted there. (Yaw and pitch were
+/// chosen on the default walk's other poses from 1 to 3 s; this pose is at 2 s.)
 #[test]
 fn the_first_view_is_filled_by_the_insect() {
     let (device, queue, _) = pollster::block_on(carausius_render::headless(
