@@ -2,6 +2,7 @@
 
 use std::path::PathBuf;
 
+use carausius_sim::amputation::Lost;
 use carausius_sim::controls;
 use carausius_sim::{Hold, Intervention, Scenario, StartError, StartPosture, Terrain};
 
@@ -60,6 +61,9 @@ pub struct ScenarioArgs {
     /// Start posture: default, random or contralateral-equal.
     #[arg(long, value_name = "POSTURE", value_parser = start)]
     pub start: Option<StartPosture>,
+    /// Walk with legs lost: one leg (R2) or both middle legs (L2+R2).
+    #[arg(long, value_name = "LEGS", value_parser = without)]
+    pub without: Option<Lost>,
     /// Hold a leg: LEG:START_S:DURATION_S, e.g. R2:4.0:0.6 (repeatable).
     #[arg(long, value_name = "LEG:START_S:DURATION_S", value_parser = hold)]
     pub hold: Vec<Hold>,
@@ -123,6 +127,9 @@ impl ScenarioArgs {
         }
         if let Some(v) = &self.start {
             s.start = v.clone();
+        }
+        if let Some(v) = self.without {
+            s.without = v;
         }
         if !self.hold.is_empty() {
             s.holds = self.hold.clone();
@@ -191,6 +198,10 @@ pub fn preset(s: &str) -> Result<Scenario, String> {
 }
 
 pub fn start(s: &str) -> Result<StartPosture, String> {
+    s.parse()
+}
+
+pub fn without(s: &str) -> Result<Lost, String> {
     s.parse()
 }
 

@@ -112,6 +112,12 @@ pub fn step_pattern(
             leg.name(),
         );
         let i = leg.index();
+        if samples.first().is_some_and(|s| s.legs[i].state == 0) {
+            // A lost leg (`amputation`): no trace, no thresholds.
+            let x = 0.5 * (MARGINS.left + fig.width - MARGINS.right);
+            svg.text(x, y0 + 0.5 * band + 4.0, "middle", 12.0, "lost");
+            continue;
+        }
         let inside = |v: f64| v.clamp(y.d0, y.d1);
         for (k, (name, dash)) in [("thAEP", "1 2"), ("thPEP", "4 2")].into_iter().enumerate() {
             svg.polyline(

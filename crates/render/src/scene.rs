@@ -236,7 +236,7 @@ pub fn step_reach(sim: &Simulation) -> Vec<Vec3> {
         .map(|l| l.pos.z)
         .fold(f64::INFINITY, f64::min);
     let mut out = Vec::with_capacity(6 * 10 * 3);
-    for leg in LegId::ALL {
+    for leg in LegId::ALL.into_iter().filter(|l| !sim.legs[l.index()].lost) {
         let plan = step.plan(leg.segment());
         let y = sim.legs[leg.index()].pos.y;
         let k = &sim.kinematics()[leg.index()];
@@ -273,6 +273,11 @@ pub fn scene(sim: &Simulation, options: &SceneOptions) -> Scene {
         let mut colour = LEG_COLOURS[leg.index()];
         if options.highlight == Some(*leg) {
             colour = [1.0, 0.85, 0.1];
+        }
+        if sim.legs[leg.index()].lost {
+            // Removed at the coxa: a stump.
+            parts.push(segment(joints[0], joints[1], LEG_RADIUS[0], colour));
+            continue;
         }
         for k in 0..3 {
             parts.push(segment(joints[k], joints[k + 1], LEG_RADIUS[k], colour));

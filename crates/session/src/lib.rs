@@ -317,8 +317,10 @@ impl Session {
                 let duration = self.checked(&controls::HOLD_DURATION, duration);
                 self.view.leg = leg;
                 // A leg is held in its power stroke, as in Fig. 4a: one in its return stroke
-                // is held when it touches down.
-                if self.sim().legs[leg.index()].contact {
+                // is held when it touches down. A lost leg cannot be held.
+                if self.sim().legs[leg.index()].lost {
+                    self.status = format!("{leg} is lost: there is no leg to hold");
+                } else if self.sim().legs[leg.index()].contact {
                     self.hold_now(leg, duration);
                 } else {
                     self.pending_hold = Some((leg, duration));

@@ -90,8 +90,11 @@ impl Default for NeighbourGraph {
 pub struct Neighbours {
     /// Ipsilateral neighbours behind the leg (senders of rules 1 and 2).
     pub caudal: [u8; 6],
-    /// Ipsilateral neighbours ahead of the leg (senders of rules 3 and 4).
+    /// Ipsilateral neighbours ahead of the leg (senders of rule 3).
     pub rostral: [u8; 6],
+    /// The legs ahead of the leg whose tarsus it aims at (senders of rule 4): its rostral
+    /// neighbours, but not across a lost leg ([`crate::amputation`]).
+    pub targets: [u8; 6],
     /// Contralateral neighbours (senders of rules 2 and 3).
     pub contra: [u8; 6],
 }
@@ -103,6 +106,7 @@ impl Neighbours {
             n.caudal[rostral.index()] |= 1 << caudal.index();
             n.rostral[caudal.index()] |= 1 << rostral.index();
         }
+        n.targets = n.rostral;
         for &(a, b) in &graph.contralateral {
             n.contra[a.index()] |= 1 << b.index();
             n.contra[b.index()] |= 1 << a.index();
@@ -111,12 +115,13 @@ impl Neighbours {
     }
 
     /// The senders of rule path `path` (an index into [`PATHS`]) to `receiver`, as a bit mask:
-    /// rules 1 and 2 hear the caudal neighbours, rules 3 and 4 the rostral ones, and the
-    /// contralateral paths the other leg of the segment.
+    /// rules 1 and 2 hear the caudal neighbours, rule 3 the rostral ones, rule 4 the legs it
+    /// targets, and the contralateral paths the other leg of the segment.
     pub fn senders(&self, path: usize, receiver: usize) -> u8 {
         match PATHS.get(path).map(|p| p.0) {
             Some("1" | "2") => self.caudal[receiver],
-            Some("3" | "4") => self.rostral[receiver],
+            Some("3") => self.rostral[receiver],
+            Some("4") => self.targets[receiver],
             Some(_) => self.contra[receiver],
             None => 0,
         }
@@ -435,11 +440,14 @@ impl Coordination {
         }
         let mut mask = neighbours.rostral[receiver];
         while mask != 0 {
-            let sig = &signals[mask.trailing_zeros() as usize];
+            let sender = mask.trailing_zeros() as usize;
+            let sig = &signals[sender];
             mask &= mask - 1;
             shifts[4] += g[4] * l * rule3_drive(sig, at.rule3_onset, at.rule3_spans[0]);
             // Rule 4, targeting: aim where the rostral leg stands, or last stood.
-            shifts[6] = (g[6] * (sig.foothold - sig.pep)).clamp(-l / 4.0, l / 4.0);
+            if neighbours.targets[receiver] & (1 << sender) != 0 {
+                shifts[6] = (g[6] * (sig.foothold - sig.pep)).clamp(-l / 4.0, l / 4.0);
+            }
         }
         let pep_shift: f64 = shifts[..6].iter().sum();
         let aep = plan.aep + shifts[6];

@@ -18,6 +18,7 @@
 //! on both (fixed time step, seeded randomness, `libm` for every transcendental function;
 //! square root and floor, exactly rounded by IEEE 754, from `std`).
 
+pub mod amputation;
 pub mod bench;
 pub mod body;
 pub mod controls;

@@ -11,6 +11,7 @@
 //! | `d`, `dt`, `seed` | duration and time step, s; seed | `d=60`, `seed=3` |
 //! | `t` | terrain | `t=obstacle:60:20:4`, `t=hole:80:40:3`, `t=rough:2:12:5` |
 //! | `st` | start posture | `st=random`, `st=contralateral-equal`, `st=x:30,2,-12,25,6,-20` |
+//! | `without` | the legs removed ([`Lost`]) | `without=R2`, `without=L2+R2` |
 //! | `h` | holds, `LEG:START:DURATION` | `h=R2:6.43:0.5,L1:9:1` |
 //! | `off`, `on` | rule paths switched off (of those on by default), on (of those off) | `off=1,4`, `on=1c` |
 //! | `g1` … `g4`, `g1c` … `g3c` | rule path gains | `g2=0.5` |
@@ -21,6 +22,7 @@
 //! The codec reads and writes the fields directly (`fields`), not through the scenario's JSON
 //! form, which would put a second copy of the serde code into the page.
 
+use crate::amputation::Lost;
 use crate::controls::{self, Switch};
 use crate::coordination::PATHS;
 use crate::geometry::LegId;
@@ -52,7 +54,7 @@ pub struct Decoded {
 }
 
 /// Fields with their own short key, not written by path.
-const SHORT: [&str; 9] = [
+const SHORT: [&str; 10] = [
     "timeline",
     "speed",
     "speed_schedule",
@@ -61,6 +63,7 @@ const SHORT: [&str; 9] = [
     "seed",
     "terrain",
     "start",
+    "without",
     "holds",
 ];
 
@@ -155,6 +158,9 @@ pub fn encode(s: &Scenario) -> String {
     }
     if s.start != d.start {
         parts.push(format!("st={}", s.start));
+    }
+    if s.without != d.without {
+        parts.push(format!("without={}", s.without));
     }
     if !s.holds.is_empty() {
         let hs: Vec<String> = s.holds.iter().map(Hold::to_string).collect();
@@ -318,6 +324,10 @@ pub fn decode(link: &str) -> Decoded {
                 Err(_) => warnings.push(bad(
                     "not a start posture (default, random, contralateral-equal, x:…)",
                 )),
+            },
+            "without" => match value.parse::<Lost>() {
+                Ok(v) => s.without = v,
+                Err(_) => warnings.push(bad(&format!("not legs to remove ({})", Lost::ALLOWED))),
             },
             "h" => match parse_holds(&value) {
                 Some(v) => s.holds = v,
@@ -729,7 +739,14 @@ mod tests {
         let json = serde_json::to_value(Scenario::default()).unwrap();
         let mut want = Vec::new();
         leaves(String::new(), &json, &mut want);
-        let whole = ["terrain", "start", "holds", "speed_schedule", "timeline"];
+        let whole = [
+            "terrain",
+            "start",
+            "without",
+            "holds",
+            "speed_schedule",
+            "timeline",
+        ];
         want.retain(|p| {
             !whole
                 .iter()

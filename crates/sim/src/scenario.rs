@@ -6,6 +6,7 @@ use std::ops::ControlFlow;
 
 use serde::{Deserialize, Serialize};
 
+use crate::amputation::Lost;
 use crate::body::BodyParams;
 use crate::controls;
 use crate::coordination::{Coordination, PATHS};
@@ -424,6 +425,8 @@ pub struct Scenario {
     pub variability: f64,
     pub terrain: Terrain,
     pub start: StartPosture,
+    /// The legs removed (none, one, or both middle legs): [`crate::amputation`].
+    pub without: Lost,
     pub holds: Vec<Hold>,
     pub coordination: Coordination,
     pub step: StepParams,
@@ -444,6 +447,7 @@ impl Default for Scenario {
             variability: controls::VARIABILITY.default,
             terrain: Terrain::Flat,
             start: StartPosture::Default,
+            without: Lost::NONE,
             holds: Vec::new(),
             coordination: Coordination::default(),
             step: StepParams::default(),
@@ -806,7 +810,27 @@ impl Scenario {
 
     /// Checks every field a user can set against its range. Errors name the field.
     pub fn validate(&self) -> Result<(), ScenarioError> {
+        let lost = |field: String, leg: LegId| {
+            Err(ScenarioError {
+                field,
+                allowed: format!(
+                    "a leg the insect has ({leg} is lost: without={})",
+                    self.without
+                ),
+                range: None,
+            })
+        };
+        for (i, h) in self.holds.iter().enumerate() {
+            if self.without.contains(h.leg) {
+                return lost(format!("holds[{i}].leg"), h.leg);
+            }
+        }
         for (i, e) in self.timeline.iter().enumerate() {
+            if let Change::Hold { leg, .. } = e.change
+                && self.without.contains(leg)
+            {
+                return lost(format!("timeline[{i}].leg"), leg);
+            }
             if let Change::Gain { path, .. } = e.change
                 && path >= PATHS.len()
             {
@@ -830,6 +854,16 @@ impl Scenario {
             .retain(|e| !matches!(e.change, Change::Gain { path, .. } if path >= PATHS.len()));
         if self.timeline.len() < before {
             notes.push("timeline: a change of an unknown rule path was dropped".to_string());
+        }
+        let without = self.without;
+        let before = self.holds.len() + self.timeline.len();
+        self.holds.retain(|h| !without.contains(h.leg));
+        self.timeline
+            .retain(|e| !matches!(e.change, Change::Hold { leg, .. } if without.contains(leg)));
+        if self.holds.len() + self.timeline.len() < before {
+            notes.push(format!(
+                "holds: a hold of a lost leg was dropped (without={without})"
+            ));
         }
         let _ = self.walk(&mut |field, v, range, unit| {
             if !(v.is_finite() && *v >= range.0 && *v <= range.1) {

@@ -43,6 +43,8 @@ use crate::terrain::Terrain;
 /// The state of one leg.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct LegState {
+    /// Removed at the coxa ([`crate::amputation`]): never on the ground, never stepping.
+    pub lost: bool,
     pub stroke: Stroke,
     /// Tarsus on the ground.
     pub contact: bool,
@@ -261,6 +263,9 @@ pub struct Simulation {
     noise: [SplitMix64; 6],
     /// Each leg's fixed thPEP offset (its own step length), mm.
     leg_offset: [f64; 6],
+    /// Each leg's reach into the gap of a lost neighbour, (thAEP, thPEP) shifts, mm
+    /// ([`crate::amputation::Lost::widen`]).
+    gap: [(f64, f64); 6],
     /// The centre of mass projects inside the support polygon (stage 5 of the last step).
     supported: bool,
     /// The body's speed in the last step, mm/s, and why it was below the commanded one.
@@ -359,9 +364,11 @@ impl Simulation {
         let legs = LegId::ALL.map(|l| {
             let plan = s.step.plan(l.segment());
             let pos = DVec3::new(start_x[l.index()], l.sign() * plan.lateral, -h0);
+            let lost = s.without.contains(l);
             LegState {
+                lost,
                 stroke: Stroke::Power,
-                contact: true,
+                contact: !lost,
                 pos,
                 world: pos + DVec3::Z * h0,
                 filters: Filters { rx: -1.0, rz: -1.0 },
@@ -386,7 +393,7 @@ impl Simulation {
             gain_x: 1.0 - libm::exp(-s.dt / s.step.tau_x),
             gain_z: 1.0 - libm::exp(-s.dt / s.step.tau_z),
             gain_body: 1.0,
-            neighbours: Neighbours::new(&s.coordination.graph),
+            neighbours: s.without.neighbours(&s.coordination.graph),
             kinematics,
             reach: [ReachBall::EMPTY; 6],
             step_index: 0,
@@ -411,6 +418,7 @@ impl Simulation {
             at_speed: (f64::NAN, scenario.coordination.at_speed(0.0)),
             noise,
             leg_offset,
+            gap: LegId::ALL.map(|l| scenario.without.widen(l)),
             supported: true,
             body_speed: scenario.speed_at(0.0),
             wait: Wait::No,
@@ -427,7 +435,7 @@ impl Simulation {
         }
         sim.gain_body = 1.0 - libm::exp(-s_dt / sim.scenario.body.settling_time);
         for (i, leg) in sim.legs.iter().enumerate() {
-            if !sim.kinematics[i].within_reach(leg.pos) {
+            if !leg.lost && !sim.kinematics[i].within_reach(leg.pos) {
                 return Err(StartError::OutOfReach(LegId::from_index(i)));
             }
         }
@@ -719,7 +727,7 @@ impl Simulation {
         let leg = &self.legs[i];
         let plan = self.scenario.step.plan(LegId::from_index(i).segment());
         Signal {
-            swinging: !leg.contact,
+            swinging: !leg.contact && !leg.lost,
             since_touchdown: leg.since_touchdown,
             progress: leg.progress(),
             pep: plan.pep,
@@ -775,13 +783,13 @@ impl Simulation {
         for i in 0..6 {
             let held = self.is_held(i, self.t);
             self.legs[i].held = held;
-            if !held {
+            if !held && !self.legs[i].lost {
                 self.step_leg(i, v, vb, swinging, &mut events);
             }
             // Its signal after its step: what a step changes of it (its time since touchdown and
             // its plan's thPEP change only outside the legs' steps).
             let (leg, s) = (&self.legs[i], &mut self.signals[i]);
-            s.swinging = !leg.contact;
+            s.swinging = !leg.contact && !leg.lost;
             s.progress = leg.progress();
             s.foothold = leg.foothold;
             swinging = (swinging & !(1 << i)) | ((s.swinging as u8) << i);
@@ -838,7 +846,7 @@ impl Simulation {
         self.body_speed = v;
         // It waits only for a leg in the air to land: with every foot down and the body
         // still, nothing would change (two legs at full extension would wait for each other).
-        if v <= 0.0 || self.legs.iter().all(|l| l.contact) {
+        if v <= 0.0 || self.legs.iter().all(|l| l.contact || l.lost) {
             return v;
         }
         if let Some(i) = self.legs.iter().position(|l| l.extended) {
@@ -873,9 +881,10 @@ impl Simulation {
         let leg_id = LegId::from_index(i);
         let plan = *self.scenario.step.plan(leg_id.segment());
         // This leg's own plan for this step: its fixed offset and this step's scatter.
+        let (gap_aep, gap_pep) = self.gap[i];
         let own = StepPlan {
-            aep: plan.aep + self.legs[i].aep_noise,
-            pep: plan.pep + self.leg_offset[i] + self.legs[i].pep_noise,
+            aep: plan.aep + gap_aep + self.legs[i].aep_noise,
+            pep: plan.pep + gap_pep + self.leg_offset[i] + self.legs[i].pep_noise,
             ..plan
         };
         let (aep, pep) = self.scenario.coordination.thresholds(
@@ -1114,7 +1123,7 @@ impl Simulation {
         let climb = swing_speed * self.scenario.dt;
         for i in 0..6 {
             let leg = &mut self.legs[i];
-            if leg.contact {
+            if leg.contact || leg.lost {
                 continue;
             }
             let w = frame.to_world(leg.pos);

@@ -9,7 +9,7 @@ use crate::simulation::{EventKind, Simulation, StartError, StepEvent};
 /// One leg at one sample.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct LegSample {
-    /// +1 return stroke, −1 power stroke.
+    /// +1 return stroke, −1 power stroke, 0 a lost leg ([`crate::amputation`]).
     pub state: i8,
     /// Tarsus on the ground.
     pub contact: bool,
@@ -54,7 +54,7 @@ impl Sample {
             let l = &sim.legs[id.index()];
             let q = sim.joint_angles(id);
             LegSample {
-                state: l.stroke.value() as i8,
+                state: if l.lost { 0 } else { l.stroke.value() as i8 },
                 contact: l.contact,
                 pos: l.pos.to_array(),
                 world: l.world.to_array(),
@@ -77,8 +77,8 @@ impl Sample {
     }
 
     /// What the gait metrics read of the insect now ([`GaitAccumulator::sample`]: the time,
-    /// the body's height, support and stability margin, each tarsus's contact and world
-    /// position; the other fields are left at zero), with the stability margin only where it
+    /// the body's height, support and stability margin, each leg's state, each tarsus's
+    /// contact and world position; the other fields are left at zero), with the stability margin only where it
     /// may be at or below `floor`, the least margin so far
     /// ([`GaitAccumulator::margin_floor`]): elsewhere the sample carries a lower bound of it,
     /// above `floor` ([`Simulation::stability_margin_unless_above`]). For a run whose samples
@@ -88,7 +88,7 @@ impl Sample {
     /// [`GaitAccumulator::margin_floor`]: crate::metrics::GaitAccumulator::margin_floor
     pub fn for_least_margin(sim: &Simulation, floor: f64) -> Sample {
         let legs = sim.legs.map(|l| LegSample {
-            state: 0,
+            state: if l.lost { 0 } else { l.stroke.value() as i8 },
             contact: l.contact,
             pos: [0.0; 3],
             world: l.world.to_array(),

@@ -71,6 +71,9 @@ pub struct GaitAccumulator {
     now: f64,
     last_sample: Option<f64>,
     legs: [LegTally; 6],
+    /// The legs lost, as the samples show them (state 0), a mask over `LegId::index`: the
+    /// ipsilateral neighbours of the overlap count are those across their gap.
+    lost: u8,
     cycle_start: Option<f64>,
     /// Return strokes done but not yet followed by a sample (a run's measures end at its last
     /// sample).
@@ -124,6 +127,7 @@ impl GaitAccumulator {
             now: f64::NEG_INFINITY,
             last_sample: None,
             legs: Default::default(),
+            lost: 0,
             cycle_start: None,
             unreleased: VecDeque::new(),
             counted: Vec::new(),
@@ -195,6 +199,9 @@ impl GaitAccumulator {
         self.release(s.t);
         if !s.supported {
             self.bad(s.t);
+        }
+        for (i, l) in s.legs.iter().enumerate() {
+            self.lost |= ((l.state == 0) as u8) << i;
         }
         for (f, l) in self.foothold.iter_mut().zip(&s.legs) {
             if l.contact {
@@ -420,13 +427,23 @@ impl GaitAccumulator {
             }
         };
         let mut n = 0;
-        if let Some(c) = leg.caudal() {
+        let lost = self.lost;
+        let across = |next: fn(LegId) -> Option<LegId>| {
+            next(leg).and_then(|l| {
+                if lost & (1 << l.index()) != 0 {
+                    next(l)
+                } else {
+                    Some(l)
+                }
+            })
+        };
+        if let Some(c) = across(LegId::caudal) {
             self.legs[c.index()]
                 .recent
                 .iter()
                 .for_each(|b| pair(&s, b, &mut n));
         }
-        if let Some(r) = leg.rostral() {
+        if let Some(r) = across(LegId::rostral) {
             self.legs[r.index()]
                 .recent
                 .iter()
