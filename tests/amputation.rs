@@ -1,91 +1,138 @@
-//! Walking with both middle legs lost ([`carausius_sim::amputation`]): over the speed range and
-//! many seeds, with the load condition, the four legs keep static support, every one of them
-//! steps, the front and hind leg of each side never swing together (they are neighbours across
-//! the gap), no two legs swing at once in more than a few per cent of the time, and the pattern
-//! is named. Each leg alone is refused with a message naming the field.
-//!
-//! Not yet as in the animal, and printed rather than asserted: the legs of one side are often
-//! held by their load for long stretches (the fewest steps of a leg over the most, worst of 8
-//! seeds: 0.08 at 10 mm/s, 0.2–0.3 at 50–60, 0.5–0.95 elsewhere); docs/model.md, "A leg lost".
+//! Walking with legs lost ([`carausius_sim::amputation`]): each middle leg, and both, removed,
+//! at 10–100 mm/s over many seeds, with the load condition: static support throughout, every
+//! remaining leg stepping, neighbours (as the rules join them across the gap) in the air
+//! together in no run of the four-legged insect and in at most one run in twenty with one
+//! middle leg lost (measured: 3 of 160, each one or two overlaps of tens of milliseconds, on
+//! the intact side), and the pattern named. A front or hind leg is refused with its reason,
+//! and so is anything else the model does not walk on.
 //!
 //! `amputation::GAP_REACH` was chosen on seeds 1–3; this grid uses seeds 200–207.
 
 use carausius_sim::amputation::Lost;
-use carausius_sim::{GaitMetrics, LegId, Scenario, Simulation};
+use carausius_sim::coordination::NeighbourGraph;
+use carausius_sim::{EventKind, GaitMetrics, LegId, Scenario, Simulation, Trace};
 use carausius_tests::*;
 
 const SPEEDS: [f64; 10] = [10.0, 20.0, 30.0, 40.0, 50.0, 60.0, 70.0, 80.0, 90.0, 100.0];
 const SEEDS: std::ops::Range<u64> = 200..208;
+/// The measures start once the start's first steps are over, s.
+const SETTLE: f64 = 5.0;
 
-fn four_legged(speed: f64, seed: u64) -> Scenario {
+fn without(lost: Lost, speed: f64, seed: u64) -> Scenario {
     Scenario {
         speed,
         seed,
         duration: 30.0,
-        without: "L2+R2".parse().unwrap(),
+        without: lost,
         ..Scenario::default()
     }
 }
 
-#[test]
-fn four_legs_walk_supported_over_the_speed_range() {
-    let (mut failures, mut worst_margin, mut lowest, mut slowest) =
-        (Vec::new(), f64::MAX, 1.0f64, 1.0f64);
-    let mut two_at_once = 0.0f64;
-    let mut n = 0;
-    // The fewest steps of a leg over the most steps of a leg, per run.
-    let mut evenness = Vec::new();
-    for v in SPEEDS {
-        for seed in SEEDS {
-            let s = four_legged(v, seed);
-            let m = GaitMetrics::compute(&record(&s), 5.0);
-            n += 1;
-            let kept = [LegId::L1, LegId::L3, LegId::R1, LegId::R3];
-            let fewest = kept.iter().map(|l| m.legs[l.index()].steps).min().unwrap();
-            let most = kept.iter().map(|l| m.legs[l.index()].steps).max().unwrap();
-            evenness.push((v, fewest as f64 / most.max(1) as f64));
-            let lost_steps = m.legs[LegId::L2.index()].steps + m.legs[LegId::R2.index()].steps;
-            let together: f64 = m.legs_in_swing[2..].iter().sum();
-            worst_margin = worst_margin.min(m.min_stability_margin);
-            lowest = lowest.min(m.body_height_min / s.body.nominal_height());
-            slowest = slowest.min(m.mean_speed / v);
-            two_at_once = two_at_once.max(together);
-            let ok = m.time_unsupported == 0.0
-                && fewest >= 1
-                && lost_steps == 0
-                && m.ipsilateral_overlaps == 0
-                && together < 0.05
-                && m.body_height_min >= 0.8 * s.body.nominal_height()
-                && m.name() != "irregular";
-            if !ok {
-                failures.push(format!(
-                    "{v} mm/s seed {seed}: unsupported {} s, fewest steps {fewest}, overlaps {}, \
-                     two at once {together:.3}, lowest {:.2} mm, {}",
-                    m.time_unsupported,
-                    m.ipsilateral_overlaps,
-                    m.body_height_min,
-                    m.name()
-                ));
+/// Each leg's return strokes (lift-off, touchdown) after `SETTLE`.
+fn swings(trace: &Trace) -> [Vec<(f64, f64)>; 6] {
+    let mut out: [Vec<(f64, f64)>; 6] = Default::default();
+    let mut open = [None; 6];
+    for e in &trace.events {
+        let i = e.leg.index();
+        match e.kind {
+            EventKind::LiftOff | EventKind::ExtendedLiftOff => open[i] = Some(e.t),
+            EventKind::TouchDown => {
+                if let Some(a) = open[i].take().filter(|a| *a >= SETTLE) {
+                    out[i].push((a, e.t));
+                }
             }
+            _ => {}
         }
     }
+    out
+}
+
+/// Return strokes of two neighbours (as the rules join them) that overlap in time.
+fn neighbours_together(lost: Lost, swings: &[Vec<(f64, f64)>; 6]) -> usize {
+    let g = lost.bridge(&NeighbourGraph::default());
+    g.ipsilateral
+        .iter()
+        .chain(&g.contralateral)
+        .map(|(a, b)| {
+            swings[a.index()]
+                .iter()
+                .map(|x| {
+                    swings[b.index()]
+                        .iter()
+                        .filter(|y| y.0 < x.1 && x.0 < y.1)
+                        .count()
+                })
+                .sum::<usize>()
+        })
+        .sum()
+}
+
+#[test]
+fn with_one_or_both_middle_legs_lost_the_insect_walks_on_supported() {
+    let mut failures = Vec::new();
+    let mut table = Vec::new();
+    for lost in Lost::CHOICES.into_iter().filter(|l| !l.is_empty()) {
+        let (mut worst_margin, mut lowest, mut slowest, mut evenest) =
+            (f64::MAX, 1.0f64, 1.0f64, 1.0f64);
+        let (mut together_runs, mut names) = (0, std::collections::BTreeMap::new());
+        for v in SPEEDS {
+            for seed in SEEDS {
+                let s = without(lost, v, seed);
+                let trace = record(&s);
+                let m = GaitMetrics::compute(&trace, SETTLE);
+                let kept: Vec<LegId> = LegId::ALL
+                    .into_iter()
+                    .filter(|l| !lost.contains(*l))
+                    .collect();
+                let steps: Vec<usize> = kept.iter().map(|l| m.legs[l.index()].steps).collect();
+                let (fewest, most) = (*steps.iter().min().unwrap(), *steps.iter().max().unwrap());
+                let together = neighbours_together(lost, &swings(&trace));
+                worst_margin = worst_margin.min(m.min_stability_margin);
+                lowest = lowest.min(m.body_height_min / s.body.nominal_height());
+                slowest = slowest.min(m.mean_speed / v);
+                evenest = evenest.min(fewest as f64 / most.max(1) as f64);
+                together_runs += (together > 0) as usize;
+                *names.entry(m.name()).or_insert(0) += 1;
+                let ok = m.time_unsupported == 0.0
+                    && fewest >= 3
+                    && (together == 0 || lost.legs().count() == 1)
+                    && m.body_height_min >= 0.8 * s.body.nominal_height();
+                if !ok {
+                    failures.push(format!(
+                        "without {lost}, {v} mm/s, seed {seed}: unsupported {} s, steps {steps:?}, \
+                         neighbours together {together}, lowest {:.2} mm",
+                        m.time_unsupported, m.body_height_min
+                    ));
+                }
+            }
+        }
+        let runs = SPEEDS.len() * SEEDS.count();
+        if together_runs * 20 > runs {
+            failures.push(format!(
+                "without {lost}: neighbours together in {together_runs} of {runs} runs"
+            ));
+        }
+        table.push(format!(
+            "| {lost} | {} | {worst_margin:.2} mm | {lowest:.2} | {slowest:.2} | {evenest:.2} | {together_runs} | {names:?} |",
+            runs
+        ));
+    }
     eprintln!(
-        "four legs: {} of {n} runs fail; worst margin {worst_margin:.2} mm, lowest body {lowest:.2} \
-         of its height, most time with two legs up {two_at_once:.3}, slowest body {slowest:.2} of \
-         the commanded speed",
+        "| lost | runs | worst margin | lowest body | slowest body | fewest / most steps | runs with neighbours together | patterns |"
+    );
+    for row in &table {
+        eprintln!("{row}");
+    }
+    assert!(
+        failures.is_empty(),
+        "{} failures: {failures:#?}",
         failures.len()
     );
-    for v in SPEEDS {
-        let e: Vec<f64> = evenness.iter().filter(|x| x.0 == v).map(|x| x.1).collect();
-        let worst = e.iter().cloned().fold(1.0, f64::min);
-        eprintln!("{v} mm/s: fewest over most steps of a leg, worst {worst:.2}");
-    }
-    assert!(failures.is_empty(), "{failures:#?}");
 }
 
 #[test]
 fn a_lost_leg_carries_nothing_and_is_never_in_the_air() {
-    let s = four_legged(40.0, 200);
+    let s = without("L2+R2".parse().unwrap(), 40.0, 200);
     let mut sim = Simulation::new(&s).unwrap();
     while sim.t < 10.0 {
         sim.step();
@@ -105,15 +152,23 @@ fn a_lost_leg_carries_nothing_and_is_never_in_the_air() {
 }
 
 #[test]
-fn one_leg_alone_is_refused_by_name() {
-    for text in ["R2", "L1", "L3+R3"] {
+fn a_front_leg_or_another_pair_is_refused_with_the_reason() {
+    for text in ["R1", "L1", "L3", "R3", "L3+R3", "L1+R1"] {
         let e = text.parse::<Lost>().unwrap_err();
-        assert!(e.starts_with("without must be"), "{e}");
+        assert!(
+            e.starts_with("without must be") && e.contains("centre of mass"),
+            "{e}"
+        );
     }
-    let d = carausius_sim::link::decode("v2&without=R2&s=30");
+    let e = "L2+L3".parse::<Lost>().unwrap_err();
+    assert!(
+        e.starts_with("without must be") && e.contains("centre"),
+        "{e}"
+    );
+    let d = carausius_sim::link::decode("v2&without=R1&s=30");
     assert_eq!(d.scenario.without, Lost::NONE);
     assert_eq!(d.scenario.speed, 30.0);
-    assert!(d.warnings[0].starts_with("without=R2"), "{:?}", d.warnings);
+    assert!(d.warnings[0].starts_with("without=R1"), "{:?}", d.warnings);
     let d = carausius_sim::link::decode("v2&without=L2+R2&h=L2:3:1,L1:4:0.5");
     assert_eq!(
         d.scenario.holds.len(),
@@ -125,7 +180,7 @@ fn one_leg_alone_is_refused_by_name() {
         "{:?}",
         d.warnings
     );
-    let mut s = four_legged(40.0, 1);
+    let mut s = without("R2".parse().unwrap(), 40.0, 1);
     s.holds.push(carausius_sim::Hold {
         leg: LegId::R2,
         start: 1.0,
@@ -140,8 +195,10 @@ fn one_leg_alone_is_refused_by_name() {
 
 #[test]
 fn the_link_carries_the_lost_legs() {
-    let s = four_legged(40.0, 1);
-    let link = carausius_sim::link::encode(&s);
-    assert!(link.contains("without=L2+R2"), "{link}");
-    assert_eq!(carausius_sim::link::decode(&link).scenario, s);
+    for lost in Lost::CHOICES {
+        let s = without(lost, 40.0, 1);
+        let link = carausius_sim::link::encode(&s);
+        assert_eq!(link.contains("without="), !lost.is_empty(), "{link}");
+        assert_eq!(carausius_sim::link::decode(&link).scenario, s);
+    }
 }

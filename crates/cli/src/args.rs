@@ -42,8 +42,7 @@ pub struct ScenarioArgs {
     /// Which insect of a comparison's link (`v2&…&vs&v2&…`) to run: a or b.
     #[arg(long, value_name = "a|b", requires = "url", default_value = "a")]
     pub side: carausius_sim::link::Insect,
-    /// Start from a preset: fig2, fig3a, fig3b, fig4a, fig4b, fig5, fig6, rule1-off,
-    /// no-targeting, rough.
+    /// Start from a preset, by its id (fig2, fig3a, …; an unknown id lists them all).
     #[arg(long, value_name = "ID", value_parser = preset)]
     pub preset: Option<Scenario>,
     /// Walking speed, mm/s (0 to 100: faster, the model's gait breaks down).
@@ -61,7 +60,7 @@ pub struct ScenarioArgs {
     /// Start posture: default, random or contralateral-equal.
     #[arg(long, value_name = "POSTURE", value_parser = start)]
     pub start: Option<StartPosture>,
-    /// Walk with legs lost: one leg (R2) or both middle legs (L2+R2).
+    /// Walk with legs lost: one middle leg (R2, L2) or both (L2+R2).
     #[arg(long, value_name = "LEGS", value_parser = without)]
     pub without: Option<Lost>,
     /// Hold a leg: LEG:START_S:DURATION_S, e.g. R2:4.0:0.6 (repeatable).

@@ -103,6 +103,10 @@ pub enum Command {
     SetStart {
         start: StartPosture,
     },
+    /// Restarts from the settings in force, with these legs lost (holds of them dropped).
+    SetWithout {
+        without: carausius_sim::amputation::Lost,
+    },
     /// Restarts from the settings in force, with this seed.
     SetSeed {
         seed: u64,
@@ -333,6 +337,14 @@ impl Session {
                     start,
                     ..self.sim().settings_as_start()
                 };
+                self.start(s);
+            }
+            Command::SetWithout { without } => {
+                let mut s = Scenario {
+                    without,
+                    ..self.sim().settings_as_start()
+                };
+                s.holds.retain(|h| !without.contains(h.leg));
                 self.start(s);
             }
             Command::SetSeed { seed } => {

@@ -21,10 +21,18 @@
 //!   ends its power stroke further back and the hind leg begins it further forward, so that the
 //!   four legs' polygon still holds the centre of mass when a leg swings.
 //!
-//! The product offers what the model walks on: both middle legs (the four-legged insect). One
-//! leg alone is not offered yet: with the load condition the lone legs of the operated side
-//! are then held by their load for many steps and dragged (docs/model.md, "A leg lost", has
-//! the figures), and without it support is lost in every run.
+//! - **A leg held by its load lifts first** (`Simulation::step_leg`): with the load condition,
+//!   a leg that has reached its thPEP does not lift while a neighbour is held by its load (it
+//!   reached its own thPEP, but the others could not carry the body without it). Without this
+//!   priority two legs of a four-legged insect can hold each other for many steps: the one
+//!   that cannot lift drives its contralateral partner's early lift-off by rule 3, which keeps
+//!   the polygon from ever letting it go. Only on fewer than six legs: the six-legged insect
+//!   needs it nowhere, and after a hold it made three of the 1,344 holds of
+//!   `tests/waiting.rs` lose support for 35 ms.
+//!
+//! The product offers what the model walks on: one middle leg, or both (the four-legged
+//! insect). A front or a hind leg is not offered ([`Lost::END_REASON`]; docs/model.md, "A leg
+//! lost", has the figures).
 
 use serde::{Deserialize, Serialize};
 
@@ -36,8 +44,8 @@ use crate::geometry::LegId;
 /// use others).
 pub const GAP_REACH: f64 = 6.0;
 
-/// The legs removed, a bit mask over [`LegId::index`]. Text form: `none` or the middle pair
-/// (`L2+R2`); see [`Lost::ALLOWED`]. The rules across a gap are written for any one leg too.
+/// The legs removed, a bit mask over [`LegId::index`]. Text form: `none`, one leg (`R2`) or
+/// the middle pair (`L2+R2`); see [`Lost::ALLOWED`].
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(try_from = "String", into = "String")]
 pub struct Lost(u8);
@@ -47,10 +55,23 @@ impl Lost {
     pub const NONE: Lost = Lost(0);
 
     /// What may be removed, as a user reads it.
-    pub const ALLOWED: &'static str = "none or both middle legs (L2+R2)";
+    pub const ALLOWED: &'static str = "none, one middle leg (L2, R2) or both (L2+R2)";
+
+    /// Why a front or a hind leg cannot be removed: the centre of mass, 5 mm behind the middle
+    /// legs' insertion, leaves too little of the step cycle in which the remaining legs hold it.
+    pub const END_REASON: &'static str = "without a front leg the centre of mass lies ahead of \
+        the polygon of the legs behind the other front leg whenever that leg would lift, unless \
+        both middle legs stand ahead of it at once, and the legs lock, each held by its load; \
+        without a hind leg the middle leg of that side may lift only late in the other legs' \
+        strokes and is held at full extension in most steps";
 
     /// Every allowed choice, in the order a menu lists them.
-    pub const CHOICES: [Lost; 2] = [Lost(0), Lost((1 << 1) | (1 << 4))];
+    pub const CHOICES: [Lost; 4] = [
+        Lost(0),
+        Lost(1 << 1),
+        Lost(1 << 4),
+        Lost((1 << 1) | (1 << 4)),
+    ];
 
     /// These legs removed, if that is one of [`Lost::CHOICES`].
     pub fn of(legs: &[LegId]) -> Result<Lost, String> {
@@ -58,7 +79,27 @@ impl Lost {
         Lost::CHOICES
             .into_iter()
             .find(|c| c.0 == mask)
-            .ok_or_else(|| format!("without must be {}", Lost::ALLOWED))
+            .ok_or_else(|| {
+                let end = legs
+                    .iter()
+                    .any(|l| l.segment() != crate::geometry::Segment::Middle);
+                let why = if end {
+                    format!(" ({})", Lost::END_REASON)
+                } else {
+                    String::new()
+                };
+                format!("without must be {}{why}", Lost::ALLOWED)
+            })
+    }
+
+    /// What a menu shows for it: "all six legs", "without R2", "without L2 and R2".
+    pub fn label(self) -> String {
+        let names: Vec<&str> = self.legs().map(LegId::name).collect();
+        match names.as_slice() {
+            [] => "all six legs".to_string(),
+            [one] => format!("without {one}"),
+            more => format!("without {}", more.join(" and ")),
+        }
     }
 
     pub fn is_empty(self) -> bool {
@@ -182,8 +223,9 @@ mod tests {
             assert_eq!(c.to_string().parse::<Lost>(), Ok(c));
         }
         assert_eq!("r2,l2".parse::<Lost>().unwrap().to_string(), "L2+R2");
+        assert_eq!("r2".parse::<Lost>().unwrap().to_string(), "R2");
         assert_eq!("none".parse::<Lost>(), Ok(Lost::NONE));
-        for bad in ["R2", "L1+L2", "R1+R3", "L7", "L2+R2+L1", "legs"] {
+        for bad in ["R1", "L3", "L1+L2", "R1+R3", "L7", "L2+R2+L1", "legs"] {
             let e = bad.parse::<Lost>().unwrap_err();
             assert!(e.contains("without") && e.contains("L2+R2"), "{bad}: {e}");
         }

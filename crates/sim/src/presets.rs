@@ -233,6 +233,22 @@ pub const PRESETS: &[Preset] = &[
         moment: None,
     },
     Preset {
+        id: "four-legs",
+        name: "Experiment: both middle legs lost",
+        caption: "L2 and R2 are removed (their rows read \"lost\"): the front and hind leg of each side now coordinate as neighbours, one leg in the air at a time, on each side the hind leg and then the front leg, the two sides half a cycle apart; the body waits for its legs where four cannot carry it on.",
+        // 30 mm/s: the four legs step evenly there (tests/amputation.rs: fewest over most
+        // steps of a leg 0.8 or more over the grid) and the body seldom waits.
+        scenario: || Scenario {
+            without: crate::amputation::Lost::of(&[LegId::L2, LegId::R2]).unwrap_or_default(),
+            ..walk(30.0)
+        },
+        leg: LegId::L3,
+        view: ViewHint::Top,
+        footprints: false,
+        plot: PlotHint::StepPattern,
+        moment: None,
+    },
+    Preset {
         id: "rough",
         name: "Experiment: rough ground",
         caption: "Uneven ground: no leg is told the height; the stance springs level the body and each swing leg searches down for the surface.",

@@ -63,6 +63,8 @@ pub struct LegState {
     pub dragging: bool,
     /// Held in stance by its load in this power stroke ([`EventKind::LoadHeld`]).
     pub load_held: bool,
+    /// Past its thPEP, it waits for a neighbour held by its load to lift and land first.
+    pub yielded: bool,
     /// Held by a perturbation this step.
     pub held: bool,
     /// How far the tarsus has risen along a wall in this return stroke, mm (the elevator
@@ -378,6 +380,7 @@ impl Simulation {
                 since_touchdown: 1e3,
                 dragging: false,
                 load_held: false,
+                yielded: false,
                 held: false,
                 extended: false,
                 pinned: false,
@@ -900,6 +903,13 @@ impl Simulation {
         // Only a leg in its power stroke on the ground can lift.
         let gate = self.scenario.step.load_gate;
         let gated = gate.enabled && self.legs[i].contact && self.legs[i].stroke == Stroke::Power;
+        // On fewer than six legs a neighbour held by its load lifts first (`amputation`).
+        let yields = gated && !self.scenario.without.is_empty();
+        let held_by_load = (0..6).fold(0u8, |m, k| {
+            let l = &self.legs[k];
+            m | (((k != i && l.load_held && l.contact) as u8) << k)
+        });
+        let neighbour_held = yields && self.neighbours.all(i) & held_by_load != 0;
         let com_x = self.scenario.body.centre_of_mass_x;
         // This leg, and the others as they stand in this step (read only when it would lift).
         let (before, rest) = self.legs.split_at_mut(i);
@@ -910,6 +920,7 @@ impl Simulation {
         let (gain_x, gain_z) = (self.gain_x, self.gain_z);
         let dt = self.scenario.dt;
         let neighbour_swinging = self.neighbours.all(i) & swinging != 0;
+
         let kin = &self.kinematics[i];
         // Events of this leg in this step, with the tarsus position at the moment they happen.
         let LegEvents {
@@ -940,7 +951,11 @@ impl Simulation {
         match leg.stroke {
             Stroke::Power if leg.pos.x <= pep => {
                 let frame = self.frame.moved_to(self.pose);
-                if gated && !carried(others, &frame, com_x, v * gate.horizon, gate.margin) {
+                if yields && (neighbour_held || (leg.yielded && neighbour_swinging)) {
+                    // A neighbour held by its load lifts first, and lands, while this leg stays
+                    // on the ground.
+                    leg.yielded = true;
+                } else if gated && !carried(others, &frame, com_x, v * gate.horizon, gate.margin) {
                     load_held = true;
                 } else if lift_off(leg) {
                     note(EventKind::LiftOff, pep, leg.pos);
@@ -1398,6 +1413,7 @@ fn gauss(rng: &mut SplitMix64) -> f64 {
 /// True if it was on the ground (a lift-off, PEP).
 fn lift_off(leg: &mut LegState) -> bool {
     leg.stroke = Stroke::Return;
+    leg.yielded = false;
     leg.climb = 0.0;
     leg.reach_ahead = 0.0;
     leg.filters.rectify_for_lift_off();

@@ -3,6 +3,7 @@
 //! session's state.
 
 use carausius_session::{Command, Session};
+use carausius_sim::amputation::Lost;
 use carausius_sim::controls::{self, Control};
 use carausius_sim::{LegId, StartPosture, Terrain};
 use web_sys::Document;
@@ -34,8 +35,9 @@ const NUMBERS: [(&str, &Control); 6] = [
 ];
 
 /// The inputs that restart the walk from the settings in force, at once (their fieldset says so).
-pub const RESTARTING: [&str; 6] = [
+pub const RESTARTING: [&str; 7] = [
     "start",
+    "without",
     "seed",
     "terrain",
     "terrain-x0",
@@ -60,6 +62,18 @@ pub fn init(doc: &Document) {
     let defaults = carausius_sim::coordination::Coordination::default();
     for ((_, gain), p) in RULES.iter().zip(defaults.paths()) {
         set_attributes(doc, gain, &controls::GAIN, p.gain);
+    }
+    // The legs that may be lost, from their one home.
+    if let Some(select) = doc.get_element_by_id("without") {
+        select.set_inner_html("");
+        for lost in Lost::CHOICES {
+            if let Ok(o) = doc.create_element("option") {
+                let _ = o.set_attribute("value", &lost.to_string());
+                o.set_text_content(Some(&lost.label()));
+                let _ = select.append_child(&o);
+            }
+        }
+        let _ = select.set_attribute("title", Lost::ALLOWED);
     }
     // The load switch's name and tooltip, from its one home.
     set_text(doc, "load-name", controls::LOAD.label);
@@ -100,6 +114,9 @@ pub fn command(doc: &Document, session: &Session, id: &str) -> Option<Command> {
         },
         "start" => Command::SetStart {
             start: select_value(doc, id).parse().unwrap_or_default(),
+        },
+        "without" => Command::SetWithout {
+            without: select_value(doc, id).parse().unwrap_or_default(),
         },
         "seed" => Command::SetSeed {
             seed: match value(doc, id) {
@@ -173,6 +190,7 @@ pub fn show(doc: &Document, session: &Session) {
         ref s => s.clone(),
     };
     set_select(doc, "start", &start.to_string());
+    set_select(doc, "without", &now.without.to_string());
     set_number(doc, "seed", now.seed as f64);
     let (kind, x0, length, size) = match now.terrain {
         Terrain::Flat => ("flat", None, None, None),
