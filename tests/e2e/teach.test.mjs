@@ -134,6 +134,17 @@ test('texts: the start-and-ground settings say they restart the walk, and do; fi
     await page.fill('#seed', '7');
     await page.dispatchEvent('#seed', 'change');
     assert.ok((await state()).t < 0.5, 'a new seed restarts the walk at once');
+    // Legs lost: the menu restarts the walk without them; their rows read "lost".
+    await forward(3);
+    await page.selectOption('#without', 'L2+R2');
+    const lost = await state();
+    assert.ok(lost.t < 0.5 && lost.link.includes('without=L2+R2'), `restarted without L2 and R2: ${lost.link}`);
+    await forward(4);
+    await frames(page);
+    assert.equal(await page.locator('#step-pattern path.leg-trace').count(), 4);
+    assert.equal(await page.locator('#step-pattern text', { hasText: /^lost$/ }).count(), 2);
+    await page.selectOption('#without', 'none');
+    assert.ok(!(await state()).link.includes('without'), 'all six legs again');
 
     await page.selectOption('#preset', 'fig3b');
     // Paused, the metrics at 12 s of the preset's walk.

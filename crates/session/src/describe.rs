@@ -90,7 +90,10 @@ pub fn step_pattern(m: &GaitMetrics) -> String {
         1 => "1 leg in swing at most".to_string(),
         n => format!("{n} legs in swing at most"),
     };
-    if m.legs.iter().any(|l| l.steps < STEPS_TO_NAME_A_GAIT) {
+    if m.legs
+        .iter()
+        .any(|l| !l.lost && l.steps < STEPS_TO_NAME_A_GAIT)
+    {
         return format!("no complete steps yet; {swing}");
     }
     let order = lift_order(m);

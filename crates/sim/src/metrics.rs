@@ -151,6 +151,9 @@ pub fn phase_distance(a: f64, b: f64) -> f64 {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct LegMetrics {
     pub leg: LegId,
+    /// Removed ([`crate::amputation`]): no steps, and left out of the means over the legs.
+    #[serde(default)]
+    pub lost: bool,
     /// Complete steps (return strokes) in the window.
     pub steps: usize,
     /// Mean durations, s.
@@ -443,6 +446,7 @@ mod tests {
                 };
                 LegMetrics {
                     leg,
+                    lost: trace.samples.first().is_some_and(|s| s.legs[i].state == 0),
                     steps: sw.len(),
                     swing_duration: mean(sw.iter().map(|s| s.duration())),
                     stance_duration: mean(stances),
@@ -468,9 +472,11 @@ mod tests {
         };
         let support_losses = count(EventKind::SupportLost);
         let load_holds = count(EventKind::LoadHeld);
+        let lost: [bool; 6] = std::array::from_fn(|i| legs[i].lost);
+        let kept = || legs.iter().filter(|l| !l.lost);
         let mut m = GaitMetrics {
             contralateral_phase_error: contralateral_phase_error(&lifts, from),
-            phase_scatter: phase_scatter(&cycles),
+            phase_scatter: phase_scatter(&cycles, &lost),
             targeting_scatter: targeting_scatter(trace, from),
             time_unsupported,
             support_losses,
@@ -478,9 +484,9 @@ mod tests {
             steps_to_recovery: steps_to_recovery(trace, &all_swings, &lifts),
             from,
             to,
-            swing_duration: mean(legs.iter().map(|l| l.swing_duration)),
-            stance_duration: mean(legs.iter().map(|l| l.stance_duration)),
-            period: mean(legs.iter().map(|l| l.period)),
+            swing_duration: mean(kept().map(|l| l.swing_duration)),
+            stance_duration: mean(kept().map(|l| l.stance_duration)),
+            period: mean(kept().map(|l| l.period)),
             legs,
             tcs,
             legs_in_swing,
@@ -550,7 +556,7 @@ mod tests {
 
     /// See [`GaitMetrics::phase_scatter`].
     #[cfg(not(target_arch = "wasm32"))]
-    fn phase_scatter(cycles: &[(f64, [Option<f64>; 6])]) -> f64 {
+    fn phase_scatter(cycles: &[(f64, [Option<f64>; 6])], lost: &[bool; 6]) -> f64 {
         let sd = |i: usize| {
             let (mut s, mut c, mut n) = (0.0, 0.0, 0.0);
             for p in cycles.iter().filter_map(|(_, r)| r[i]) {
@@ -565,7 +571,7 @@ mod tests {
             let r = (f64::sqrt(s * s + c * c) / n).clamp(1e-12, 1.0);
             f64::sqrt(-2.0 * libm::log(r)) / (2.0 * std::f64::consts::PI)
         };
-        mean((0..6).filter(|&i| i != REFERENCE_LEG.index()).map(sd))
+        mean((0..6).filter(|&i| i != REFERENCE_LEG.index() && !lost[i]).map(sd))
     }
 
     /// See [`GaitMetrics::targeting_scatter`].

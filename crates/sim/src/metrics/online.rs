@@ -257,6 +257,7 @@ impl GaitAccumulator {
                 let l = &self.legs[leg.index()];
                 LegMetrics {
                     leg,
+                    lost: self.lost & (1 << leg.index()) != 0,
                     steps: l.swing.n,
                     swing_duration: l.swing.value(),
                     stance_duration: l.stance.value(),
@@ -269,7 +270,7 @@ impl GaitAccumulator {
             .collect();
         let mean_of = |f: fn(&LegMetrics) -> f64| {
             let mut m = Mean::default();
-            legs.iter().for_each(|l| m.add(f(l)));
+            legs.iter().filter(|l| !l.lost).for_each(|l| m.add(f(l)));
             m.value()
         };
         let pooled = |m: &[Mean]| Mean {
@@ -279,7 +280,7 @@ impl GaitAccumulator {
         let tcs = pooled(&self.tcs);
         let mut phase_scatter = Mean::default();
         for (i, l) in self.legs.iter().enumerate() {
-            if i != REFERENCE_LEG.index() {
+            if i != REFERENCE_LEG.index() && self.lost & (1 << i) == 0 {
                 phase_scatter.add(l.phase.circular_sd());
             }
         }
