@@ -24,6 +24,7 @@ const GOLDEN_V1: &[(&str, &str)] = &[
     // to the old preset still open it.
     ("rule1-off", "v1&s=20&off=1"),
     ("no-targeting", "v1&off=4"),
+    ("curve", "v1&turn=4"),
     ("four-legs", "v1&s=30&without=L2+R2"),
     ("rough", "v1&s=30&t=rough:2:12:5"),
 ];
@@ -40,6 +41,7 @@ const GOLDEN: &[(&str, &str)] = &[
     ("fig6", "v2"),
     ("rule1-off", "v2&s=20&off=1"),
     ("no-targeting", "v2&off=4"),
+    ("curve", "v2&turn=4"),
     ("four-legs", "v2&s=30&without=L2+R2"),
     ("rough", "v2&s=30&t=rough:2:12:5"),
 ];

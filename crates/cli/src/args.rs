@@ -48,6 +48,10 @@ pub struct ScenarioArgs {
     /// Walking speed, mm/s (0 to 100: faster, the model's gait breaks down).
     #[arg(long, value_name = "MM_PER_S", value_parser = speed, allow_negative_numbers = true)]
     pub speed: Option<f64>,
+    /// Curvature of the body's path, 1/m: positive turns left, negative right (-10 to 10: a
+    /// circle of 100 mm radius at the most).
+    #[arg(long, value_name = "PER_M", value_parser = turn, allow_negative_numbers = true)]
+    pub turn: Option<f64>,
     /// Simulated time, s (0 to 3600).
     #[arg(long, value_name = "S", value_parser = duration, allow_negative_numbers = true)]
     pub duration: Option<f64>,
@@ -112,6 +116,9 @@ impl ScenarioArgs {
             }
             None => Scenario::default(),
         };
+        if let Some(v) = self.turn {
+            s.turn = v;
+        }
         if let Some(v) = self.speed {
             s.speed = v;
         }
@@ -164,6 +171,10 @@ impl ScenarioArgs {
 /// A number in text within the range of `control`.
 fn within(s: &str, control: &controls::Control) -> Result<f64, String> {
     control.parse(s)
+}
+
+pub fn turn(s: &str) -> Result<f64, String> {
+    within(s, &controls::TURN)
 }
 
 pub fn speed(s: &str) -> Result<f64, String> {

@@ -220,7 +220,9 @@ impl Renderer {
         let split = BESIDE.y * 0.5;
         match &scene.beside {
             None => {
-                self.prepare_ground(0, &scene.terrain, scene.focus.x, (-w, w));
+                // Across, centred on the insect to 50 mm (it leaves y = 0 when it turns).
+                let cy = (scene.focus.y / 50.0).round() * 50.0;
+                self.prepare_ground(0, &scene.terrain, scene.focus.x, (cy - w, cy + w));
                 self.ground[1] = None;
             }
             Some(b) => {

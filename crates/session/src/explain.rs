@@ -163,7 +163,7 @@ impl Session {
                 | Change::Gain { .. }
                 | Change::Load { .. } => (MarkKind::RuleChange, None),
                 Change::Hold { leg, .. } => (MarkKind::Hold, Some(leg)),
-                Change::Speed { .. } => continue,
+                Change::Speed { .. } | Change::Turn { .. } => continue,
             };
             let mark = Mark { t: i.t, kind, leg };
             if !out.contains(&mark) {

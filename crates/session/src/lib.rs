@@ -94,6 +94,10 @@ pub enum Command {
         path: usize,
         gain: f64,
     },
+    /// The curvature of the path from now on, 1/m ([`controls::TURN`]).
+    SetTurn {
+        turn: f64,
+    },
     /// Holds a leg for `duration` s from now.
     Hold {
         leg: LegId,
@@ -273,6 +277,25 @@ impl Session {
         s
     }
 
+    /// The command of a key pressed on the page (outside its inputs): Space plays or pauses,
+    /// → walks one step, `r` restarts; `a` and `d` steer left and right by
+    /// [`controls::TURN_KEY_STEP`], `s` walks straight on. None for any other key.
+    pub fn key_command(&self, key: &str) -> Option<Command> {
+        let turn = self.sim().settings().turn;
+        let steer = |by: f64| Command::SetTurn {
+            turn: controls::TURN.clamp(turn + by),
+        };
+        Some(match key {
+            " " => Command::TogglePlay,
+            "ArrowRight" => Command::Step,
+            "r" => Command::Reset,
+            "a" => steer(controls::TURN_KEY_STEP),
+            "d" => steer(-controls::TURN_KEY_STEP),
+            "s" => Command::SetTurn { turn: 0.0 },
+            _ => return None,
+        })
+    }
+
     /// Does what a user asked.
     pub fn apply(&mut self, command: Command) {
         self.status.clear();
@@ -280,6 +303,7 @@ impl Session {
             match command {
                 // A change to the walk while viewing the past is made at the moment shown.
                 Command::SetSpeed { .. }
+                | Command::SetTurn { .. }
                 | Command::SetRule { .. }
                 | Command::SetLoad { .. }
                 | Command::SetGain { .. }
@@ -296,6 +320,10 @@ impl Session {
             Command::SetSpeed { speed } => {
                 let speed = self.checked(&controls::SPEED, speed);
                 self.intervene(Change::Speed { speed });
+            }
+            Command::SetTurn { turn } => {
+                let turn = self.checked(&controls::TURN, turn);
+                self.intervene(Change::Turn { turn });
             }
             Command::SetRule { path, on } => {
                 if path < PATHS.len() {

@@ -68,9 +68,14 @@ impl BodyParams {
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
 pub struct Pose {
     pub x: f64,
+    /// World y of the body's origin, mm (0 until it turns).
+    pub y: f64,
     pub height: f64,
     pub pitch: f64,
     pub roll: f64,
+    /// Heading, radians from the world x axis, counter-clockwise seen from above (0 until it
+    /// turns).
+    pub yaw: f64,
 }
 
 /// A pose with its trigonometry evaluated once, for many transforms.
@@ -81,26 +86,40 @@ pub struct Frame {
     cp: f64,
     sr: f64,
     cr: f64,
+    sy: f64,
+    cy: f64,
+    /// The body has turned or moved sideways: the heading's rotation and y are applied (on a
+    /// straight walk they are skipped, which leaves every bit as it was without them).
+    turned: bool,
 }
 
 impl Frame {
     pub fn new(pose: Pose) -> Self {
         let (sp, cp) = libm::sincos(pose.pitch);
         let (sr, cr) = libm::sincos(pose.roll);
+        let (sy, cy) = libm::sincos(pose.yaw);
         Frame {
             pose,
             sp,
             cp,
             sr,
             cr,
+            sy,
+            cy,
+            turned: pose.yaw != 0.0 || pose.y != 0.0,
         }
     }
 
     /// The same frame for a pose that differs only in position (x, height): no trigonometry.
     /// Falls back to a new frame when the angles differ.
     pub fn moved_to(&self, pose: Pose) -> Frame {
-        if pose.pitch == self.pose.pitch && pose.roll == self.pose.roll {
-            Frame { pose, ..*self }
+        if pose.pitch == self.pose.pitch && pose.roll == self.pose.roll && pose.yaw == self.pose.yaw
+        {
+            Frame {
+                pose,
+                turned: pose.yaw != 0.0 || pose.y != 0.0,
+                ..*self
+            }
         } else {
             Frame::new(pose)
         }
@@ -110,19 +129,35 @@ impl Frame {
         self.cp
     }
 
-    /// Body frame → world: roll about x, then pitch about y, then translation.
+    /// Body frame → world: roll about x, then pitch about y, then the heading about z, then
+    /// translation.
     pub fn to_world(&self, p: DVec3) -> DVec3 {
         let (y, z) = (p.y * self.cr - p.z * self.sr, p.y * self.sr + p.z * self.cr);
         let (x, z) = (p.x * self.cp - z * self.sp, p.x * self.sp + z * self.cp);
+        if self.turned {
+            let (x, y) = (x * self.cy - y * self.sy, x * self.sy + y * self.cy);
+            return DVec3::new(self.pose.x + x, self.pose.y + y, self.pose.height + z);
+        }
         DVec3::new(self.pose.x + x, y, self.pose.height + z)
     }
 
     /// World → body frame: the inverse of [`Self::to_world`].
     pub fn to_body(&self, w: DVec3) -> DVec3 {
-        let (x, z) = (w.x - self.pose.x, w.z - self.pose.height);
+        let (x, wy) = if self.turned {
+            let (x, y) = (w.x - self.pose.x, w.y - self.pose.y);
+            (x * self.cy + y * self.sy, y * self.cy - x * self.sy)
+        } else {
+            (w.x - self.pose.x, w.y)
+        };
+        let z = w.z - self.pose.height;
         let (x, z) = (x * self.cp + z * self.sp, z * self.cp - x * self.sp);
-        let (y, z) = (w.y * self.cr + z * self.sr, z * self.cr - w.y * self.sr);
+        let (y, z) = (wy * self.cr + z * self.sr, z * self.cr - wy * self.sr);
         DVec3::new(x, y, z)
+    }
+
+    /// The body's long axis in the world, as a unit vector in the ground plane (its heading).
+    pub fn heading(&self) -> (f64, f64) {
+        (self.cy, self.sy)
     }
 
     /// World height of the point (x, 0, 0) of the body's long axis: [`Self::to_world`]'s z,
@@ -410,6 +445,8 @@ mod tests {
     fn frame_round_trip() {
         let f = Frame::new(Pose {
             x: 3.0,
+            y: 0.0,
+            yaw: 0.0,
             height: 9.0,
             pitch: 0.1,
             roll: -0.05,

@@ -107,6 +107,45 @@ pub const SPEED: Control = Control {
     reason: SPEED_LIMIT_REASON,
 };
 
+/// Why turning stops at the tightest curve offered, for messages.
+pub const TURN_LIMIT_REASON: &str = "tighter, at the fastest walk ipsilateral neighbours come \
+    to swing together at times";
+
+/// Curvature of the body's path, 1/m: positive turns left (counter-clockwise seen from above),
+/// negative right, 0 straight; 5, the tightest, is a circle of 200 mm radius (about three body
+/// lengths). The body's origin keeps to the circle; the stance tarsi stand still in the world
+/// while it turns over them, so they move on arcs about the turning centre in the body's frame
+/// ([`crate::Simulation`], stage 1). The range ends where the whole speed range walks
+/// normally (on seeds 1–6: at 6 1/m and 100 mm/s one run in six has ipsilateral neighbours
+/// swinging together; below 100 mm/s curves to about 12 1/m do: docs/model.md).
+pub const TURN: Control = Control {
+    field: "turn",
+    key: "turn",
+    label: "turn",
+    unit: "1/m",
+    range: (-5.0, 5.0),
+    default: 0.0,
+    step: 0.5,
+    reason: TURN_LIMIT_REASON,
+};
+
+/// A curvature in words: "straight", "left, 4 1/m (a circle of 250 mm radius)".
+pub fn turn_text(turn: f64) -> String {
+    if turn == 0.0 || !turn.is_finite() {
+        return "straight".to_string();
+    }
+    let side = if turn > 0.0 { "left" } else { "right" };
+    let radius = 1000.0 / turn.abs();
+    format!(
+        "{side}, {} {} (radius {radius:.0} mm)",
+        turn.abs(),
+        TURN.unit
+    )
+}
+
+/// The step of the steering keys, 1/m: the page's `a` and `d` turn by it.
+pub const TURN_KEY_STEP: f64 = 1.0;
+
 /// Simulated time of a recorded run (the page walks on past it).
 pub const DURATION: Control = Control {
     field: "duration",

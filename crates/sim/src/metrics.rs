@@ -571,7 +571,11 @@ mod tests {
             let r = (f64::sqrt(s * s + c * c) / n).clamp(1e-12, 1.0);
             f64::sqrt(-2.0 * libm::log(r)) / (2.0 * std::f64::consts::PI)
         };
-        mean((0..6).filter(|&i| i != REFERENCE_LEG.index() && !lost[i]).map(sd))
+        mean(
+            (0..6)
+                .filter(|&i| i != REFERENCE_LEG.index() && !lost[i])
+                .map(sd),
+        )
     }
 
     /// See [`GaitMetrics::targeting_scatter`].

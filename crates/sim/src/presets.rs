@@ -233,6 +233,22 @@ pub const PRESETS: &[Preset] = &[
         moment: None,
     },
     Preset {
+        id: "curve",
+        name: "Experiment: walking a curve",
+        caption: "A left curve of 250 mm radius: the stance tarsi stand still while the body turns over them, so in the body's frame they move on arcs about the turning centre; the inner (left) legs make shorter steps than the outer ones at the same step frequency, and the outer legs lift a little earlier in the cycle than on a straight walk.",
+        // 40 mm/s and 4 1/m: the inner steps about 1.2 mm shorter than the outer ones
+        // (tests/turning.rs), well inside the range.
+        scenario: || Scenario {
+            turn: 4.0,
+            ..walk(40.0)
+        },
+        leg: LegId::L2,
+        view: ViewHint::Top,
+        footprints: true,
+        plot: PlotHint::StepPattern,
+        moment: None,
+    },
+    Preset {
         id: "four-legs",
         name: "Experiment: both middle legs lost",
         caption: "L2 and R2 are removed (their rows read \"lost\"): the front and hind leg of each side now coordinate as neighbours, one leg in the air at a time, on each side the hind leg and then the front leg, the two sides half a cycle apart; the body waits for its legs where four cannot carry it on.",

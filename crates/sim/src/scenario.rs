@@ -174,7 +174,8 @@ impl std::str::FromStr for StartPosture {
 /// A live change of the experiment (an intervention). Its text form is the link's
 /// `KEY=VALUE`: `s=80` (speed, mm/s), `off=1,1c` / `on=1c` (rule paths switched off / on from
 /// now on, the others as they are), `g2=0.5` (a rule path's gain), `h=R2:0.5` (hold a leg for
-/// 0.5 s from now), `load=off` / `load=on` (the load condition of lift-off, [`controls::LOAD`]).
+/// 0.5 s from now), `load=off` / `load=on` (the load condition of lift-off, [`controls::LOAD`]),
+/// `turn=5` (the path's curvature, 1/m, [`controls::TURN`]).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(
     tag = "kind",
@@ -195,6 +196,8 @@ pub enum Change {
     Hold { leg: LegId, duration: f64 },
     /// The load condition of lift-off ([`controls::LOAD`]) on or off from now on.
     Load { on: bool },
+    /// The curvature of the body's path from now on, 1/m ([`controls::TURN`]).
+    Turn { turn: f64 },
 }
 
 /// The form [`Change`] is read from (see [`crate::tagged`]).
@@ -209,6 +212,7 @@ struct ChangeJson {
     leg: Option<LegId>,
     duration: Option<f64>,
     on: Option<bool>,
+    turn: Option<f64>,
 }
 
 #[derive(Deserialize)]
@@ -220,6 +224,7 @@ enum ChangeKind {
     Gain,
     Hold,
     Load,
+    Turn,
 }
 
 impl TryFrom<ChangeJson> for Change {
@@ -235,6 +240,7 @@ impl TryFrom<ChangeJson> for Change {
             ("leg", j.leg.is_some()),
             ("duration", j.duration.is_some()),
             ("on", j.on.is_some()),
+            ("turn", j.turn.is_some()),
         ];
         Ok(match j.kind {
             ChangeKind::Speed => {
@@ -275,6 +281,12 @@ impl TryFrom<ChangeJson> for Change {
                     on: need("load", "on", j.on)?,
                 }
             }
+            ChangeKind::Turn => {
+                only("turn", &["turn"], &given)?;
+                Change::Turn {
+                    turn: need("turn", "turn", j.turn)?,
+                }
+            }
         })
     }
 }
@@ -302,6 +314,7 @@ impl std::fmt::Display for Change {
             Change::Load { on } => {
                 write!(f, "{}={}", controls::LOAD.key, controls::Switch::word(on))
             }
+            Change::Turn { turn } => write!(f, "{}={turn}", controls::TURN.key),
         }
     }
 }
@@ -310,7 +323,7 @@ impl std::str::FromStr for Change {
     type Err = String;
 
     fn from_str(text: &str) -> Result<Change, String> {
-        let form = "a change is s=SPEED, off=PATH,…, on=PATH,…, gPATH=GAIN, h=LEG:DURATION or load=on|off (PATH one of 1 1c 2 2c 3 3c 4)";
+        let form = "a change is s=SPEED, turn=CURVATURE, off=PATH,…, on=PATH,…, gPATH=GAIN, h=LEG:DURATION or load=on|off (PATH one of 1 1c 2 2c 3 3c 4)";
         let (key, value) = text.trim().split_once('=').ok_or(form)?;
         let number = |v: &str| {
             v.trim()
@@ -345,6 +358,9 @@ impl std::str::FromStr for Change {
             }
             k if k == controls::LOAD.key => Ok(Change::Load {
                 on: controls::LOAD.parse(value)?,
+            }),
+            k if k == controls::TURN.key => Ok(Change::Turn {
+                turn: number(value)?,
             }),
             k => match k.strip_prefix('g').and_then(path) {
                 Some(path) => Ok(Change::Gain {
@@ -411,6 +427,8 @@ pub struct Scenario {
     pub speed: f64,
     /// Further speeds over time; empty for a constant speed.
     pub speed_schedule: Vec<SpeedPoint>,
+    /// Curvature of the body's path at t = 0, 1/m, positive to the left ([`controls::TURN`]).
+    pub turn: f64,
     /// Simulated time, s.
     pub duration: f64,
     /// Fixed time step, s.
@@ -441,6 +459,7 @@ impl Default for Scenario {
         Scenario {
             speed: controls::SPEED.default,
             speed_schedule: Vec::new(),
+            turn: controls::TURN.default,
             duration: controls::DURATION.default,
             dt: controls::DT.default,
             seed: controls::SEED.default as u64,
@@ -596,6 +615,8 @@ impl Scenario {
         let c = |c: &'static Control| move || c.field.to_string();
         let speed = SPEED.unit_and_reason();
         v(&c(&SPEED), &mut self.speed, SPEED.range, &speed)?;
+        let turn = TURN.unit_and_reason();
+        v(&c(&TURN), &mut self.turn, TURN.range, &turn)?;
         v(
             &c(&DURATION),
             &mut self.duration,
@@ -788,6 +809,10 @@ impl Scenario {
                     HOLD_DURATION.range,
                     HOLD_DURATION.unit,
                 )?,
+                Change::Turn { turn } => {
+                    let unit = TURN.unit_and_reason();
+                    v(&|| format!("timeline[{i}].turn"), turn, TURN.range, &unit)?
+                }
                 Change::Off { .. } | Change::On { .. } | Change::Load { .. } => {}
             }
         }

@@ -403,10 +403,8 @@ impl Simulation {
             steps: s.steps(),
             t: 0.0,
             pose: Pose {
-                x: 0.0,
                 height: h0,
-                pitch: 0.0,
-                roll: 0.0,
+                ..Pose::default()
             },
             legs,
             events: [None; MAX_EVENTS],
@@ -500,6 +498,9 @@ impl Simulation {
                 leg,
                 duration: HOLD_DURATION.clamp(duration),
             },
+            Change::Turn { turn } => Change::Turn {
+                turn: crate::controls::TURN.clamp(turn),
+            },
             other => other,
         };
         let e = Intervention {
@@ -565,6 +566,7 @@ impl Simulation {
                     duration,
                 }),
                 Change::Load { on } => s.step.load_gate.enabled = on,
+                Change::Turn { turn } => s.turn = turn,
             }
         }
     }
@@ -591,6 +593,11 @@ impl Simulation {
     /// The commanded walking speed now.
     pub fn speed(&self) -> f64 {
         self.scenario.speed_at(self.t)
+    }
+
+    /// The commanded curvature of the body's path now, 1/mm (the scenario's `turn` is 1/m).
+    pub fn curvature(&self) -> f64 {
+        self.scenario.turn / 1000.0
     }
 
     /// The speed the body walked at in the last time step, mm/s: the commanded one, or less
@@ -707,9 +714,9 @@ impl Simulation {
             return true;
         }
         let (a, b) = (self.pose, self.margin_pose);
-        let moved = 2.0 * (a.x - b.x).abs()
+        let moved = 2.0 * ((a.x - b.x).abs() + (a.y - b.y).abs())
             + MAX_TILT * (a.height - b.height).abs()
-            + 50.0 * ((a.pitch - b.pitch).abs() + (a.roll - b.roll).abs());
+            + 50.0 * ((a.pitch - b.pitch).abs() + (a.roll - b.roll).abs() + (a.yaw - b.yaw).abs());
         moved >= self.margin.abs() - 1e-9
     }
 
@@ -798,8 +805,18 @@ impl Simulation {
             swinging = (swinging & !(1 << i)) | ((s.swinging as u8) << i);
         }
         self.swinging = swinging;
-        // 2. walk
-        self.pose.x += vb * dt;
+        // 2. walk: along the heading, turning by the curvature commanded (the heading at the
+        // step's middle: the path is then the circle of that curvature to second order).
+        let kappa = self.curvature();
+        if kappa == 0.0 && self.pose.yaw == 0.0 {
+            self.pose.x += vb * dt;
+        } else {
+            let turn = kappa * vb * dt;
+            let (s, c) = libm::sincos(self.pose.yaw + 0.5 * turn);
+            self.pose.x += vb * dt * c;
+            self.pose.y += vb * dt * s;
+            self.pose.yaw += turn;
+        }
         // 3. balance
         self.balance();
         // 4. touch
@@ -866,6 +883,7 @@ impl Simulation {
         if self.stability_margin_unless_above(w + ahead) > w + ahead {
             return v;
         }
+        let ahead = ahead_of(&self.frame.moved_to(self.pose), ahead);
         let (now, next) = margins_on(self.legs.iter(), self.centre_of_mass(), ahead);
         let vb = body::walking_speed(v, now, next, w);
         if vb < v {
@@ -901,6 +919,10 @@ impl Simulation {
         // The load condition of lift-off (`LoadGate`): whether the other stance tarsi carry
         // the body now and over the next return stroke. Evaluated only when the leg would lift.
         // Only a leg in its power stroke on the ground can lift.
+        // The body turns, or has turned (its legs' lateral places then matter); on a straight
+        // walk the lateral terms are left out, which leaves every bit as it was without them.
+        let kappa = self.curvature();
+        let turning = kappa != 0.0 || self.pose.yaw != 0.0;
         let gate = self.scenario.step.load_gate;
         let gated = gate.enabled && self.legs[i].contact && self.legs[i].stroke == Stroke::Power;
         // On fewer than six legs a neighbour held by its load lifts first (`amputation`).
@@ -973,6 +995,19 @@ impl Simulation {
         let vx = leg.filters.velocity(swing_speed, vb);
         let mut next = leg.pos;
         next.x += vx * dt;
+        if turning {
+            if leg.contact {
+                // The body turns over the tarsus, which stands still in the world: in the body
+                // frame it moves about the turning centre (by −ω × p for the turning rate ω).
+                let omega = kappa * vb;
+                next.x += omega * leg.pos.y * dt;
+                next.y -= omega * leg.pos.x * dt;
+            } else {
+                // In the air the leg comes back to its own lateral place, as fast as it swings
+                // forward (the x filter's time constant).
+                next.y += (plan.lateral * leg_id.sign() - leg.pos.y) * gain_x;
+            }
+        }
         if !leg.contact {
             next.z = leg.lift_level + self.scenario.step.swing_height * leg.filters.rz;
             if leg.climb != 0.0 {
@@ -990,6 +1025,10 @@ impl Simulation {
         let mut probe = next;
         if leg.contact && vb != v {
             probe.x = leg.pos.x + leg.filters.velocity(swing_speed, v) * dt;
+            if turning {
+                probe.x += kappa * v * leg.pos.y * dt;
+                probe.y = leg.pos.y - kappa * v * leg.pos.x * dt;
+            }
         }
         if !self.reach[i].within_reach(kin, probe) {
             if leg.contact {
@@ -1226,13 +1265,16 @@ impl Simulation {
         }
         let mut deficit = max(-clearance(front), -clearance(back));
         let cos_pitch = frame.cos_pitch();
-        for edge in terrain.edges().into_iter().flatten() {
+        // The edges cross the body's axis where they cross world x, unless the body is turned
+        // (then it is sampled, as over rough ground).
+        let turned = self.pose.yaw != 0.0;
+        for edge in terrain.edges().into_iter().flatten().filter(|_| !turned) {
             let x = (edge - self.pose.x) / cos_pitch;
             if x > back && x < front {
                 deficit = max(deficit, -clearance(x));
             }
         }
-        if matches!(terrain, Terrain::Rough { .. }) {
+        if turned || matches!(terrain, Terrain::Rough { .. }) {
             const N: usize = 48;
             for k in 1..N {
                 deficit = max(
@@ -1381,13 +1423,27 @@ fn ground_under(terrain: &Terrain, frame: &Frame, p: DVec3) -> f64 {
 /// `ahead` mm further on.
 fn carried(others: [&[LegState]; 2], frame: &Frame, com_x: f64, ahead: f64, margin: f64) -> bool {
     let com = frame.to_world(DVec3::new(com_x, 0.0, 0.0));
-    let (now, later) = margins_on(others[0].iter().chain(others[1]), com, ahead);
+    let (now, later) = margins_on(
+        others[0].iter().chain(others[1]),
+        com,
+        ahead_of(frame, ahead),
+    );
     min(now, later) >= margin
 }
 
+/// `ahead` mm along the body's heading, as a world (x, y) displacement.
+fn ahead_of(frame: &Frame, ahead: f64) -> (f64, f64) {
+    let (c, s) = frame.heading();
+    (ahead * c, ahead * s)
+}
+
 /// The stability margins of the world point `com` in the polygon of the tarsi on the ground of
-/// `legs`, where it is and `ahead` mm further along x.
-fn margins_on<'a>(legs: impl Iterator<Item = &'a LegState>, com: DVec3, ahead: f64) -> (f64, f64) {
+/// `legs`, where it is and moved by `ahead` (world x, y, mm).
+fn margins_on<'a>(
+    legs: impl Iterator<Item = &'a LegState>,
+    com: DVec3,
+    ahead: (f64, f64),
+) -> (f64, f64) {
     let mut stance = [(0.0, 0.0); 6];
     let mut n_stance = 0;
     for l in legs.filter(|l| l.contact) {
@@ -1398,7 +1454,7 @@ fn margins_on<'a>(legs: impl Iterator<Item = &'a LegState>, com: DVec3, ahead: f
     let n = body::convex_hull(&stance[..n_stance], &mut hull);
     (
         body::hull_margin((com.x, com.y), &hull[..n]),
-        body::hull_margin((com.x + ahead, com.y), &hull[..n]),
+        body::hull_margin((com.x + ahead.0, com.y + ahead.1), &hull[..n]),
     )
 }
 

@@ -33,6 +33,9 @@ pub struct Sample {
     /// World x and height of the body's origin, mm.
     pub body_x: f64,
     pub body_z: f64,
+    /// World y of the body's origin, mm, and its heading, radians (both 0 until it turns).
+    pub body_y: f64,
+    pub yaw: f64,
     /// Radians, nose up / left side up positive.
     pub pitch: f64,
     pub roll: f64,
@@ -67,6 +70,8 @@ impl Sample {
             t: sim.t,
             body_x: sim.pose.x,
             body_z: sim.pose.height,
+            body_y: sim.pose.y,
+            yaw: sim.pose.yaw,
             pitch: sim.pose.pitch,
             roll: sim.pose.roll,
             speed: sim.body_speed(),
@@ -100,6 +105,8 @@ impl Sample {
             t: sim.t,
             body_x: 0.0,
             body_z: sim.pose.height,
+            body_y: 0.0,
+            yaw: 0.0,
             pitch: 0.0,
             roll: 0.0,
             speed: sim.body_speed(),
@@ -183,7 +190,8 @@ impl Trace {
     /// The trace as CSV: a header row, then one row per sample. Columns: `t`, `body_x`,
     /// `body_z`, `pitch`, `roll`; for each leg L1 … R3: `_state`, `_contact`, `_x`, `_y`, `_z`
     /// (body frame), `_wx`, `_wy`, `_wz` (world), `_alpha`, `_beta`, `_gamma`, `_thaep`,
-    /// `_thpep`; then `speed` (the body's), `stability_margin`, `supported` (1 or 0); then
+    /// `_thpep`; then `speed` (the body's), `stability_margin`, `supported` (1 or 0), `body_y`
+    /// (world, mm) and `yaw` (the heading, radians; both 0 until the body turns); then
     /// for each leg L1 … R3 and each rule path of [`crate::coordination::PATHS`] its shift, mm:
     /// `L1_shift1`, `L1_shift1c`, … `R3_shift4`. Numbers are written exactly (shortest
     /// round-trip form).
@@ -487,6 +495,8 @@ pub fn columns() -> Vec<(String, Kind)> {
     c.push(("speed".into(), Kind::F64));
     c.push(("stability_margin".into(), Kind::F64));
     c.push(("supported".into(), Kind::Bool));
+    c.push(("body_y".into(), Kind::F64));
+    c.push(("yaw".into(), Kind::F64));
     for leg in LegId::ALL {
         for (key, _) in crate::coordination::PATHS {
             c.push((format!("{leg}_shift{key}"), Kind::F32));
@@ -513,6 +523,8 @@ pub fn cells(s: &Sample, mut f: impl FnMut(Cell)) {
     f(Cell::F64(s.speed));
     f(Cell::F64(s.stability_margin));
     f(Cell::Bool(s.supported));
+    f(Cell::F64(s.body_y));
+    f(Cell::F64(s.yaw));
     for l in &s.legs {
         for v in l.rule_shifts {
             f(Cell::F32(v));
@@ -595,6 +607,11 @@ impl Fnv {
             }
         }
         self.byte(s.supported as u8);
+        // A walk that never turns digests as it did before the body could turn.
+        if s.body_y != 0.0 || s.yaw != 0.0 {
+            self.f64(s.body_y);
+            self.f64(s.yaw);
+        }
     }
 
     fn event(&mut self, e: &StepEvent) {

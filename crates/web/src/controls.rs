@@ -25,8 +25,9 @@ pub const RULES: [(&str, &str); 7] = [
 pub const LOAD: &str = "load";
 
 /// The numeric inputs and their controls.
-const NUMBERS: [(&str, &Control); 6] = [
+const NUMBERS: [(&str, &Control); 7] = [
     ("speed", &controls::SPEED),
+    ("turn", &controls::TURN),
     ("rate", &controls::RATE),
     ("seed", &controls::SEED),
     ("hold-duration", &controls::HOLD_DURATION),
@@ -109,6 +110,9 @@ pub fn command(doc: &Document, session: &Session, id: &str) -> Option<Command> {
         "speed" => Command::SetSpeed {
             speed: value(doc, id),
         },
+        "turn" => Command::SetTurn {
+            turn: value(doc, id),
+        },
         "rate" => Command::SetRate {
             rate: value(doc, id),
         },
@@ -180,6 +184,9 @@ pub fn show(doc: &Document, session: &Session) {
     let speed = session.sim().speed();
     set_number(doc, "speed", speed);
     set_text(doc, "speed-value", &format!("{speed:.0} mm/s"));
+    let turn = session.sim().settings().turn;
+    set_number(doc, "turn", turn);
+    set_text(doc, "turn-value", &controls::turn_text(turn));
     for ((on, gain), p) in RULES.iter().zip(now.coordination.paths()) {
         set_checked(doc, on, p.enabled);
         set_number(doc, gain, p.gain);

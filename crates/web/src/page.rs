@@ -61,6 +61,7 @@ fn wire_controls(app: &Shared) {
         p.command(Command::ToggleSweep)
     });
     on_input(app, "speed", "input");
+    on_input(app, "turn", "input");
     for id in controls::RULES.iter().flat_map(|(on, gain)| [*on, *gain]) {
         on_input(app, id, "change");
     }
@@ -255,14 +256,11 @@ fn wire_keys(app: &Shared, doc: &web_sys::Document) -> Result<(), JsValue> {
             return;
         }
         let mut a = app.borrow_mut();
-        match e.key().as_str() {
-            " " => {
+        if let Some(c) = a.session.key_command(&e.key()) {
+            if e.key() == " " {
                 e.prevent_default();
-                a.command(Command::TogglePlay);
             }
-            "ArrowRight" => a.command(Command::Step),
-            "r" => a.command(Command::Reset),
-            _ => {}
+            a.command(c);
         }
     });
     doc.add_event_listener_with_callback("keydown", keys.as_ref().unchecked_ref())?;
