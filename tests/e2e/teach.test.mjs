@@ -145,6 +145,17 @@ test('texts: the start-and-ground settings say they restart the walk, and do; fi
     assert.equal(await page.locator('#step-pattern text', { hasText: /^lost$/ }).count(), 2);
     await page.selectOption('#without', 'none');
     assert.ok(!(await state()).link.includes('without'), 'all six legs again');
+    // Steering: a turns left by a step, d right, s straight on; the slider and its text follow.
+    await page.evaluate(() => document.activeElement?.blur());
+    await page.keyboard.press('a');
+    await page.keyboard.press('a');
+    await frames(page);
+    assert.match((await state()).link, /at=[\d.]+:turn=2$/);
+    assert.match(await page.textContent('#turn-value'), /^left, 2 1\/m \(radius 500 mm\)$/);
+    assert.equal(await page.inputValue('#turn'), '2');
+    await page.keyboard.press('s');
+    await frames(page);
+    assert.equal(await page.textContent('#turn-value'), 'straight');
 
     await page.selectOption('#preset', 'fig3b');
     // Paused, the metrics at 12 s of the preset's walk.

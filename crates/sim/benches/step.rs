@@ -51,6 +51,31 @@ mod native {
         bencher.bench_local(|| sim.step());
     }
 
+    /// Walking the tightest curve offered (`controls::TURN`'s end).
+    #[divan::bench(args = [40.0, 100.0])]
+    fn step_turning(bencher: divan::Bencher, speed: f64) {
+        let mut sim = walking(speed, Terrain::Flat);
+        let turn = carausius_sim::controls::TURN.range.1;
+        sim.intervene(carausius_sim::Change::Turn { turn });
+        bencher.bench_local(|| sim.step());
+    }
+
+    /// Walking on four legs (both middle legs lost).
+    #[divan::bench]
+    fn step_four_legs(bencher: divan::Bencher) {
+        let s = carausius_sim::Scenario {
+            speed: 40.0,
+            duration: 3600.0,
+            without: "L2+R2".parse().unwrap(),
+            ..carausius_sim::Scenario::default()
+        };
+        let mut sim = carausius_sim::Simulation::new(&s).unwrap();
+        for _ in 0..carausius_sim::bench::SETTLE_STEPS {
+            sim.step();
+        }
+        bencher.bench_local(|| sim.step());
+    }
+
     #[divan::bench]
     fn step_rough(bencher: divan::Bencher) {
         let mut sim = walking(

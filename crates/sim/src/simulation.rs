@@ -927,11 +927,13 @@ impl Simulation {
         let gated = gate.enabled && self.legs[i].contact && self.legs[i].stroke == Stroke::Power;
         // On fewer than six legs a neighbour held by its load lifts first (`amputation`).
         let yields = gated && !self.scenario.without.is_empty();
-        let held_by_load = (0..6).fold(0u8, |m, k| {
-            let l = &self.legs[k];
-            m | (((k != i && l.load_held && l.contact) as u8) << k)
-        });
-        let neighbour_held = yields && self.neighbours.all(i) & held_by_load != 0;
+        let neighbour_held = yields && {
+            let held_by_load = (0..6).fold(0u8, |m, k| {
+                let l = &self.legs[k];
+                m | (((k != i && l.load_held && l.contact) as u8) << k)
+            });
+            self.neighbours.all(i) & held_by_load != 0
+        };
         let com_x = self.scenario.body.centre_of_mass_x;
         // This leg, and the others as they stand in this step (read only when it would lift).
         let (before, rest) = self.legs.split_at_mut(i);
