@@ -317,11 +317,17 @@ fn write_figures(
 ) -> Result<(), Failure> {
     std::fs::create_dir_all(dir)
         .map_err(|e| Failure::Io(format!("cannot create {}: {e}", dir.display())))?;
-    let caption = format!(
+    let mut caption = format!(
         "{} mm/s, {} terrain",
         scenario.speed,
         scenario.terrain.name()
     );
+    if scenario.turn != 0.0 {
+        caption += &format!(", {}", carausius_sim::controls::turn_text(scenario.turn));
+    }
+    if !scenario.without.is_empty() {
+        caption += &format!(", {}", scenario.without.label());
+    }
     let figures = [
         (
             "step_pattern.svg",
