@@ -507,6 +507,7 @@ fn fields(s: &mut Scenario, visit: &mut dyn FnMut(&str, Field<'_>)) {
     use Field::Number as N;
     for (name, v) in [
         ("speed", &mut s.speed),
+        ("turn", &mut s.turn),
         ("duration", &mut s.duration),
         ("dt", &mut s.dt),
         ("variability", &mut s.variability),
