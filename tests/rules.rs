@@ -1,4 +1,4 @@
-//! Each rule matters (MODEL.md section 3, "Legs are not identical clocks"): with the legs'
+//! Each rule matters: with the legs'
 //! step-to-step variability, switching one rule path off (all others on) degrades the
 //! coordination within 20 s of walking from the default start, each in its own measure, at
 //! two speeds over 20 seeds. The measure of each path (also in the README):

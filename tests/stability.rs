@@ -1,4 +1,4 @@
-//! Vertical and static stability (paper, section 3; MODEL.md section 6): on flat ground the
+//! Vertical and static stability (paper, section 3): on flat ground the
 //! body keeps a safe height, and once walking the centre of mass projects inside the polygon
 //! of the tarsi on the ground at every time step, at every speed of the range. Where support
 //! is lost anyway, the trace and the metrics say so.

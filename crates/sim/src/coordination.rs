@@ -152,7 +152,7 @@ pub struct Signal {
 
 /// Parameters of the coordination rules.
 ///
-/// Starting point: the forms and magnitudes of public Walknet code (MODEL.md section 3). Its
+/// Starting point: the forms and magnitudes of public Walknet code (Cruse et al. 1998). Its
 /// times suit slower walking than the range here, whose fastest power strokes last under
 /// 0.2 s, so ours are shorter. The values were then chosen by a random search followed by a
 /// local refinement (with the step plans of [`crate::step_generator::StepParams`] and the
@@ -183,7 +183,7 @@ pub struct Signal {
 ///   linearly to 0.29 at 80 mm/s (`fast_speed`) and staying there, so that the caudal leg lifts about one
 ///   return stroke before its rostral neighbour at every speed. Contralateral onset at 0:
 ///   the drive grows with the sender's progress over its whole power stroke, the graded form
-///   of rule 3 (Dean 1991b; MODEL.md section 3: the further back the neighbour in its power
+///   of rule 3 (Dean 1991b: the further back the neighbour in its power
 ///   stroke, the earlier this leg lifts) without a threshold. It was 0.14, from the first
 ///   random search, before progress came to be measured over the sender's actual stance, and
 ///   was not chosen again then. With 0.14 some starts held the two sides in another phase for

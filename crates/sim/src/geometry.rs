@@ -1,7 +1,7 @@
 //! Leg geometry: the natural proportions of *Carausius morosus*, the tilted α axis, closed-form
 //! inverse and forward kinematics, joint limits and reach.
 //!
-//! Frames (MODEL.md): body frame x forward along the long axis, y to the left, z up, origin at
+//! Frames: body frame x forward along the long axis, y to the left, z up, origin at
 //! the midpoint between the two middle-leg insertions. Millimetres and radians throughout.
 //!
 //! ## The joints and our convention for the α axis
@@ -208,7 +208,7 @@ impl BodyMorphology {
     }
 }
 
-/// The insect's geometry: the literature table of MODEL.md section 1.
+/// The insect's geometry, from the literature (sources below).
 ///
 /// Sources: segment lengths and insertions from the measured morphology of one adult
 /// *Carausius morosus* (Dürr lab motion-capture data); α-axis mounting (φ, ψ, χ) from the

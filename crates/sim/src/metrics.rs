@@ -1,4 +1,4 @@
-//! Gait measures that do not depend on the eye (MODEL.md section 6): step events per leg, swing
+//! Gait measures that do not depend on the eye: step events per leg, swing
 //! and stance durations, the phase of each leg relative to a reference leg, how many legs swing
 //! at once, the tripod coordination strength and the static stability margin.
 //!

@@ -1,4 +1,4 @@
-//! The scenario: everything that determines a run (MODEL.md section 5). A URL, a preset, a
+//! The scenario: everything that determines a run. A URL, a preset, a
 //! test and a CLI invocation all describe one of these; the same scenario gives the same run,
 //! bit for bit, on every platform.
 
@@ -477,6 +477,10 @@ impl Default for Scenario {
     }
 }
 
+/// Simulated time a run fingerprint covers, s: the first seconds of a run, or the seconds
+/// after its last intervention (see [`Scenario::fingerprint_time`]).
+pub const FINGERPRINT_TIME: f64 = 10.0;
+
 /// Limits of the values a scenario may hold (see [`controls`]). Outside them the model is not
 /// meant to work (or a run would take unreasonably long); `validate` names the field and the
 /// range.
@@ -589,10 +593,8 @@ impl Scenario {
     /// Simulated time the run fingerprint covers, s: the first [`FINGERPRINT_TIME`] seconds
     /// (at most the duration), or up to [`FINGERPRINT_TIME`] after the last intervention, so
     /// that every change shows in it.
-    ///
-    /// [`FINGERPRINT_TIME`]: crate::trace::FINGERPRINT_TIME
     pub fn fingerprint_time(&self) -> f64 {
-        let after = crate::trace::FINGERPRINT_TIME;
+        let after = FINGERPRINT_TIME;
         match self.timeline.last() {
             Some(last) => last.t + after,
             None => self.duration.min(after),

@@ -63,7 +63,7 @@ impl StepPlan {
 /// Parameters of the step generators.
 ///
 /// The paper gives the form of the controller, not its constants; ours are chosen so that the
-/// results of MODEL.md section 6 come out of the dynamics:
+/// paper's results (the README's "What the tests show") come out of the dynamics:
 /// - Step plans: tarsus planes 13–15 mm from the midline and 16 mm steps (Cruse 1976b:
 ///   middle-leg steps about 15–20 mm). Front legs step ahead of their insertion, middle legs
 ///   mostly behind theirs and hind legs well behind theirs, as in the walking animal, whose
@@ -78,7 +78,7 @@ impl StepPlan {
 /// - τx = 12 ms, τz = 14 ms: the turning points fall a millimetre or so beyond the thresholds
 ///   and the velocity reference crosses zero just above the ground, as in Fig. 2b.
 /// - Swing height 5 mm above the lift-off level: clears the 4 mm obstacle of Fig. 5.
-/// - Variability (MODEL.md section 3, "Legs are not identical clocks"): in the walking animal
+/// - Variability (legs are not identical clocks): in the walking animal
 ///   PEP and AEP scatter from step to step by a few millimetres, the AEP less than the PEP,
 ///   since targeting places each touchdown near the rostral leg's tarsus (Cruse 1976b, 1979;
 ///   Dean & Wendler 1983; Dürr 2005). Part of that measured scatter is the coordination's own

@@ -134,9 +134,7 @@ pub struct Trace {
     pub events: Vec<StepEvent>,
 }
 
-/// Simulated time a run fingerprint covers, s: the first seconds of a run, or the seconds
-/// after its last intervention (see [`Scenario::fingerprint_time`]).
-pub const FINGERPRINT_TIME: f64 = 10.0;
+pub use crate::scenario::FINGERPRINT_TIME;
 
 /// Time between the samples a fingerprint digests, s.
 const FINGERPRINT_SAMPLE: f64 = 0.01;
