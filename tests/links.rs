@@ -2,6 +2,7 @@
 //! any string never panics and always gives a valid scenario; the golden links of every preset
 //! keep decoding to the same scenario.
 
+use carausius_sim::controls::TURN;
 use carausius_sim::link::{decode, encode};
 use carausius_sim::presets::{self, PRESETS};
 use carausius_sim::scenario::SPEED_RANGE;
@@ -162,6 +163,7 @@ fn experiment() -> impl Strategy<Value = Scenario> {
             leg: LegId::from_index(l),
             duration
         }),
+        finite(TURN.range.0, TURN.range.1).prop_map(|turn| Change::Turn { turn }),
     ];
     (
         scenario(),
@@ -208,8 +210,12 @@ proptest! {
     ) {
         let d = decode(&format!("v2&{key}={value}"));
         prop_assert!(d.scenario.validate().is_ok());
-        if d.scenario == Scenario::default() && !d.warnings.is_empty() {
-            prop_assert!(d.warnings.iter().any(|w| w.contains(key) || w.contains("default walk")), "{:?}", d.warnings);
+        // Every warning names the key it is about, or the field it clamped ("FIELD must be
+        // …: clamped to …"), or says the default walk was opened.
+        for w in &d.warnings {
+            let clamped = w.contains(" must be ") && w.contains("clamped");
+            prop_assert!(w.contains(key) || clamped || w.contains("default walk"), "{}={}: {:?}", key, value, d.warnings);
         }
+
     }
 }

@@ -237,6 +237,7 @@ test('the load switch: next to the rules, reached by keyboard, a live change the
   const { browser, page, errors, state, runTo, pause } = await open('webgl', '', '#v2&s=20&off=1');
   try {
     assert.equal(await page.isChecked('#load'), true, 'on by default');
+    // The switch's name comes from its one home (controls::LOAD); index.html ships none.
     assert.equal(await page.textContent('#load-name'), 'load holds lift-off');
     assert.match(await page.getAttribute('#load-label', 'title'), /an addition to the 1992 paper/);
     await pause();

@@ -161,7 +161,9 @@ fn the_windows_stay_bounded_over_a_long_walk() {
 }
 
 #[test]
-fn the_page_sweep_measures_what_the_cli_sweep_measures() {
+/// The page's sweep, spread over frames, gives each point the figures of `sim::sweep::SweepRun`,
+/// the run the CLI's and Python's sweeps make of each grid point (`carausius_batch`).
+fn the_page_sweep_measures_what_a_grid_point_of_the_cli_sweep_measures() {
     let mut s = Session::new();
     s.apply(Command::ApplyPreset { id: "fig3b".into() });
     s.apply(Command::ToggleSweep);
