@@ -13,7 +13,6 @@ use carausius_sim::coordination::NeighbourGraph;
 use carausius_sim::{EventKind, GaitMetrics, LegId, Scenario, Simulation, Trace};
 use carausius_tests::*;
 
-const SPEEDS: [f64; 10] = [10.0, 20.0, 30.0, 40.0, 50.0, 60.0, 70.0, 80.0, 90.0, 100.0];
 const SEEDS: std::ops::Range<u64> = 200..208;
 /// The measures start once the start's first steps are over, s.
 const SETTLE: f64 = 5.0;
@@ -75,7 +74,7 @@ fn with_one_or_both_middle_legs_lost_the_insect_walks_on_supported() {
         let (mut worst_margin, mut lowest, mut slowest, mut evenest) =
             (f64::MAX, 1.0f64, 1.0f64, 1.0f64);
         let (mut together_runs, mut names) = (0, std::collections::BTreeMap::new());
-        for v in SPEEDS {
+        for v in EVERY_10_MM_S {
             for seed in SEEDS {
                 let s = without(lost, v, seed);
                 let trace = record(&s);
@@ -106,7 +105,7 @@ fn with_one_or_both_middle_legs_lost_the_insect_walks_on_supported() {
                 }
             }
         }
-        let runs = SPEEDS.len() * SEEDS.count();
+        let runs = EVERY_10_MM_S.len() * SEEDS.count();
         if together_runs * 20 > runs {
             failures.push(format!(
                 "without {lost}: neighbours together in {together_runs} of {runs} runs"

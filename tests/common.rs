@@ -6,6 +6,9 @@ use carausius_sim::{EventKind, GaitMetrics, LegId, Scenario, Trace};
 /// Trace sample interval of the tests, s.
 pub const SAMPLE: f64 = 0.005;
 
+/// Every 10 mm/s of the speed range the page offers (`controls::SPEED`, 0 is standing).
+pub const EVERY_10_MM_S: [f64; 10] = [10.0, 20.0, 30.0, 40.0, 50.0, 60.0, 70.0, 80.0, 90.0, 100.0];
+
 /// A default straight walk at `speed` for `duration` s.
 pub fn walk(speed: f64, duration: f64) -> Scenario {
     Scenario {

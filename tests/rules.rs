@@ -14,25 +14,13 @@
 //!
 //! Rule 1's contralateral path `1c` is off by default and not part of this.
 //!
-//! Rule 1's measure was ipsilateral overlaps until the load condition of lift-off
-//! (`LoadGate`) came: it stops most of them (seeds 3000–3019, rule 1 off, 20 s: 3 overlaps
-//! at 20 mm/s, none at 80), and the legs are held by their load instead (324 and 1,637 load
-//! holds against none with rule 1 on; picked on those seeds). Without the load condition too
-//! (`without_rule_1_and_the_load_condition_…`) the neighbours swing together.
-//!
-//! The measures and speeds were picked on seeds 3000–3019 (where each path's switch-off shows
-//! most); the test runs seeds 0–19. Rule 3's measure is the exception: worst margin, picked
-//! on 3000–3019, did not hold on seeds 0–19 (worse in 14 of 20), and phase scatter was then
-//! chosen with 0–19 in view. Since contralateral rule 2's delay grows at slow walking (see
-//! `Coordination`), the two sides alternate and rule 3 off no longer lets the phases scatter
-//! (seeds 3000–3019 at 20 mm/s: worse in 8 of 20), but the touchdowns then scatter (worse in
-//! 19 of 20 at 20 mm/s, 20 of 20 at 30 mm/s, 1.9 and 1.4 mm against 0.9 and 1.0 mm), and the
-//! worst margin falls at 10 mm/s (1.4 against 3.7 mm, 18 of 20), both picked on 3000–3019.
-//! On seeds 600–619 the touchdowns at 30 mm/s were worse in 20 of 20 but by a fifth only
-//! (1.20 against 0.99 mm), so the second speed became 10 mm/s (3.8 against 1.7 mm, 20 of 20
-//! on 3000–3019), and rule 3 is tested on seeds 700–719, which no choice has seen. "Degrades": worse than with all rules on, same seed, in
-//! at least 15 of the 20 seeds, and on average by at least a quarter (the margin: at least
-//! 1 mm lower).
+//! Rule 1's measure is the load holds: the load condition of lift-off stops most of the
+//! overlaps that rule 1 would (without the load condition too the neighbours swing together:
+//! `without_rule_1_and_the_load_condition_…`). The measures and speeds were picked on seeds
+//! 3000–3019 and rule 3's on 600–619 (docs/tuning.md says how); the test runs seeds 0–19,
+//! and rule 3 on 700–719, which no choice has seen. "Degrades": worse than with all rules
+//! on, same seed, in at least 15 of the 20 seeds, and on average by at least a quarter (the
+//! margin: at least 1 mm lower).
 
 use carausius_sim::{GaitMetrics, Scenario, Trace};
 use carausius_tests::*;

@@ -11,7 +11,6 @@ use carausius_sim::{GaitMetrics, LegId, Scenario, Simulation, StartPosture};
 use carausius_tests::*;
 
 const CURVATURES: [f64; 10] = [-5.0, -4.0, -3.0, -2.0, -1.0, 1.0, 2.0, 3.0, 4.0, 5.0];
-const SPEEDS: [f64; 10] = [10.0, 20.0, 30.0, 40.0, 50.0, 60.0, 70.0, 80.0, 90.0, 100.0];
 const SEEDS: std::ops::Range<u64> = 300..304;
 const SETTLE: f64 = 5.0;
 
@@ -62,7 +61,7 @@ fn the_insect_walks_curves_over_the_whole_range() {
     let (mut runs, mut shorter_inside) = (0, 0);
     let mut worst_ratio = 0.0f64;
     let mut added = 0.0f64;
-    for v in SPEEDS {
+    for v in EVERY_10_MM_S {
         for seed in SEEDS {
             let straight = sideways_slip(&record(&curve(0.0, v, seed)));
             for turn in CURVATURES {

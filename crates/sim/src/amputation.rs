@@ -5,30 +5,22 @@
 //! receives none. What the rules do across the gap is this module's choice, each with its
 //! source:
 //! - **Ipsilateral, across a lost middle leg**: the front and the hind leg of that side become
-//!   neighbours, rules 1, 2 and 3 acting between them as between adjacent legs. After a middle
-//!   leg is removed, the front and hind legs of that side of the stick insect step in a
-//!   back-to-front sequence with each other, as adjacent legs do (Wendler 1966; Graham 1977):
-//!   the coordinating influences pass the stump.
+//!   neighbours for rules 1, 2 and 3, as the front and hind legs of the stick insect step in a
+//!   back-to-front sequence after a middle leg is removed (Wendler 1966; Graham 1977).
 //! - **Rule 4 (targeting) is not bridged**: the hind leg cannot reach where the front leg
 //!   stands, and a hind leg aimed at it would only meet its own reach.
 //! - **A lost front or hind leg** leaves its ipsilateral neighbour at the end of the chain:
 //!   it hears no leg ahead (or behind) of it, as the front and hind legs of the intact insect.
 //! - **Contralaterally** the lost leg's partner loses its contralateral paths (the paper's
-//!   contralateral influences join the two legs of one segment only); it is held in its rhythm
-//!   by its ipsilateral neighbours.
-//!
+//!   contralateral influences join the two legs of one segment only).
 //! - **The legs beside the gap reach into it** ([`Lost::widen`], [`GAP_REACH`]): the front leg
 //!   ends its power stroke further back and the hind leg begins it further forward, so that the
 //!   four legs' polygon still holds the centre of mass when a leg swings.
-//!
-//! - **A leg held by its load lifts first** (`Simulation::step_leg`): with the load condition,
-//!   a leg that has reached its thPEP does not lift while a neighbour is held by its load (it
-//!   reached its own thPEP, but the others could not carry the body without it). Without this
-//!   priority two legs of a four-legged insect can hold each other for many steps: the one
-//!   that cannot lift drives its contralateral partner's early lift-off by rule 3, which keeps
-//!   the polygon from ever letting it go. Only on fewer than six legs: the six-legged insect
-//!   needs it nowhere, and after a hold it made three of the 1,344 holds of
-//!   `tests/waiting.rs` lose support for 35 ms.
+//! - **A leg held by its load lifts first** (`Simulation::step_leg`, on fewer than six legs):
+//!   with the load condition, a leg past its thPEP does not lift while a neighbour is held by
+//!   its load, nor until that neighbour has landed; otherwise two legs of a four-legged insect
+//!   can hold each other for many steps (docs/model.md, "A leg lost", has the figures and why
+//!   not on six legs).
 //!
 //! The product offers what the model walks on: one middle leg, or both (the four-legged
 //! insect). A front or a hind leg is not offered ([`Lost::END_REASON`]; docs/model.md, "A leg

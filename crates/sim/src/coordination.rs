@@ -152,57 +152,22 @@ pub struct Signal {
 
 /// Parameters of the coordination rules.
 ///
-/// Starting point: the forms and magnitudes of public Walknet code (Cruse et al. 1998). Its
-/// times suit slower walking than the range here, whose fastest power strokes last under
-/// 0.2 s, so ours are shorter. The values were then chosen by a random search followed by a
-/// local refinement (with the step plans of [`crate::step_generator::StepParams`] and the
-/// animal's variability) that scored ipsilateral neighbours swinging together, time without
-/// static support, the worst stability margin and, at the top speed, a TCS below 0.75, over
-/// 10–100 mm/s from the default start with the seeds 1000–1002, and failures to recover
-/// from random starts at 60–100 mm/s with the seeds 2000–2007, only. The tests use other
-/// seeds (0–149 and the scenario default 1), which the search never saw.
-/// Each value, and how it compares with Walknet's:
-/// - rule 1: −1.35 L while the sender swings (Walknet −0.7 L: more than a full step length
-///   makes the inhibition absolute), decaying over 9 ms after its touchdown; the
+/// Walknet's forms and magnitudes (Cruse et al. 1998), with shorter times for this speed
+/// range, chosen by a random search and a local refinement on seeds the tests never use
+/// (docs/tuning.md has the search, the values tried and each value against Walknet's):
+/// - rule 1: −1.35 L while the sender swings, decaying over 9 ms after its touchdown; the
 ///   contralateral path (not the paper's, off by default) −1.0 L;
-/// - rule 2: +0.29 L ipsilateral (Walknet +0.5 L), +0.17 L contralateral (Walknet +0.14 L),
-///   for 94 ms from 22 ms after the sender's touchdown (Walknet's pulse comes later, suiting
-///   its slower walking). The contralateral pulse comes later at slower walking: its delay
-///   grows by `rule2_contra_lag` = 8 mm over the walking speed, less its value at
-///   `rule2_contra_from` (22 ms at 100 mm/s, 0.1 s at 50, 0.34 s at 20, 0.74 s at 10 mm/s), so that
-///   it falls at about the same point of the sender's stance at every speed, as Walknet's
-///   0.27 s does at its slow walking. With the fixed delay the pulse came so soon after the
-///   sender's touchdown at slow walking that it made the receiver lift right after the
-///   sender's return stroke: a second contralateral pattern (R1 at 0.17–0.2 of L1's cycle,
-///   against the animal's alternation, Cruse 1990), and random starts settled into either.
-///   The lag was chosen on the recovery from random starts with seeds 4000–4059 (tried:
-///   5–12 mm, and the delay as lag/v alone; 8 mm was best at 15–100 mm/s together);
-/// - rule 3, graded: up to +1.24 L ipsilateral at the sender's thPEP (Walknet +0.4 L as a
-///   step; the ramp gives about half of its gain on average), up to +0.37 L contralateral
-///   (Walknet +0.3 L). Ipsilateral onset at 0.6 of the sender's stance at rest, falling
-///   linearly to 0.29 at 80 mm/s (`fast_speed`) and staying there, so that the caudal leg lifts about one
-///   return stroke before its rostral neighbour at every speed. Contralateral onset at 0:
-///   the drive grows with the sender's progress over its whole power stroke, the graded form
-///   of rule 3 (Dean 1991b: the further back the neighbour in its power
-///   stroke, the earlier this leg lifts) without a threshold. It was 0.14, from the first
-///   random search, before progress came to be measured over the sender's actual stance, and
-///   was not chosen again then. With 0.14 some starts held the two sides in another phase for
-///   a few periods (the whole right side 0.11–0.29 of a cycle off the default pattern); with
-///   0 one start of 4,800 did on the tuning seeds. Chosen on the recovery from random and
-///   contralateral-equal starts at every 5 mm/s, seeds 12000–12059, 13000–13059, 14000–14059
-///   (3,600 starts; starts not back to the default pattern in the window, abnormal ones, and
-///   the latest, in periods): 0.14: 30, none, 10; 0.07: 20, none, 4; 0: 12, none, 3; 0.3: 55;
-///   0.5: 325; and on 15000–15059 (1,200 more): 0.14: 7 and one lasting abnormal; 0: 3, none,
-///   5. Also tried with onset 0, and rejected: contralateral gain 0.30 (19 late) and 0.45 (21,
-///   and 4 abnormal), contralateral rule 2's gain 0.25 (12 late, 1 abnormal). The settled gait
-///   hardly moves (10–100 mm/s, seeds 12000–12009, from 8 s): phases within 0.01, TCS the
-///   same, stance 3 % shorter at 10 mm/s and 1–2 % at 20–100 mm/s (contralateral rule 3 acts
-///   earlier in the sender's stance), swing 1–2 % shorter; the worst margin from the default
-///   start 0.1–0.4 mm lower at 8 of 10 speeds, from random starts within 0.8 mm either way.
-///   Both ends of the ipsilateral onset were chosen after progress came to be measured over
-///   the sender's actual stance ([`stance_progress`]), on the recovery from arbitrary starts
-///   (seeds 4000–4059, 5000–5059 and 6000–6059, every 5 mm/s) and the support from the
-///   default start (seeds 4000–4019 and 5000–5019): slow onset tried 0.4–0.7 (0.6 and 0.65
+/// - rule 2: +0.29 L ipsilateral, +0.17 L contralateral, for 94 ms from 22 ms after the
+///   sender's touchdown; the contralateral pulse comes later at slower walking (its delay
+///   grows by `rule2_contra_lag` over the walking speed, less its value at
+///   `rule2_contra_from`), so that it falls at about the same point of the sender's stance
+///   at every speed;
+/// - rule 3, graded: up to +1.24 L ipsilateral at the sender's thPEP, from an onset at 0.6 of
+///   the sender's stance at rest falling linearly to 0.29 at `fast_speed` (the caudal leg
+///   then lifts about one return stroke before its rostral neighbour at every speed); up to
+///   +0.37 L contralateral, growing over the sender's whole power stroke (onset 0);
+/// - rule 4: the receiver's thAEP moves by 0.27 of the sender's displacement from its thPEP,
+///   limited to ±L/4.
 ///   best; at 0.4 no start kept one step pattern at 5 mm/s), the speed where it reaches
 ///   0.29 tried at 40, 50, 60, 70 and 100 mm/s (at 100, as before, ipsilateral neighbours
 ///   swung together after some starts at 35–65 mm/s; 60 had the fewest abnormal starts,

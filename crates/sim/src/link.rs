@@ -8,7 +8,7 @@
 //! | key | field | example |
 //! | --- | --- | --- |
 //! | `s`, `sp` | walking speed, mm/s; speed schedule, `T:V` points | `s=100`, `sp=10:80,20:20` |
-//! | `turn` | curvature of the path, 1/m, positive to the left ([`controls::TURN`]) | `turn=5`, `turn=-2.5` |
+//! | `turn` (by its path) | curvature of the path, 1/m, positive to the left ([`controls::TURN`]) | `turn=5`, `turn=-2.5` |
 //! | `d`, `dt`, `seed` | duration and time step, s; seed | `d=60`, `seed=3` |
 //! | `t` | terrain | `t=obstacle:60:20:4`, `t=hole:80:40:3`, `t=rough:2:12:5` |
 //! | `st` | start posture | `st=random`, `st=contralateral-equal`, `st=x:30,2,-12,25,6,-20` |
@@ -55,10 +55,9 @@ pub struct Decoded {
 }
 
 /// Fields with their own short key, not written by path.
-const SHORT: [&str; 11] = [
+const SHORT: [&str; 10] = [
     "timeline",
     "speed",
-    "turn",
     "speed_schedule",
     "duration",
     "dt",
@@ -145,9 +144,6 @@ pub fn encode(s: &Scenario) -> String {
             .map(|p| format!("{}:{}", num(p.t), num(p.speed)))
             .collect();
         parts.push(format!("sp={}", pts.join(",")));
-    }
-    if s.turn != d.turn {
-        parts.push(format!("{}={}", controls::TURN.key, num(s.turn)));
     }
     if s.duration != d.duration {
         parts.push(format!("d={}", num(s.duration)));
@@ -308,10 +304,6 @@ pub fn decode(link: &str) -> Decoded {
             },
             "dt" => match value.parse::<f64>() {
                 Ok(v) if v.is_finite() => s.dt = v,
-                _ => warnings.push(bad("not a number")),
-            },
-            k if k == controls::TURN.key => match value.parse::<f64>() {
-                Ok(v) if v.is_finite() => s.turn = v,
                 _ => warnings.push(bad("not a number")),
             },
             "seed" => match value.parse::<u64>() {

@@ -883,7 +883,7 @@ impl Simulation {
         if self.stability_margin_unless_above(w + ahead) > w + ahead {
             return v;
         }
-        let ahead = ahead_of(&self.frame.moved_to(self.pose), ahead);
+        let ahead = ahead_of(&self.frame(), ahead);
         let (now, next) = margins_on(self.legs.iter(), self.centre_of_mass(), ahead);
         let vb = body::walking_speed(v, now, next, w);
         if vb < v {
@@ -919,21 +919,15 @@ impl Simulation {
         // The load condition of lift-off (`LoadGate`): whether the other stance tarsi carry
         // the body now and over the next return stroke. Evaluated only when the leg would lift.
         // Only a leg in its power stroke on the ground can lift.
-        // The body turns, or has turned (its legs' lateral places then matter); on a straight
-        // walk the lateral terms are left out, which leaves every bit as it was without them.
-        let kappa = self.curvature();
-        let turning = kappa != 0.0 || self.pose.yaw != 0.0;
         let gate = self.scenario.step.load_gate;
         let gated = gate.enabled && self.legs[i].contact && self.legs[i].stroke == Stroke::Power;
         // On fewer than six legs a neighbour held by its load lifts first (`amputation`).
         let yields = gated && !self.scenario.without.is_empty();
-        let neighbour_held = yields && {
-            let held_by_load = (0..6).fold(0u8, |m, k| {
-                let l = &self.legs[k];
-                m | (((k != i && l.load_held && l.contact) as u8) << k)
-            });
-            self.neighbours.all(i) & held_by_load != 0
-        };
+        let neighbours = self.neighbours.all(i);
+        // The body turns, or has turned (its legs' lateral places then matter); on a straight
+        // walk the lateral terms are left out, which leaves every bit as it was without them.
+        let kappa = self.curvature();
+        let turning = kappa != 0.0 || self.pose.yaw != 0.0;
         let com_x = self.scenario.body.centre_of_mass_x;
         // This leg, and the others as they stand in this step (read only when it would lift).
         let (before, rest) = self.legs.split_at_mut(i);
@@ -943,8 +937,7 @@ impl Simulation {
         let swing_speed = self.scenario.step.swing_speed;
         let (gain_x, gain_z) = (self.gain_x, self.gain_z);
         let dt = self.scenario.dt;
-        let neighbour_swinging = self.neighbours.all(i) & swinging != 0;
-
+        let neighbour_swinging = neighbours & swinging != 0;
         let kin = &self.kinematics[i];
         // Events of this leg in this step, with the tarsus position at the moment they happen.
         let LegEvents {
@@ -975,7 +968,13 @@ impl Simulation {
         match leg.stroke {
             Stroke::Power if leg.pos.x <= pep => {
                 let frame = self.frame.moved_to(self.pose);
-                if yields && (neighbour_held || (leg.yielded && neighbour_swinging)) {
+                // A neighbour held by its load, asked only here, where the leg would lift.
+                let neighbour_held = || {
+                    let after = others[1].iter().enumerate().map(|(k, l)| (k + i + 1, l));
+                    (others[0].iter().enumerate().chain(after))
+                        .any(|(k, l)| neighbours & (1 << k) != 0 && l.load_held && l.contact)
+                };
+                if yields && ((leg.yielded && neighbour_swinging) || neighbour_held()) {
                     // A neighbour held by its load lifts first, and lands, while this leg stays
                     // on the ground.
                     leg.yielded = true;

@@ -68,10 +68,8 @@ impl StepPlan {
 ///   middle-leg steps about 15–20 mm). Front legs step ahead of their insertion, middle legs
 ///   mostly behind theirs and hind legs well behind theirs, as in the walking animal, whose
 ///   hind legs reach far back under the abdomen: this places the support polygon around the
-///   centre of mass, which lies between the middle and hind coxae ([`crate::body`]). Placed
-///   further forward (as the plans were before: around each insertion) the centre of mass
-///   leaves the polygon whenever a hind leg swings with its contralateral partner near its
-///   AEP; the smallest margin fell below zero from 50 mm/s on.
+///   centre of mass, which lies between the middle and hind coxae ([`crate::body`]; why:
+///   docs/tuning.md).
 /// - Swing speed 300 mm/s: with the filters this gives return strokes of about 0.07–0.1 s,
 ///   nearly independent of walking speed, as Graham (1972) found (swing duration about
 ///   constant, stance duration falling with speed).
@@ -87,11 +85,9 @@ impl StepPlan {
 ///   every step, and a fixed offset of each leg's thPEP with a standard deviation of 0.5 mm
 ///   (left and right legs, and individuals, differ: Cruse 1976b), which gives each leg its own
 ///   step length and so its own free period. All are scaled by
-///   [`crate::Scenario::variability`]. A deviation: with the rules the model's PEP then
-///   scatters by 0.3–0.7 mm (s.d., per leg) at 20–40 mm/s and 0.8–1.3 mm at 80 mm/s, its AEP
-///   by about 0.5 mm: less than the animal's few millimetres. At twice these values the tuned
-///   rules no longer kept ipsilateral neighbours from swinging together (tuning runs), so the
-///   default stays at the largest scatter the coordination held.
+///   [`crate::Scenario::variability`]. A deviation: the model's PEP then scatters by under
+///   1.3 mm, less than the animal's few millimetres; the default is the largest scatter the
+///   coordination held (docs/tuning.md).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct StepParams {
