@@ -35,12 +35,10 @@ step "Python: the wheel built into target/py-venv, its tests against the CLI (ru
   python -m pytest -q -s crates/py/tests/bench_python_vs_cli.py
 )
 
-step "tests, wasm32 through wasm-pack, in node and in headless Chromium (the simulation crate's tests in WebAssembly; digests and run fingerprints equal to native; tests/browser.rs in Chromium)"
-CARAUSIUS_NATIVE_FINGERPRINTS="$(cargo run -q --release --locked -p carausius-cli -- fingerprints --random 8)"
-export CARAUSIUS_NATIVE_FINGERPRINTS
-# One build per crate, then each suite where it is configured to run: node, or Chromium
-# (`--mode no-install`: the tools installed above, nothing downloaded).
-wasm-pack test --mode no-install --node --headless --chrome --chromedriver "$CHROMEDRIVER" crates/sim --locked
+step "tests, wasm32 through wasm-pack (the simulation crate's tests in headless Chromium, its digests and run fingerprints equal to the pinned native ones; the session's in node)"
+# Every test binary of crates/sim runs in the browser (crates/sim/.cargo/config.toml), those of
+# crates/session in node (`--mode no-install`: the tools installed above, nothing downloaded).
+wasm-pack test --mode no-install --headless --chrome --chromedriver "$CHROMEDRIVER" crates/sim --locked
 wasm-pack test --mode no-install --node crates/session --locked
 
 step "tests, wasm32 in headless Chromium through wasm-pack (the renderer on WebGPU and WebGL2)"

@@ -1,7 +1,7 @@
 //! Determinism: the same scenario gives the same trace, bit for bit, run twice and on every
-//! platform. These tests run natively and, under `cargo test --target wasm32-unknown-unknown`,
-//! in WebAssembly; both compare against the same digests in `golden/digests.txt`, so a pass on
-//! both means the native and the wasm runs are identical.
+//! platform. These tests run natively and in WebAssembly (`wasm-pack test --headless --chrome
+//! crates/sim`, in headless Chromium); both compare against the same digests in
+//! `golden/digests.txt`, so a pass on both means the native and the wasm runs are identical.
 //!
 //! After a deliberate change to the model, rewrite the digests with
 //! `CARAUSIUS_BLESS=1 cargo test -p carausius-sim --test determinism` (natively).
