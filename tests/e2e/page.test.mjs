@@ -2,7 +2,7 @@
 // by playwright-core: once with WebGPU and once forced to WebGL2. Also measures the page's
 // figures (size, first frame, frame time, heap) into artifacts/figures.json.
 //
-//   (cd tests/e2e && npm test)        after `trunk build --release`
+//   (cd tests/e2e && npm test)        after scripts/build-page.sh
 
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';

@@ -48,8 +48,8 @@ pub struct ScenarioArgs {
     /// Walking speed, mm/s (0 to 100: faster, the model's gait breaks down).
     #[arg(long, value_name = "MM_PER_S", value_parser = speed, allow_negative_numbers = true)]
     pub speed: Option<f64>,
-    /// Curvature of the body's path, 1/m: positive turns left, negative right (-10 to 10: a
-    /// circle of 100 mm radius at the most).
+    /// Curvature of the body's path, 1/m: positive turns left, negative right (-5 to 5: a
+    /// circle of 200 mm radius at the most).
     #[arg(long, value_name = "PER_M", value_parser = turn, allow_negative_numbers = true)]
     pub turn: Option<f64>,
     /// Simulated time, s (0 to 3600).
