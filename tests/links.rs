@@ -3,6 +3,7 @@
 //! keep decoding to the same scenario.
 
 use carausius_sim::controls::TURN;
+use carausius_sim::coordination::PathId;
 use carausius_sim::link::{decode, encode};
 use carausius_sim::presets::{self, PRESETS};
 use carausius_sim::scenario::SPEED_RANGE;
@@ -156,9 +157,14 @@ fn scenario() -> impl Strategy<Value = Scenario> {
 fn experiment() -> impl Strategy<Value = Scenario> {
     let change = prop_oneof![
         finite(SPEED_RANGE.0, SPEED_RANGE.1).prop_map(|speed| Change::Speed { speed }),
-        prop::array::uniform7(any::<bool>()).prop_map(|paths| Change::Off { paths }),
-        prop::array::uniform7(any::<bool>()).prop_map(|paths| Change::On { paths }),
-        (0usize..7, finite(0.0, 2.0)).prop_map(|(path, gain)| Change::Gain { path, gain }),
+        prop::array::uniform::<_, { PathId::COUNT }>(any::<bool>())
+            .prop_map(|paths| Change::Off { paths }),
+        prop::array::uniform::<_, { PathId::COUNT }>(any::<bool>())
+            .prop_map(|paths| Change::On { paths }),
+        (0..PathId::COUNT, finite(0.0, 2.0)).prop_map(|(path, gain)| Change::Gain {
+            path: PathId::ALL[path],
+            gain
+        }),
         (0usize..6, finite(0.0, 5.0)).prop_map(|(l, duration)| Change::Hold {
             leg: LegId::from_index(l),
             duration

@@ -1,7 +1,7 @@
 //! Each rule matters: with the legs'
 //! step-to-step variability, switching one rule path off (all others on) degrades the
 //! coordination within 20 s of walking from the default start, each in its own measure, at
-//! two speeds over 20 seeds. The measure of each path (also in the README):
+//! two speeds over 20 seeds. The measure of each path (also in docs/testing.md):
 //!
 //! | path | what degrades | measure ([`GaitMetrics`]) |
 //! | --- | --- | --- |
@@ -22,6 +22,7 @@
 //! on, same seed, in at least 15 of the 20 seeds, and on average by at least a quarter (the
 //! margin: at least 1 mm lower).
 
+use carausius_sim::coordination::PathId;
 use carausius_sim::{GaitMetrics, Scenario, Trace};
 use carausius_tests::*;
 
@@ -85,7 +86,9 @@ fn measure_with(speed: f64, seed: u64, path: Option<&str>, load_gate: bool, m: M
     };
     s.step.load_gate.enabled = load_gate;
     if let Some(k) = path {
-        s.coordination.path_mut(k).unwrap().enabled = false;
+        s.coordination
+            .path_mut(PathId::parse(k).expect("a rule path"))
+            .enabled = false;
     }
     let trace = Trace::record(&s, SAMPLE).unwrap();
     m.of(&GaitMetrics::compute(&trace, 2.0))

@@ -9,7 +9,7 @@
 //
 // A test that asserts on the simulated walk (time, steps, metrics, texts, poses, pixels of the
 // insect) gets there by deterministic means: paused, then `carausius_run_to(t)` (or
-// `carausius_classroom_run_to`), or by waiting for the condition itself (`waitForFunction`), never by
+// `carausius_run_to`), or by waiting for the condition itself (`waitForFunction`), never by
 // a wall-clock wait. Only the tests that measure speed by design (frame budget, scrub cost)
 // read the clock, and they compare within one run.
 

@@ -3,7 +3,7 @@
 //
 //   (cd tests/e2e && node --test classroom.test.mjs)      after scripts/build-page.sh
 //
-// SCREENSHOTS=dir writes the README's screenshots there.
+// SCREENSHOTS=dir writes the screenshots of docs/page.md there.
 
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
@@ -35,7 +35,7 @@ async function open(url, options = {}) {
 }
 
 const classroom = (page) => page.evaluate(() => window.wasmBindings.carausius_classroom());
-const runTo = (page, t) => page.evaluate((x) => window.wasmBindings.carausius_classroom_run_to(x), t);
+const runTo = (page, t) => page.evaluate((x) => window.wasmBindings.carausius_run_to(x), t);
 const pause = async (page) => {
   const s = await page.evaluate(() => window.wasmBindings.carausius_state());
   if (s.playing) await page.evaluate(() => document.getElementById('play').click());

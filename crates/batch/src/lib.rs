@@ -10,6 +10,7 @@ use std::collections::BTreeMap;
 use std::ops::Range;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
+use carausius_sim::coordination::PathId;
 use carausius_sim::sweep::{self, SweepRun};
 use carausius_sim::{GaitMetrics, LegId, Scenario, StartPosture, Terrain, controls};
 
@@ -19,11 +20,8 @@ pub const MAX_VALUES: usize = 10_000;
 /// One axis of a grid besides walking speed.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Axis {
-    /// A rule path's gain (`path` one of `coordination::PATHS`' keys).
-    Gain {
-        path: &'static str,
-        values: Vec<f64>,
-    },
+    /// A rule path's gain.
+    Gain { path: PathId, values: Vec<f64> },
     /// The seed of the run (and of rough ground).
     Seed { values: Vec<u64> },
     /// The terrain, with the text it was given as.
@@ -92,17 +90,8 @@ pub fn speeds(text: &str) -> Result<Vec<f64>, String> {
 impl Axis {
     /// A gain axis: `path` a rule path's key, every value within the gain's range.
     pub fn gain(path: &str, values: Vec<f64>) -> Result<Axis, String> {
-        let path = carausius_sim::coordination::PATHS
-            .iter()
-            .find(|(k, _)| *k == path.trim())
-            .map(|(k, _)| *k)
-            .ok_or_else(|| {
-                let keys: Vec<&str> = carausius_sim::coordination::PATHS
-                    .iter()
-                    .map(|(k, _)| *k)
-                    .collect();
-                format!("vary gain: PATH must be one of {}", keys.join(" "))
-            })?;
+        let path = PathId::parse(path.trim())
+            .ok_or_else(|| format!("vary gain: PATH must be one of {}", PathId::keys_text()))?;
         count_ok(values.len(), "vary gain")?;
         let gain = controls::GAIN;
         if values.iter().any(|g| !gain.contains(*g)) {
@@ -185,9 +174,7 @@ impl Axis {
     fn apply(&self, i: usize, s: &mut Scenario) -> String {
         match self {
             Axis::Gain { path, values } => {
-                if let Some(p) = s.coordination.path_mut(path) {
-                    p.gain = values[i];
-                }
+                s.coordination.path_mut(*path).gain = values[i];
                 format!("g{path}={}", values[i])
             }
             Axis::Seed { values } => {
@@ -486,7 +473,7 @@ mod tests {
         assert_eq!(
             "gain:1c:0:1:3".parse::<Axis>().unwrap(),
             Axis::Gain {
-                path: "1c",
+                path: PathId::Rule1Contra,
                 values: vec![0.0, 0.5, 1.0]
             }
         );

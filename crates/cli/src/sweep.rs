@@ -22,6 +22,21 @@ fn vary(text: &str) -> Result<Axis, String> {
 #[derive(Clone, Debug)]
 pub struct Speeds(pub Vec<f64>);
 
+impl Default for Speeds {
+    fn default() -> Self {
+        Speeds(carausius_sim::sweep::speeds(carausius_sim::sweep::SPEEDS))
+    }
+}
+
+/// As `--speeds` reads them: FROM:TO:COUNT.
+impl std::fmt::Display for Speeds {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let v = &self.0;
+        let (first, last) = (v.first().unwrap_or(&0.0), v.last().unwrap_or(&0.0));
+        write!(f, "{first}:{last}:{}", v.len())
+    }
+}
+
 fn speeds(text: &str) -> Result<Speeds, String> {
     batch::speeds(text).map(Speeds)
 }
@@ -31,16 +46,16 @@ pub struct SweepArgs {
     #[command(flatten)]
     pub scenario: ScenarioArgs,
     /// Walking speeds: FROM:TO:COUNT, mm/s (COUNT evenly spaced values).
-    #[arg(long, value_name = "FROM:TO:COUNT", default_value = "10:100:10", value_parser = speeds)]
+    #[arg(long, value_name = "FROM:TO:COUNT", default_value_t = Speeds::default(), value_parser = speeds)]
     pub speeds: Speeds,
-    /// A further axis, crossed with the speeds and any other: gain:PATH:FROM:TO:COUNT (PATH one
-    /// of 1 1c 2 2c 3 3c 4), seed:FIRST:COUNT, terrain:T1,T2,… (as --terrain, e.g.
+    /// A further axis, crossed with the speeds and any other: gain:PATH:FROM:TO:COUNT (PATH a
+    /// rule path's key), seed:FIRST:COUNT, terrain:T1,T2,… (as --terrain, e.g.
     /// terrain:flat,rough:1,rough:2) or start:P1,P2,… (default, random, contralateral-equal).
     /// Repeatable: runs are numbered speed first, the last axis fastest.
     #[arg(long, value_name = "AXIS", value_parser = vary)]
     pub vary: Vec<Axis>,
     /// Start of the window the metrics are measured over, s.
-    #[arg(long, value_name = "S", default_value_t = 5.0, value_parser = args::non_negative_seconds)]
+    #[arg(long, value_name = "S", default_value_t = carausius_sim::sweep::SETTLE, value_parser = args::non_negative_seconds)]
     pub settle: f64,
     /// Write one CSV row per run here ("-" for standard output).
     #[arg(long, value_name = "PATH", default_value = "sweep.csv")]

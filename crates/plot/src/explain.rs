@@ -12,7 +12,7 @@
 
 use std::fmt;
 
-use carausius_sim::coordination::{ACTING_SHIFT, PATHS};
+use carausius_sim::coordination::{ACTING_SHIFT, PathId, PerPath};
 use carausius_sim::step_generator::StepParams;
 use carausius_sim::{EventKind, LegId, StepEvent};
 
@@ -51,9 +51,9 @@ pub struct Why {
     pub threshold: f64,
     /// The threshold of the leg's step plan, before any shift, mm.
     pub unshifted: f64,
-    /// Each rule path's shift of this threshold, mm, in the order of `coordination::PATHS`
+    /// Each rule path's shift of this threshold, mm, in the order of [`PathId::ALL`]
     /// (zero for the paths that move the other threshold).
-    pub parts: [f64; 7],
+    pub parts: PerPath<f64>,
     /// What the rules do not account for, mm: the leg's own step-to-step scatter (see
     /// `Scenario::variability`) and thPEP kept L/6 behind thAEP.
     pub rest: f64,
@@ -69,11 +69,11 @@ pub struct Why {
 impl Why {
     /// The rule paths acting, largest part first: (short key, shift mm).
     pub fn acting(&self) -> Vec<(&'static str, f64)> {
-        let mut out: Vec<(&'static str, f64)> = PATHS
+        let mut out: Vec<(&'static str, f64)> = PathId::ALL
             .iter()
             .zip(self.parts)
             .filter(|(_, v)| v.abs() > ACTING_SHIFT)
-            .map(|((key, _), v)| (*key, v))
+            .map(|(path, v)| (path.key(), v))
             .collect();
         carausius_sim::order::sort_by(&mut out, |a, b| b.1.abs().total_cmp(&a.1.abs()));
         out
@@ -413,11 +413,11 @@ mod tests {
             ..Scenario::default()
         };
         let trace = run(&s);
-        let mut by_rule = [0; 7];
+        let mut by_rule = [0; PathId::COUNT];
         for e in trace.events.iter().filter(|e| e.kind == EventKind::LiftOff) {
             let w = why(&trace.events, &s.step, s.dt, e.leg, e.t, 0.0).unwrap();
             let text = w.to_string();
-            for (k, (key, _)) in PATHS.iter().enumerate() {
+            for (k, key) in PathId::ALL.map(PathId::key).iter().enumerate() {
                 let named = text.contains(&format!("rule {key} "));
                 assert_eq!(named, w.parts[k].abs() > ACTING_SHIFT, "{key}: {text}");
                 by_rule[k] += named as usize;

@@ -22,7 +22,7 @@ pub mod svg;
 use carausius_sim::step_generator::StepParams;
 use carausius_sim::{EventKind, LegId, Sample, StepEvent, Terrain};
 
-use carausius_sim::coordination::{ACTING_SHIFT, PATHS};
+use carausius_sim::coordination::{ACTING_SHIFT, PathId};
 use explain::Switch;
 use svg::{LEG_COLOURS, MARGINS, RULE_COLOURS, Scale, Svg};
 
@@ -152,7 +152,7 @@ pub fn step_pattern(
                 }),
                 &format!(
                     r#"stroke="{colour}" stroke-width="1.6" class="rule-shift" data-leg="{leg}" data-path="{}""#,
-                    PATHS[path].0
+                    PathId::ALL[path].key()
                 ),
             );
         }
@@ -224,7 +224,7 @@ pub fn arrow_key() -> String {
     let mut svg = Svg::new(238.0, 20.0, "Key of the rule arrows in the 3D view");
     svg.text(0.0, 14.0, "start", 12.0, "arrows by rule");
     let mut x = 92.0;
-    for ((key, _), colour) in PATHS.iter().zip(RULE_COLOURS) {
+    for (key, colour) in PathId::ALL.map(PathId::key).iter().zip(RULE_COLOURS) {
         svg.line(
             x,
             10.0,
@@ -240,10 +240,10 @@ pub fn arrow_key() -> String {
 
 /// A one-line key of the rule colours, ending at `right`.
 fn rule_legend(svg: &mut Svg, right: f64, y: f64) {
-    let mut x = right - 7.0 * 30.0 - 96.0;
+    let mut x = right - PathId::COUNT as f64 * 30.0 - 96.0;
     svg.text(x, y, "start", 12.0, "shifted by rule");
     x += 96.0;
-    for ((key, _), colour) in PATHS.iter().zip(RULE_COLOURS) {
+    for (key, colour) in PathId::ALL.map(PathId::key).iter().zip(RULE_COLOURS) {
         svg.line(
             x,
             y - 4.0,
@@ -1019,7 +1019,11 @@ mod tests {
             &Figure::new(800.0, 400.0, "Fig. 3"),
         );
         let on = s.coordination.paths().map(|p| p.enabled);
-        for ((key, _), (on, colour)) in PATHS.iter().zip(on.iter().zip(RULE_COLOURS)) {
+        for (key, (on, colour)) in PathId::ALL
+            .map(PathId::key)
+            .iter()
+            .zip(on.iter().zip(RULE_COLOURS))
+        {
             let tag = format!(r#"stroke="{colour}" stroke-width="1.6" class="rule-shift""#);
             let drawn = out
                 .split("<path ")

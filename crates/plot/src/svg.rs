@@ -8,10 +8,10 @@ pub const LEG_COLOURS: [&str; 6] = [
     "#b2182b", "#d6604d", "#f4a582", "#2166ac", "#4393c3", "#92c5de",
 ];
 
-/// Colours of the seven rule paths, in the order of `coordination::PATHS`: one hue per rule
+/// Colours of the seven rule paths, in the order of `PathId::ALL`: one hue per rule
 /// (1 orange, 2 teal, 3 purple, 4 magenta), the contralateral path lighter. The 3D view uses
 /// the same.
-pub const RULE_COLOURS: [&str; 7] = [
+pub const RULE_COLOURS: carausius_sim::coordination::PerPath<&str> = [
     "#d95f02", "#fdb863", "#1b9e77", "#7fcdbb", "#7570b3", "#bcbddc", "#e7298a",
 ];
 

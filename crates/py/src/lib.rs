@@ -441,7 +441,7 @@ fn event_columns() -> Vec<(String, Kind)> {
     for n in ["x", "y", "z", "wx", "wy", "wz", "threshold", "vx", "speed"] {
         c.push((n.into(), Kind::F64));
     }
-    for (key, _) in carausius_sim::coordination::PATHS {
+    for key in carausius_sim::coordination::PathId::ALL.map(|p| p.key()) {
         c.push((format!("shift{key}"), Kind::F64));
     }
     c

@@ -3,7 +3,7 @@
 //! arrows, and the part of the ground around it. No GPU here, so it is tested natively like any
 //! other code.
 
-use carausius_sim::coordination::{ACTING_SHIFT, Neighbours};
+use carausius_sim::coordination::{ACTING_SHIFT, Neighbours, PathId, PerPath};
 use carausius_sim::{LegId, Simulation, Terrain};
 use glam::{DVec3, Mat4, Quat, Vec3};
 
@@ -39,9 +39,9 @@ pub const LEG_COLOURS: [[f32; 3]; 6] = [
 pub const BODY_COLOUR: [f32; 3] = [0.42, 0.50, 0.20];
 pub const GROUND_COLOUR: [f32; 3] = [0.93, 0.91, 0.85];
 pub const BACKGROUND: [f64; 3] = [0.80, 0.86, 0.92];
-/// Colours of the seven rule paths, in the order of `coordination::PATHS`, as in the plots
+/// Colours of the seven rule paths, in the order of [`PathId::ALL`], as in the plots
 /// (`carausius_plot::svg::RULE_COLOURS`): one hue per rule, the contralateral path lighter.
-pub const RULE_COLOURS: [[f32; 3]; 7] = [
+pub const RULE_COLOURS: PerPath<[f32; 3]> = [
     [0.851, 0.373, 0.008],
     [0.992, 0.722, 0.388],
     [0.106, 0.620, 0.467],
@@ -395,8 +395,7 @@ fn add_support(parts: &mut Vec<Part>, sim: &Simulation, ground: &impl Fn(Vec3) -
 /// shifts (receiver), and the shift, mm.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RuleArrow {
-    /// Index into `coordination::PATHS`.
-    pub path: usize,
+    pub path: PathId,
     pub sender: LegId,
     pub receiver: LegId,
     pub shift: f64,
@@ -404,14 +403,14 @@ pub struct RuleArrow {
 
 /// The rule paths acting now: for each receiver and path whose shift exceeds
 /// [`ACTING_SHIFT`], one arrow from each of its senders in the scenario's neighbour graph.
-/// `shifts[receiver][path]` are the shifts of each path, mm, in the order of `PATHS`.
-pub fn rule_arrows(sim: &Simulation, shifts: &[[f64; 7]; 6]) -> Vec<RuleArrow> {
+/// `shifts[receiver][path]` are the shifts of each path, mm, in the order of [`PathId::ALL`].
+pub fn rule_arrows(sim: &Simulation, shifts: &[PerPath<f64>; 6]) -> Vec<RuleArrow> {
     let neighbours = Neighbours::new(&sim.scenario().coordination.graph);
     let mut out = Vec::new();
     for receiver in LegId::ALL {
-        let acting = shifts[receiver.index()]
-            .iter()
-            .enumerate()
+        let acting = PathId::ALL
+            .into_iter()
+            .zip(shifts[receiver.index()])
             .filter(|(_, s)| s.abs() > ACTING_SHIFT);
         for (path, shift) in acting {
             let mask = neighbours.senders(path, receiver.index());
@@ -423,7 +422,7 @@ pub fn rule_arrows(sim: &Simulation, shifts: &[[f64; 7]; 6]) -> Vec<RuleArrow> {
                     path,
                     sender,
                     receiver,
-                    shift: *shift,
+                    shift,
                 });
             }
         }
@@ -455,7 +454,7 @@ pub fn add_rule_arrows(scene: &mut Scene, sim: &Simulation, arrows: &[RuleArrow]
             from + d * 0.12 + side,
             to - d * 0.12 + side,
             r,
-            RULE_COLOURS[a.path],
+            RULE_COLOURS[a.path.index()],
         );
         scene.parts.extend(parts);
         scene.arrows.push(*a);
@@ -801,8 +800,8 @@ mod tests {
             let shifts = LegId::ALL.map(|leg| sim.rule_shifts(leg));
             let arrows = rule_arrows(&sim, &shifts);
             for a in &arrows {
-                seen[a.path] = true;
-                let acting = shifts[a.receiver.index()][a.path].abs() > ACTING_SHIFT;
+                seen[a.path.index()] = true;
+                let acting = shifts[a.receiver.index()][a.path.index()].abs() > ACTING_SHIFT;
                 assert!(acting && a.sender != a.receiver);
             }
             let with = scene(&sim, &SceneOptions::default());
@@ -827,7 +826,7 @@ mod tests {
     fn rule_arrows_run_from_each_sender_to_its_receiver_in_the_rule_colour() {
         use LegId::*;
         let sim = Simulation::new(&Scenario::default()).unwrap();
-        let mut shifts = [[0.0; 7]; 6];
+        let mut shifts = [[0.0; PathId::COUNT]; 6];
         shifts[L2.index()][0] = -16.0; // rule 1: L2 hears L3
         shifts[L2.index()][1] = -16.0; // rule 1c: L2 hears R2
         shifts[L2.index()][4] = 4.0; // rule 3: L2 hears L1
@@ -836,7 +835,7 @@ mod tests {
         let arrows = rule_arrows(&sim, &shifts);
         let pairs: Vec<(usize, LegId, LegId)> = arrows
             .iter()
-            .map(|a| (a.path, a.sender, a.receiver))
+            .map(|a| (a.path.index(), a.sender, a.receiver))
             .collect();
         assert_eq!(
             pairs,
@@ -856,7 +855,7 @@ mod tests {
         let joints = leg_joints(&sim);
         let new = &s.parts[before..];
         for (a, pair) in arrows.iter().zip(new.chunks(2)) {
-            assert_eq!(pair[0].colour[..3], RULE_COLOURS[a.path][..]);
+            assert_eq!(pair[0].colour[..3], RULE_COLOURS[a.path.index()][..]);
             assert_eq!(pair[1].shape, Shape::Cone);
             let tip = (pair[1].model * glam::Vec4::new(0.0, 0.0, 1.0, 1.0)).truncate();
             let to = (tip - joints[a.receiver.index()][2]).length();

@@ -217,6 +217,7 @@ pub fn in_words(part: &str) -> String {
 mod words {
     use super::*;
     use crate::Command;
+    use carausius_sim::coordination::PathId;
 
     /// The labels of a comparison say what differs in words, and what both share.
     #[test]
@@ -230,7 +231,10 @@ mod words {
         let mut b = begin(&mut a);
         a.fast_forward(1.649);
         b.fast_forward(1.649);
-        b.apply(Command::SetRule { path: 0, on: false });
+        b.apply(Command::SetRule {
+            path: PathId::Rule1,
+            on: false,
+        });
         let text = difference(&a, &b);
         assert_eq!(
             text,

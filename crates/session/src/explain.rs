@@ -216,12 +216,16 @@ mod tests {
     use super::*;
     use crate::{Command, WINDOW};
     use carausius_sim::LegId;
+    use carausius_sim::coordination::PathId;
 
     #[test]
     fn compare_draws_both_margins_on_one_pair_of_axes() {
         let mut a = Session::new();
         let mut b = Session::new();
-        b.apply(Command::SetRule { path: 0, on: false });
+        b.apply(Command::SetRule {
+            path: PathId::Rule1,
+            on: false,
+        });
         a.fast_forward(8.0);
         b.fast_forward(8.0);
         let both = a.margins_svg(Some(&b));
@@ -330,7 +334,10 @@ mod tests {
             duration: 0.5,
         });
         s.fast_forward(2.0);
-        s.apply(Command::SetRule { path: 0, on: false });
+        s.apply(Command::SetRule {
+            path: PathId::Rule1,
+            on: false,
+        });
         s.fast_forward(2.0);
         let m = s.marks();
         let hold = m.iter().find(|m| m.kind == MarkKind::Hold).unwrap();

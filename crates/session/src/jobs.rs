@@ -3,7 +3,7 @@
 
 use carausius_plot::SweepPoint;
 use carausius_sim::Scenario;
-use carausius_sim::sweep::SweepRun;
+use carausius_sim::sweep::{self, SweepRun};
 use carausius_sim::trace::Fingerprinter;
 
 /// Time steps per frame for the fingerprint (about 2 ms of a frame in the page): a 10 s
@@ -50,8 +50,9 @@ impl FingerprintJob {
     }
 }
 
-/// A speed sweep of an experiment: 10 to 100 mm/s in steps of 10, each run 20 s and measured
-/// from 5 s on (as the CLI's `sweep` default).
+/// A speed sweep of an experiment at the speeds of [`sweep::SPEEDS`], each run
+/// [`sweep::PAGE_RUN`] s and measured from [`sweep::SETTLE`] s on (as the CLI's `sweep`
+/// default).
 #[derive(Clone, Debug)]
 pub struct SweepJob {
     base: Scenario,
@@ -61,18 +62,27 @@ pub struct SweepJob {
     points: Vec<SweepPoint>,
 }
 
-/// Simulated time of each run of the page's sweep, and the start of its measuring window, s.
-const RUN: f64 = 20.0;
-const SETTLE: f64 = 5.0;
-
 impl SweepJob {
+    /// What the sweep does, in words (the page's hint).
+    pub fn hint() -> String {
+        let v = sweep::speeds(sweep::SPEEDS);
+        format!(
+            "Runs the current experiment at {}, {}, … {} mm/s ({} s each, measured from {} s) in the background and draws stance and swing duration and the tripod coordination strength against speed, as Graham (1972) did for the stick insect.",
+            v[0],
+            v[1],
+            v[v.len() - 1],
+            sweep::PAGE_RUN,
+            sweep::SETTLE
+        )
+    }
+
     pub fn new(scenario: &Scenario) -> SweepJob {
         SweepJob {
             base: Scenario {
-                duration: RUN,
+                duration: sweep::PAGE_RUN,
                 ..scenario.clone()
             },
-            speeds: (1..=10).map(|k| 10.0 * k as f64).collect(),
+            speeds: sweep::speeds(sweep::SPEEDS),
             next: 0,
             current: None,
             points: Vec::new(),
@@ -85,7 +95,7 @@ impl SweepJob {
             let speed = self.speeds[self.next];
             let run = match self.current.as_mut() {
                 Some(r) => r,
-                None => match SweepRun::new(&self.base, speed, SETTLE) {
+                None => match SweepRun::new(&self.base, speed, sweep::SETTLE) {
                     Ok(r) => self.current.insert(r),
                     Err(_) => {
                         self.next += 1;

@@ -28,11 +28,12 @@ mod jobs;
 pub mod lesson;
 pub mod moment;
 pub mod notes;
+pub mod page;
 pub mod readout;
 
 use carausius_plot::{Figure, PathFrame, SweepPoint};
 use carausius_sim::controls::{self, Control};
-use carausius_sim::coordination::PATHS;
+use carausius_sim::coordination::PathId;
 use carausius_sim::presets::{self, PlotHint, ViewHint};
 use carausius_sim::trace::{Recorder, samples_csv};
 use carausius_sim::{
@@ -56,8 +57,8 @@ pub fn plot_window(speed: f64) -> f64 {
 /// Seconds of the run kept (for the CSV download and a history to go back through; up to a
 /// tenth more before older samples are dropped).
 pub const HISTORY: f64 = 60.0;
-/// Time between recorded samples, s.
-pub const SAMPLE: f64 = 0.01;
+/// Time between recorded samples, s: as the CLI's traces.
+pub const SAMPLE: f64 = controls::SAMPLE_INTERVAL.default;
 /// What one press of Step (or →) walks, s: five samples, enough to see a swinging leg move.
 pub const STEP: f64 = 0.05;
 /// The status line of a walk paused because the system asks for reduced motion.
@@ -80,9 +81,9 @@ pub enum Command {
     SetSpeed {
         speed: f64,
     },
-    /// Switches rule path `path` (an index into [`PATHS`]) on or off from now on.
+    /// Switches rule path `path` on or off from now on.
     SetRule {
-        path: usize,
+        path: PathId,
         on: bool,
     },
     /// Switches the load condition of lift-off ([`controls::LOAD`]) on or off from now on.
@@ -91,7 +92,7 @@ pub enum Command {
     },
     /// The gain of rule path `path` from now on.
     SetGain {
-        path: usize,
+        path: PathId,
         gain: f64,
     },
     /// The curvature of the path from now on, 1/m ([`controls::TURN`]).
@@ -326,24 +327,20 @@ impl Session {
                 self.intervene(Change::Turn { turn });
             }
             Command::SetRule { path, on } => {
-                if path < PATHS.len() {
-                    let mut paths = [false; 7];
-                    paths[path] = true;
-                    self.intervene(if on {
-                        Change::On { paths }
-                    } else {
-                        Change::Off { paths }
-                    });
-                }
+                let mut paths = [false; PathId::COUNT];
+                paths[path.index()] = true;
+                self.intervene(if on {
+                    Change::On { paths }
+                } else {
+                    Change::Off { paths }
+                });
             }
             Command::SetLoad { on } => {
                 self.intervene(Change::Load { on });
             }
             Command::SetGain { path, gain } => {
-                if path < PATHS.len() {
-                    let gain = self.checked(&controls::GAIN, gain);
-                    self.intervene(Change::Gain { path, gain });
-                }
+                let gain = self.checked(&controls::GAIN, gain);
+                self.intervene(Change::Gain { path, gain });
             }
             Command::Hold { leg, duration } => {
                 let duration = self.checked(&controls::HOLD_DURATION, duration);

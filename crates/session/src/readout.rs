@@ -1,10 +1,10 @@
 //! "Since you changed it": what a rule path switched off (or back on) does, told in the measure
-//! its loss shows in (the table of `tests/rules.rs` and the README), over the seconds before the
+//! its loss shows in (the table of `tests/rules.rs` and docs/testing.md), over the seconds before the
 //! change and since, beside the step pattern; with the counts of what the step pattern marks
 //! (legs held by their load, support lost) and of ipsilateral neighbours swinging together.
 //! Read off the experiment's timeline, so a link that switches a rule replays its readout too.
 
-use carausius_sim::coordination::path_keys;
+use carausius_sim::coordination::{PerPath, path_keys};
 use carausius_sim::{Change, GaitMetrics, Intervention, Trace};
 
 /// The measure a rule path's loss shows in.
@@ -54,10 +54,10 @@ impl Measure {
 }
 
 /// What each rule path does, the measure its loss shows in, and the walking speed at which that
-/// shows most clearly within 10 s, mm/s, in the order of `PATHS`. The speeds were chosen on seeds
+/// shows most clearly within 10 s, mm/s, in the order of `PathId::ALL`. The speeds were chosen on seeds
 /// 0–9 at 20, 40 and 80 mm/s (rule 3 also at 10, 15 and 30) and are tested on seeds 100–119
 /// (rule 3 on 200–219; see `docs/readout.md`).
-pub const ROLES: [(&str, Measure, f64); 7] = [
+pub const ROLES: PerPath<(&str, Measure, f64)> = [
     (
         "keeps a leg on the ground while the leg behind it swings",
         Measure::LoadHolds,
@@ -202,7 +202,7 @@ fn plural(n: usize, one: &str, many: &str) -> String {
 mod tests {
     use super::*;
     use crate::{Command, Session};
-    use carausius_sim::coordination::PATHS;
+    use carausius_sim::coordination::PathId;
 
     /// Each rule path switched off at 12 s: the readout names it, what it does and its
     /// measure before and since, from 2 s after the change; with every rule on it says nothing.
@@ -211,10 +211,11 @@ mod tests {
         let mut s = Session::new();
         s.fast_forward(12.0);
         assert_eq!(s.readout(), None);
-        for (k, (key, _)) in PATHS.iter().enumerate() {
+        for path in PathId::ALL {
+            let (k, key) = (path.index(), path.key());
             let mut s = Session::new();
             s.fast_forward(12.0);
-            s.apply(Command::SetRule { path: k, on: false });
+            s.apply(Command::SetRule { path, on: false });
             s.fast_forward(1.0);
             let early = s.readout().expect("a readout");
             assert!(
@@ -234,7 +235,7 @@ mod tests {
                 "{text}"
             );
             assert!(text.contains("held back by load"), "{text}");
-            s.apply(Command::SetRule { path: k, on: true });
+            s.apply(Command::SetRule { path, on: true });
             s.fast_forward(3.0);
             assert!(s.readout().unwrap().contains("went back on"));
         }
@@ -245,7 +246,7 @@ mod tests {
 mod shows {
     use super::*;
     use crate::{Command, Session};
-    use carausius_sim::coordination::PATHS;
+    use carausius_sim::coordination::PathId;
 
     /// At its speed of [`ROLES`], each rule path switched off (but 1c, off to begin with) reads
     /// out "worse" within 10 s in at least 15 of 20 seeds the speeds were not chosen on
@@ -254,22 +255,27 @@ mod shows {
     #[test]
     fn each_rule_s_loss_reads_out_worse_at_its_speed() {
         let default_seed = carausius_sim::controls::SEED.default as u64;
-        for (k, (key, _)) in PATHS.iter().enumerate() {
-            if *key == "1c" {
+        for path in PathId::ALL {
+            if path == PathId::Rule1Contra {
                 continue;
             }
-            let speed = ROLES[k].2;
+            let key = path.key();
+            let speed = ROLES[path.index()].2;
             let worse = |seed: u64| {
                 let mut s = Session::new();
                 s.apply(Command::OpenLink {
                     link: format!("v2&s={speed}&seed={seed}"),
                 });
                 s.fast_forward(12.0);
-                s.apply(Command::SetRule { path: k, on: false });
+                s.apply(Command::SetRule { path, on: false });
                 s.fast_forward(10.0);
                 s.readout().unwrap().contains(": worse.")
             };
-            let seeds = if *key == "3" { 200..220 } else { 100..120 };
+            let seeds = if path == PathId::Rule3 {
+                200..220
+            } else {
+                100..120
+            };
             let n = seeds.filter(|&seed| worse(seed)).count();
             eprintln!("rule {key} off at {speed} mm/s: worse in {n} of 20");
             assert!(n >= 15, "rule {key} at {speed} mm/s: worse in {n} of 20");
@@ -278,20 +284,20 @@ mod shows {
             // readout's speed followed at 7 s with the rule on again, off at 19 s.
             let mut s = Session::new();
             s.fast_forward(4.0);
-            s.apply(Command::SetRule { path: k, on: false });
+            s.apply(Command::SetRule { path, on: false });
             s.fast_forward(3.0);
             let mut off = 4.0;
             if s.readout().unwrap().contains("shows most clearly") {
-                s.apply(Command::SetRule { path: k, on: true });
+                s.apply(Command::SetRule { path, on: true });
                 s.apply(Command::SetSpeed { speed });
                 s.fast_forward(19.0 - s.sim().t);
-                s.apply(Command::SetRule { path: k, on: false });
+                s.apply(Command::SetRule { path, on: false });
                 off = 19.0;
             }
             s.fast_forward(off + 10.0 - s.sim().t);
             let text = s.readout().unwrap();
             eprintln!("rule {key}, the page's flow: {}", text.contains(": worse."));
-            assert!(*key == "3" || text.contains(": worse."), "{text}");
+            assert!(path == PathId::Rule3 || text.contains(": worse."), "{text}");
         }
     }
 }

@@ -3,6 +3,7 @@
 use carausius_session::compare::{self, Side};
 use carausius_session::lesson::{self, Lesson, Place};
 use carausius_session::{Command, Session, describe};
+use carausius_sim::coordination::PathId;
 use carausius_sim::link;
 
 #[cfg(target_arch = "wasm32")]
@@ -29,7 +30,7 @@ fn compare_changes_only_b_and_its_link_reopens_both() {
         a.apply(Command::SetSeed { seed });
         let mut b = compare::begin(&mut a);
         play_both(&mut a, &mut b, 2.0);
-        for path in [0, 1] {
+        for path in [PathId::Rule1, PathId::Rule1Contra] {
             compare::apply(
                 &mut a,
                 &mut b,

@@ -3,6 +3,7 @@
 //! was; and the history stays bounded however long the walk.
 
 use carausius_session::{Command, HISTORY, SAMPLE, Session};
+use carausius_sim::coordination::PathId;
 use carausius_sim::{LegId, Sample, Simulation, presets};
 
 #[cfg(target_arch = "wasm32")]
@@ -22,9 +23,27 @@ fn script() -> Vec<(f64, Command)> {
                 duration: 0.8,
             },
         ),
-        (6.2, Command::SetRule { path: 2, on: false }),
-        (9.1, Command::SetGain { path: 4, gain: 0.3 }),
-        (11.0, Command::SetRule { path: 2, on: true }),
+        (
+            6.2,
+            Command::SetRule {
+                path: PathId::Rule2,
+                on: false,
+            },
+        ),
+        (
+            9.1,
+            Command::SetGain {
+                path: PathId::Rule3,
+                gain: 0.3,
+            },
+        ),
+        (
+            11.0,
+            Command::SetRule {
+                path: PathId::Rule2,
+                on: true,
+            },
+        ),
         (13.4, Command::SetSpeed { speed: 30.0 }),
     ]
 }
@@ -320,7 +339,10 @@ fn both_insects_of_a_comparison_go_back_and_on_together() {
         &mut a,
         &mut b,
         Side::B,
-        Command::SetRule { path: 0, on: false },
+        Command::SetRule {
+            path: PathId::Rule1,
+            on: false,
+        },
     );
     while a.sim().t < 10.0 {
         compare::advance(&mut a, &mut b, FRAME);

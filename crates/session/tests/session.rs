@@ -2,6 +2,7 @@
 //! time in between; then its link, a fresh session from that link alone, and the same run.
 
 use carausius_session::{Command, HISTORY, SAMPLE, Session};
+use carausius_sim::coordination::PathId;
 use carausius_sim::sweep::SweepRun;
 use carausius_sim::{LegId, Scenario, StartPosture, Terrain};
 
@@ -19,8 +20,20 @@ fn digest_since(s: &Session, from: f64) -> u64 {
 fn script() -> Vec<(f64, Command)> {
     vec![
         (1.005, Command::SetSpeed { speed: 70.0 }),
-        (2.21, Command::SetRule { path: 2, on: false }),
-        (3.1, Command::SetGain { path: 4, gain: 0.4 }),
+        (
+            2.21,
+            Command::SetRule {
+                path: PathId::Rule2,
+                on: false,
+            },
+        ),
+        (
+            3.1,
+            Command::SetGain {
+                path: PathId::Rule3,
+                gain: 0.4,
+            },
+        ),
         (
             4.05,
             Command::Hold {
@@ -29,7 +42,13 @@ fn script() -> Vec<(f64, Command)> {
             },
         ),
         (5.0, Command::SetRate { rate: 2.0 }),
-        (6.01, Command::SetRule { path: 2, on: true }),
+        (
+            6.01,
+            Command::SetRule {
+                path: PathId::Rule2,
+                on: true,
+            },
+        ),
         (7.3, Command::SetSpeed { speed: 25.0 }),
         (9.0, Command::Pause),
         (9.0, Command::Step),
@@ -88,7 +107,10 @@ fn a_late_change_changes_the_fingerprint_and_reset_starts_afresh() {
     assert_eq!(s.fingerprint(), None, "recomputed for the new timeline");
     let after = s.finish_fingerprint().unwrap();
     assert_ne!(before, after);
-    s.apply(Command::SetRule { path: 6, on: false });
+    s.apply(Command::SetRule {
+        path: PathId::Rule4,
+        on: false,
+    });
     s.apply(Command::Reset);
     assert_eq!(s.sim().t, 0.0);
     assert!(s.scenario().timeline.is_empty());
@@ -108,7 +130,7 @@ fn bad_values_are_clamped_and_said() {
     assert_eq!(s.settings().speed, 100.0);
     assert!(s.status().contains("speed"), "{}", s.status());
     s.apply(Command::SetGain {
-        path: 1,
+        path: PathId::Rule1Contra,
         gain: f64::NAN,
     });
     assert!(s.status().contains("gain"), "{}", s.status());

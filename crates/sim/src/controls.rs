@@ -28,6 +28,14 @@ pub struct Control {
 }
 
 impl Control {
+    /// `v` with its unit, to the control's step: "40 mm/s".
+    pub fn text(&self, v: f64) -> String {
+        let decimals = (-self.step.log10()).ceil().max(0.0) as usize;
+        format!("{v:.decimals$} {}", self.unit)
+            .trim_end()
+            .to_string()
+    }
+
     /// True if `v` is a finite number within the range.
     pub fn contains(&self, v: f64) -> bool {
         v.is_finite() && v >= self.range.0 && v <= self.range.1

@@ -114,16 +114,15 @@ impl Neighbours {
         n
     }
 
-    /// The senders of rule path `path` (an index into [`PATHS`]) to `receiver`, as a bit mask:
-    /// rules 1 and 2 hear the caudal neighbours, rule 3 the rostral ones, rule 4 the legs it
-    /// targets, and the contralateral paths the other leg of the segment.
-    pub fn senders(&self, path: usize, receiver: usize) -> u8 {
-        match PATHS.get(path).map(|p| p.0) {
-            Some("1" | "2") => self.caudal[receiver],
-            Some("3") => self.rostral[receiver],
-            Some("4") => self.targets[receiver],
-            Some(_) => self.contra[receiver],
-            None => 0,
+    /// The senders of rule path `path` to `receiver`, as a bit mask: rules 1 and 2 hear the
+    /// caudal neighbours, rule 3 the rostral ones, rule 4 the legs it targets, and the
+    /// contralateral paths the other leg of the segment.
+    pub fn senders(&self, path: PathId, receiver: usize) -> u8 {
+        match path {
+            PathId::Rule1 | PathId::Rule2 => self.caudal[receiver],
+            PathId::Rule3 => self.rostral[receiver],
+            PathId::Rule4 => self.targets[receiver],
+            _ => self.contra[receiver],
         }
     }
 
@@ -247,8 +246,8 @@ pub struct AtSpeed {
     pub rule3_onset: f64,
     /// Start of contralateral rule 2's excitation after the sender's touchdown, s.
     pub rule2_contra_delay: f64,
-    /// Each path's gain, 0 where it is off ([`RulePath::value`]), in the order of [`PATHS`].
-    gains: [f64; 7],
+    /// Each path's gain, 0 where it is off ([`RulePath::value`]), in the order of [`PathId::ALL`].
+    gains: PerPath<f64>,
     /// Ends of rule 2's windows after the sender's touchdown (ipsilateral, contralateral), s.
     rule2_ends: [f64; 2],
     /// The stretches of progress rule 3's drive rises over, 1 − onset (at least 1e-9):
@@ -260,31 +259,144 @@ pub struct AtSpeed {
 /// plots and the 3D view show as acting).
 pub const ACTING_SHIFT: f64 = 0.05;
 
-/// The seven rule paths: (short key, field). The short keys name them in links and in the
-/// CLI: a rule's number, `c` for its contralateral path.
-pub const PATHS: [(&str, &str); 7] = [
-    ("1", "rule1"),
-    ("1c", "rule1_contra"),
-    ("2", "rule2_ipsi"),
-    ("2c", "rule2_contra"),
-    ("3", "rule3_ipsi"),
-    ("3c", "rule3_contra"),
-    ("4", "rule4"),
-];
+/// One of the seven rule paths: Cruse's rules 1 to 4, and for rules 1 to 3 the path to the
+/// other leg of the segment (contralateral). The short keys name them in links, the CLI and
+/// the page: a rule's number, `c` for its contralateral path.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+#[serde(into = "usize", try_from = "usize")]
+pub enum PathId {
+    Rule1,
+    Rule1Contra,
+    Rule2,
+    Rule2Contra,
+    Rule3,
+    Rule3Contra,
+    Rule4,
+}
 
-/// The short keys of the paths marked in `paths` (in the order of [`PATHS`]).
-pub fn path_keys(paths: [bool; 7]) -> Vec<&'static str> {
-    PATHS
-        .iter()
-        .zip(paths)
-        .filter(|(_, marked)| *marked)
-        .map(|((k, _), _)| *k)
+impl PathId {
+    /// How many rule paths there are.
+    pub const COUNT: usize = 7;
+    /// Every rule path, in the order of their index (arrays over paths use it).
+    pub const ALL: [PathId; PathId::COUNT] = [
+        PathId::Rule1,
+        PathId::Rule1Contra,
+        PathId::Rule2,
+        PathId::Rule2Contra,
+        PathId::Rule3,
+        PathId::Rule3Contra,
+        PathId::Rule4,
+    ];
+
+    pub fn index(self) -> usize {
+        self as usize
+    }
+
+    /// The short key: `1`, `1c`, `2`, `2c`, `3`, `3c`, `4`.
+    pub fn key(self) -> &'static str {
+        ["1", "1c", "2", "2c", "3", "3c", "4"][self.index()]
+    }
+
+    /// The field of [`Coordination`] that holds the path (and its name in scenario files).
+    pub fn field(self) -> &'static str {
+        [
+            "rule1",
+            "rule1_contra",
+            "rule2_ipsi",
+            "rule2_contra",
+            "rule3_ipsi",
+            "rule3_contra",
+            "rule4",
+        ][self.index()]
+    }
+
+    /// The path's name in words: "rule 1 contralateral".
+    pub fn label(self) -> &'static str {
+        [
+            "rule 1",
+            "rule 1 contralateral",
+            "rule 2",
+            "rule 2 contralateral",
+            "rule 3",
+            "rule 3 contralateral",
+            "rule 4",
+        ][self.index()]
+    }
+
+    /// What the path does, as the page's switches say it after the rule's number.
+    pub fn role(self) -> &'static str {
+        [
+            "inhibition, ipsilateral",
+            "contralateral",
+            "excitation, ipsilateral",
+            "contralateral",
+            "position, ipsilateral",
+            "contralateral",
+            "targeting",
+        ][self.index()]
+    }
+
+    /// The rule's number, 1 to 4.
+    pub fn rule(self) -> u8 {
+        [1, 1, 2, 2, 3, 3, 4][self.index()]
+    }
+
+    /// True for the paths to the other leg of the segment.
+    pub fn contralateral(self) -> bool {
+        matches!(
+            self,
+            PathId::Rule1Contra | PathId::Rule2Contra | PathId::Rule3Contra
+        )
+    }
+
+    /// The path with short key `key`.
+    pub fn parse(key: &str) -> Option<PathId> {
+        PathId::ALL.into_iter().find(|p| p.key() == key)
+    }
+
+    /// The short keys, for messages: `1 1c 2 2c 3 3c 4`.
+    pub fn keys_text() -> String {
+        PathId::ALL.map(PathId::key).join(" ")
+    }
+}
+
+impl From<PathId> for usize {
+    fn from(p: PathId) -> usize {
+        p.index()
+    }
+}
+
+impl TryFrom<usize> for PathId {
+    type Error = String;
+    fn try_from(i: usize) -> Result<PathId, String> {
+        PathId::ALL
+            .get(i)
+            .copied()
+            .ok_or_else(|| format!("no rule path {i} (an index below {})", PathId::COUNT))
+    }
+}
+
+impl std::fmt::Display for PathId {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.key())
+    }
+}
+
+/// A value per rule path, in the order of [`PathId::ALL`].
+pub type PerPath<T> = [T; PathId::COUNT];
+
+/// The short keys of the paths marked in `paths`.
+pub fn path_keys(paths: PerPath<bool>) -> Vec<&'static str> {
+    PathId::ALL
+        .into_iter()
+        .filter(|p| paths[p.index()])
+        .map(PathId::key)
         .collect()
 }
 
 impl Coordination {
-    /// The rule paths, in the order of [`PATHS`].
-    pub fn paths(&self) -> [&RulePath; 7] {
+    /// The rule paths, in the order of [`PathId::ALL`].
+    pub fn paths(&self) -> PerPath<&RulePath> {
         [
             &self.rule1,
             &self.rule1_contra,
@@ -296,8 +408,8 @@ impl Coordination {
         ]
     }
 
-    /// The rule paths, mutable, in the order of [`PATHS`].
-    pub fn paths_mut(&mut self) -> [&mut RulePath; 7] {
+    /// The rule paths, mutable, in the order of [`PathId::ALL`].
+    pub fn paths_mut(&mut self) -> PerPath<&mut RulePath> {
         [
             &mut self.rule1,
             &mut self.rule1_contra,
@@ -309,10 +421,23 @@ impl Coordination {
         ]
     }
 
-    /// The rule path with short key `key` (see [`PATHS`]).
-    pub fn path_mut(&mut self, key: &str) -> Option<&mut RulePath> {
-        let i = PATHS.iter().position(|(k, _)| *k == key)?;
-        self.paths_mut().into_iter().nth(i)
+    /// The rule path `path`.
+    pub fn path_mut(&mut self, path: PathId) -> &mut RulePath {
+        let [a, b, c, d, e, f, g] = self.paths_mut();
+        match path {
+            PathId::Rule1 => a,
+            PathId::Rule1Contra => b,
+            PathId::Rule2 => c,
+            PathId::Rule2Contra => d,
+            PathId::Rule3 => e,
+            PathId::Rule3Contra => f,
+            PathId::Rule4 => g,
+        }
+    }
+
+    /// The rule path `path`.
+    pub fn path(&self, path: PathId) -> &RulePath {
+        self.paths()[path.index()]
     }
 
     /// Switches rules on or off as a set: `rules` lists the rule numbers to keep on. The extra
@@ -363,7 +488,7 @@ impl Coordination {
 
     /// The receiver's shifted thresholds (thAEP, thPEP), from its plan and its neighbours'
     /// signals; `shifts` gets each rule path's share of the shift in mm, in the order of
-    /// [`PATHS`] (rule 4: its shift of thAEP; the others: of thPEP, before the L/6 limit).
+    /// [`PathId::ALL`] (rule 4: its shift of thAEP; the others: of thPEP, before the L/6 limit).
     /// `at` is this coordination's [`Coordination::at_speed`] (it carries the paths' gains).
     pub fn thresholds(
         &self,
@@ -372,12 +497,12 @@ impl Coordination {
         neighbours: &Neighbours,
         signals: &[Signal; 6],
         at: &AtSpeed,
-        shifts: &mut [f64; 7],
+        shifts: &mut PerPath<f64>,
     ) -> (f64, f64) {
         let l = plan.length();
         let g = &at.gains;
         let out = shifts;
-        let mut shifts = [0.0; 7];
+        let mut shifts = [0.0; PathId::COUNT];
         // The senders of a bit mask, lowest first (a plain loop: this is the hot path).
         let mut mask = neighbours.caudal[receiver];
         while mask != 0 {
@@ -539,8 +664,8 @@ mod tests {
         n: &Neighbours,
         s: &[Signal; 6],
         at: &AtSpeed,
-    ) -> (f64, f64, [f64; 7]) {
-        let mut shifts = [f64::NAN; 7];
+    ) -> (f64, f64, PerPath<f64>) {
+        let mut shifts = [f64::NAN; PathId::COUNT];
         let (aep, pep) = c.thresholds(LegId::L2.index(), plan, n, s, at, &mut shifts);
         (aep, pep, shifts)
     }
@@ -628,8 +753,8 @@ mod tests {
     #[test]
     fn the_papers_paths_are_on_and_rule1_contralateral_is_off() {
         let c = Coordination::default();
-        for ((key, _), p) in PATHS.iter().zip(c.paths()) {
-            assert_eq!(p.enabled, *key != "1c", "{key}");
+        for (path, p) in PathId::ALL.into_iter().zip(c.paths()) {
+            assert_eq!(p.enabled, path != PathId::Rule1Contra, "{path}");
         }
     }
 }

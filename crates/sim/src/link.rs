@@ -25,7 +25,7 @@
 
 use crate::amputation::Lost;
 use crate::controls::{self, Switch};
-use crate::coordination::PATHS;
+use crate::coordination::PathId;
 use crate::geometry::LegId;
 use crate::scenario::{Hold, Intervention, Scenario, SpeedPoint, StartPosture};
 use crate::terrain::Terrain;
@@ -78,7 +78,7 @@ fn has_short_key(path: &str) -> bool {
         || controls::SWITCHES.iter().any(|s| path == s.field)
         || path
             .strip_prefix("coordination.")
-            .is_some_and(|rule| PATHS.iter().any(|(_, p)| under(rule, p)))
+            .is_some_and(|rule| PathId::ALL.iter().any(|p| under(rule, p.field())))
 }
 
 fn num(v: f64) -> String {
@@ -169,12 +169,13 @@ pub fn encode(s: &Scenario) -> String {
     }
     let (mut off, mut on) = (Vec::new(), Vec::new());
     let defaults = d.coordination.paths();
-    for (((key, _), p), q) in PATHS.iter().zip(s.coordination.paths()).zip(defaults) {
+    for ((path, p), q) in PathId::ALL.iter().zip(s.coordination.paths()).zip(defaults) {
+        let key = path.key();
         if !p.enabled && q.enabled {
-            off.push(*key);
+            off.push(key);
         }
         if p.enabled && !q.enabled {
-            on.push(*key);
+            on.push(key);
         }
         if p.gain != q.gain {
             parts.push(format!("g{key}={}", num(p.gain)));
@@ -336,8 +337,8 @@ pub fn decode(link: &str) -> Decoded {
             },
             "off" | "on" => {
                 for k in value.split(',').filter(|k| !k.is_empty()) {
-                    match s.coordination.path_mut(k) {
-                        Some(p) => p.enabled = key == "on",
+                    match PathId::parse(k) {
+                        Some(p) => s.coordination.path_mut(p).enabled = key == "on",
                         None => warnings
                             .push(format!("{key}={value:.40}: no rule path {k:.8}; ignored")),
                     }
@@ -351,9 +352,9 @@ pub fn decode(link: &str) -> Decoded {
                 Ok(e) => s.timeline.push(e),
                 Err(why) => warnings.push(format!("at={value:.40}: {why}; ignored")),
             },
-            k if k.starts_with('g') && PATHS.iter().any(|(p, _)| *p == &k[1..]) => {
-                match (value.parse::<f64>(), s.coordination.path_mut(&k[1..])) {
-                    (Ok(v), Some(p)) if v.is_finite() => p.gain = v,
+            k if let Some(path) = k.strip_prefix('g').and_then(PathId::parse) => {
+                match value.parse::<f64>() {
+                    Ok(v) if v.is_finite() => s.coordination.path_mut(path).gain = v,
                     _ => warnings.push(bad("not a number")),
                 }
             }
@@ -508,7 +509,8 @@ fn fields(s: &mut Scenario, visit: &mut dyn FnMut(&str, Field<'_>)) {
     }
     f(&["seed"], Field::Whole(&mut s.seed));
     let c = &mut s.coordination;
-    for ((_, name), p) in PATHS.iter().zip(c.paths_mut()) {
+    for (path, p) in PathId::ALL.iter().zip(c.paths_mut()) {
+        let name = path.field();
         f(
             &["coordination.", name, ".enabled"],
             Field::Flag(&mut p.enabled),

@@ -9,7 +9,7 @@ use serde::{Deserialize, Serialize};
 use crate::amputation::Lost;
 use crate::body::BodyParams;
 use crate::controls;
-use crate::coordination::{Coordination, PATHS};
+use crate::coordination::{Coordination, PathId, PerPath};
 use crate::geometry::{Geometry, LegId};
 use crate::step_generator::StepParams;
 use crate::terrain::Terrain;
@@ -186,12 +186,12 @@ impl std::str::FromStr for StartPosture {
 pub enum Change {
     /// Walking speed from now on, mm/s (a speed schedule ends here).
     Speed { speed: f64 },
-    /// The rule paths marked, in the order of [`PATHS`], are switched off from now on.
-    Off { paths: [bool; 7] },
+    /// The rule paths marked, in the order of [`PathId::ALL`], are switched off from now on.
+    Off { paths: PerPath<bool> },
     /// The rule paths marked are switched on from now on.
-    On { paths: [bool; 7] },
-    /// The gain of rule path `path` (an index into [`PATHS`]) from now on.
-    Gain { path: usize, gain: f64 },
+    On { paths: PerPath<bool> },
+    /// The gain of rule path `path` from now on (in files: its index in [`PathId::ALL`]).
+    Gain { path: PathId, gain: f64 },
     /// Hold a leg for `duration` s from now (as [`Hold`]).
     Hold { leg: LegId, duration: f64 },
     /// The load condition of lift-off ([`controls::LOAD`]) on or off from now on.
@@ -206,8 +206,8 @@ pub enum Change {
 struct ChangeJson {
     kind: ChangeKind,
     speed: Option<f64>,
-    paths: Option<[bool; 7]>,
-    path: Option<usize>,
+    paths: Option<PerPath<bool>>,
+    path: Option<PathId>,
     gain: Option<f64>,
     leg: Option<LegId>,
     duration: Option<f64>,
@@ -304,10 +304,7 @@ impl std::fmt::Display for Change {
                 let keys = crate::coordination::path_keys(paths);
                 write!(f, "{key}={}", keys.join(","))
             }
-            Change::Gain { path, gain } => {
-                let key = PATHS.get(path).map_or("?", |p| p.0);
-                write!(f, "{}{key}={gain}", controls::GAIN.key)
-            }
+            Change::Gain { path, gain } => write!(f, "{}{path}={gain}", controls::GAIN.key),
             Change::Hold { leg, duration } => {
                 write!(f, "{}={leg}:{duration}", controls::HOLD_DURATION.key)
             }
@@ -323,8 +320,13 @@ impl std::str::FromStr for Change {
     type Err = String;
 
     fn from_str(text: &str) -> Result<Change, String> {
-        let form = "a change is s=SPEED, turn=CURVATURE, off=PATH,…, on=PATH,…, gPATH=GAIN, h=LEG:DURATION or load=on|off (PATH one of 1 1c 2 2c 3 3c 4)";
-        let (key, value) = text.trim().split_once('=').ok_or(form)?;
+        let form = || {
+            format!(
+                "a change is s=SPEED, turn=CURVATURE, off=PATH,…, on=PATH,…, gPATH=GAIN, h=LEG:DURATION or load=on|off (PATH one of {})",
+                PathId::keys_text()
+            )
+        };
+        let (key, value) = text.trim().split_once('=').ok_or_else(form)?;
         let number = |v: &str| {
             v.trim()
                 .parse::<f64>()
@@ -332,16 +334,16 @@ impl std::str::FromStr for Change {
                 .filter(|v| v.is_finite())
                 .ok_or_else(|| format!("{key}={v:.40}: not a number"))
         };
-        let path = |k: &str| PATHS.iter().position(|(p, _)| *p == k);
+        let path = PathId::parse;
         match key {
             "s" => Ok(Change::Speed {
                 speed: number(value)?,
             }),
             "off" | "on" => {
-                let mut paths = [false; 7];
+                let mut paths = [false; PathId::COUNT];
                 for k in value.split(',').filter(|k| !k.is_empty()) {
-                    paths[path(k.trim()).ok_or_else(|| format!("{key}: no rule path {k:.8}"))?] =
-                        true;
+                    let p = path(k.trim()).ok_or_else(|| format!("{key}: no rule path {k:.8}"))?;
+                    paths[p.index()] = true;
                 }
                 Ok(if key == "on" {
                     Change::On { paths }
@@ -350,7 +352,7 @@ impl std::str::FromStr for Change {
                 })
             }
             "h" => {
-                let (leg, duration) = value.split_once(':').ok_or(form)?;
+                let (leg, duration) = value.split_once(':').ok_or_else(form)?;
                 Ok(Change::Hold {
                     leg: LegId::parse(leg.trim()).ok_or_else(|| format!("h: no leg {leg:.8}"))?,
                     duration: number(duration)?,
@@ -367,7 +369,7 @@ impl std::str::FromStr for Change {
                     path,
                     gain: number(value)?,
                 }),
-                None => Err(form.into()),
+                None => Err(form()),
             },
         }
     }
@@ -660,9 +662,9 @@ impl Scenario {
             )?;
         }
         let co = &mut self.coordination;
-        for ((_, name), path) in PATHS.iter().zip(co.paths_mut()) {
+        for (id, path) in PathId::ALL.into_iter().zip(co.paths_mut()) {
             v(
-                &|| format!("coordination.{name}.gain"),
+                &|| format!("coordination.{}.gain", id.field()),
                 &mut path.gain,
                 GAIN.range,
                 GAIN.unit,
@@ -858,30 +860,15 @@ impl Scenario {
             {
                 return lost(format!("timeline[{i}].leg"), leg);
             }
-            if let Change::Gain { path, .. } = e.change
-                && path >= PATHS.len()
-            {
-                return Err(ScenarioError {
-                    field: format!("timeline[{i}].path"),
-                    allowed: format!("a rule path index below {}", PATHS.len()),
-                    range: None,
-                });
-            }
         }
         first_error(|v| self.clone().walk(v))
     }
 
-    /// Moves every number outside its range into it (the lower end for a non-number), and drops
-    /// interventions that name no rule path, so that the scenario is valid. Returns one line
+    /// Moves every number outside its range into it (the lower end for a non-number), so that
+    /// the scenario is valid. Returns one line
     /// per change, naming the field and the value it now has.
     pub fn clamp(&mut self) -> Vec<String> {
         let mut notes = Vec::new();
-        let before = self.timeline.len();
-        self.timeline
-            .retain(|e| !matches!(e.change, Change::Gain { path, .. } if path >= PATHS.len()));
-        if self.timeline.len() < before {
-            notes.push("timeline: a change of an unknown rule path was dropped".to_string());
-        }
         let without = self.without;
         let before = self.holds.len() + self.timeline.len();
         self.holds.retain(|h| !without.contains(h.leg));
@@ -1039,14 +1026,17 @@ mod tests {
 
     #[test]
     fn every_change_round_trips_and_takes_only_its_fields() {
-        let mut paths = [false; 7];
+        let mut paths = [false; PathId::COUNT];
         paths[2] = true;
         reads_back(
             &[
                 Change::Speed { speed: 80.0 },
                 Change::Off { paths },
                 Change::On { paths },
-                Change::Gain { path: 3, gain: 0.5 },
+                Change::Gain {
+                    path: PathId::Rule2Contra,
+                    gain: 0.5,
+                },
                 Change::Hold {
                     leg: LegId::R2,
                     duration: 0.6,

@@ -32,7 +32,7 @@
 use glam::DVec3;
 
 use crate::body::{self, Frame, Pose, Support};
-use crate::coordination::{AtSpeed, Neighbours, Signal};
+use crate::coordination::{AtSpeed, Neighbours, PathId, PerPath, Signal};
 use crate::geometry::{JointAngles, LegId, LegKinematics, ReachBall, all_legs};
 use crate::minmax::{max, min};
 use crate::rng::{self, SplitMix64};
@@ -191,7 +191,7 @@ pub struct StepEvent {
     pub threshold: f64,
     /// The leg's rule-path shifts in this step, mm, as [`Simulation::rule_shifts`]: for a
     /// lift-off or the end of a return stroke, the rules' parts of `threshold`.
-    pub shifts: [f64; 7],
+    pub shifts: PerPath<f64>,
     /// Tarsus x velocity relative to the body, mm/s.
     pub vx: f64,
     /// Walking speed, mm/s.
@@ -250,7 +250,7 @@ pub struct Simulation {
     frame: Frame,
     /// Each rule path's current shift of each leg's threshold, mm (see [`Self::rule_shifts`];
     /// kept here rather than in [`LegState`], which a step copies).
-    shifts: [[f64; 7]; 6],
+    shifts: [PerPath<f64>; 6],
     /// Each leg's signal as the legs are now (a cache: its progress, thresholds and foothold
     /// change only in its own step; its stroke and its time since touchdown are kept where
     /// they change: after a leg's step, at a touchdown and at the end of a time step).
@@ -413,7 +413,7 @@ impl Simulation {
             scenario: s,
             experiment: scenario.clone(),
             next_event: 0,
-            shifts: [[0.0; 7]; 6],
+            shifts: [[0.0; PathId::COUNT]; 6],
             signals: [Signal::default(); 6],
             swinging: 0,
             at_speed: (f64::NAN, scenario.coordination.at_speed(0.0)),
@@ -491,7 +491,7 @@ impl Simulation {
                 speed: SPEED.clamp(speed),
             },
             Change::Gain { path, gain } => Change::Gain {
-                path: path.min(crate::coordination::PATHS.len() - 1),
+                path,
                 gain: GAIN.clamp(gain),
             },
             Change::Hold { leg, duration } => Change::Hold {
@@ -556,9 +556,7 @@ impl Simulation {
                     }
                 }
                 Change::Gain { path, gain } => {
-                    if let Some(p) = s.coordination.paths_mut().into_iter().nth(path) {
-                        p.gain = gain;
-                    }
+                    s.coordination.path_mut(path).gain = gain;
                 }
                 Change::Hold { leg, duration } => s.holds.push(Hold {
                     leg,
@@ -626,9 +624,9 @@ impl Simulation {
     }
 
     /// Each rule path's current shift of `leg`'s threshold, mm, in the order of
-    /// [`crate::coordination::PATHS`]: rule 4's is its shift of thAEP, the others' of thPEP
+    /// [`PathId::ALL`]: rule 4's is its shift of thAEP, the others' of thPEP
     /// (before thPEP is kept L/6 behind thAEP).
-    pub fn rule_shifts(&self, leg: LegId) -> [f64; 7] {
+    pub fn rule_shifts(&self, leg: LegId) -> PerPath<f64> {
         self.shifts[leg.index()]
     }
 

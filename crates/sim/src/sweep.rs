@@ -9,6 +9,21 @@ use crate::trace::Recorder;
 
 /// Time between the samples a sweep point measures, s.
 pub const SAMPLE: f64 = 0.05;
+/// A sweep's speeds unless asked for others: `SPEEDS.0` to `SPEEDS.1` mm/s, `SPEEDS.2` of
+/// them evenly spaced (the CLI's `--speeds` default and the page's sweep).
+pub const SPEEDS: (f64, f64, usize) = (10.0, 100.0, 10);
+/// Where a sweep point's measuring window starts unless asked otherwise, s.
+pub const SETTLE: f64 = 5.0;
+/// How long each run of the page's sweep walks, s.
+pub const PAGE_RUN: f64 = 20.0;
+
+/// The speeds `(from, to, count)`, evenly spaced (one value: `from`).
+pub fn speeds((from, to, count): (f64, f64, usize)) -> Vec<f64> {
+    let span = count.saturating_sub(1).max(1) as f64;
+    (0..count)
+        .map(|k| from + (to - from) * k as f64 / span)
+        .collect()
+}
 
 /// The experiment `base` at a constant `speed`: its speed schedule and the speed changes of its
 /// timeline are dropped (its other interventions stay).

@@ -2,6 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::coordination::{PathId, PerPath};
 use crate::geometry::LegId;
 use crate::scenario::{Change, Intervention, Scenario};
 use crate::simulation::{EventKind, Simulation, StartError, StepEvent};
@@ -22,8 +23,8 @@ pub struct LegSample {
     /// Shifted thresholds (thAEP, thPEP), body x, mm.
     pub thresholds: [f64; 2],
     /// Each rule path's shift of this leg's threshold, mm, in the order of
-    /// [`crate::coordination::PATHS`] (see [`Simulation::rule_shifts`]).
-    pub rule_shifts: [f32; 7],
+    /// [`PathId::ALL`] (see [`Simulation::rule_shifts`]).
+    pub rule_shifts: PerPath<f32>,
 }
 
 /// The insect at one instant.
@@ -99,7 +100,7 @@ impl Sample {
             world: l.world.to_array(),
             angles: [0.0; 3],
             thresholds: [0.0; 2],
-            rule_shifts: [0.0; 7],
+            rule_shifts: [0.0; PathId::COUNT],
         });
         Sample {
             t: sim.t,
@@ -496,7 +497,7 @@ pub fn columns() -> Vec<(String, Kind)> {
     c.push(("body_y".into(), Kind::F64));
     c.push(("yaw".into(), Kind::F64));
     for leg in LegId::ALL {
-        for (key, _) in crate::coordination::PATHS {
+        for key in PathId::ALL.map(PathId::key) {
             c.push((format!("{leg}_shift{key}"), Kind::F32));
         }
     }

@@ -2,6 +2,7 @@
 //! experiment it leaves (initial settings plus timeline), run afresh or opened from its link,
 //! replays the live run bit for bit; the fingerprint covers every change.
 
+use carausius_sim::coordination::PathId;
 use carausius_sim::link::{decode, encode};
 use carausius_sim::trace::Recorder;
 use carausius_sim::{Change, Intervention, LegId, Scenario, Simulation, Trace};
@@ -46,7 +47,13 @@ fn changes() -> Vec<(f64, Change)> {
                 paths: [true, false, false, false, false, false, false],
             },
         ),
-        (5.3, Change::Gain { path: 6, gain: 0.8 }),
+        (
+            5.3,
+            Change::Gain {
+                path: PathId::Rule4,
+                gain: 0.8,
+            },
+        ),
         (
             6.4,
             Change::Hold {

@@ -1,67 +1,77 @@
-//! Small helpers over the page's DOM.
+//! The document: a [`PageView`]'s properties written to its elements, and small helpers.
 
+use carausius_session::page::{Prop, Value};
 use wasm_bindgen::JsCast;
 use wasm_bindgen::prelude::*;
-use web_sys::{Document, HtmlElement, HtmlInputElement, HtmlSelectElement};
+use web_sys::{Document, HtmlElement, HtmlInputElement};
 
 pub fn element<T: JsCast>(doc: &Document, id: &str) -> Option<T> {
     doc.get_element_by_id(id)?.dyn_into::<T>().ok()
 }
 
-pub fn input(doc: &Document, id: &str) -> Option<HtmlInputElement> {
-    element(doc, id)
-}
-
-/// The number in input `id`, or `None` when it is empty or not a number.
-pub fn number(doc: &Document, id: &str) -> Option<f64> {
-    input(doc, id)
-        .map(|i| i.value_as_number())
-        .filter(|v| v.is_finite())
-}
-
-pub fn set_number(doc: &Document, id: &str, v: f64) {
-    if let Some(i) = input(doc, id) {
-        i.set_value_as_number(v);
+/// Writes property `prop` of element `id` (the body for `Prop::Class`).
+pub fn write(doc: &Document, id: &str, prop: Prop, value: &Value) {
+    let e = match prop {
+        Prop::Class(_) => doc.body().map(Into::into),
+        _ => doc.get_element_by_id(id),
+    };
+    let Some(e) = e else { return };
+    let set = |name: &str, v: JsValue| {
+        let _ = js_sys::Reflect::set(&e, &name.into(), &v);
+    };
+    let flag = value.bool().unwrap_or(false);
+    let text = value.text().unwrap_or("");
+    match prop {
+        Prop::Text => e.set_text_content(Some(text)),
+        Prop::Hidden => set("hidden", flag.into()),
+        Prop::Checked => set("checked", flag.into()),
+        Prop::Disabled => set("disabled", flag.into()),
+        Prop::Value => match (value.number(), e.dyn_ref::<HtmlInputElement>()) {
+            (Some(v), Some(i)) => i.set_value_as_number(v),
+            _ => set("value", text.into()),
+        },
+        Prop::Attr(name) => {
+            let _ = e.set_attribute(name, text);
+        }
+        Prop::Class(name) => {
+            let _ = e.class_list().toggle_with_force(name, flag);
+        }
+        Prop::CloseOn => set("open", false.into()),
+        Prop::Transform => {
+            if let Some(h) = e.dyn_ref::<HtmlElement>() {
+                let _ = h.style().set_property("transform", text);
+            }
+        }
+        Prop::Plot => {
+            // A plot wider than its box (a phone) scrolls sideways; drawn first, or left at its
+            // right end, where its time axis ends now, it is kept there.
+            let first = e.child_element_count() == 0;
+            let at_end = e.scroll_left() + e.client_width() >= e.scroll_width() - 2;
+            e.set_inner_html(text);
+            if first || at_end {
+                e.set_scroll_left(e.scroll_width());
+            }
+        }
     }
 }
 
-pub fn set_disabled(doc: &Document, id: &str, disabled: bool) {
-    if let Some(i) = input(doc, id) {
-        i.set_disabled(disabled);
+/// What input `id` holds now: a number, a checkbox's state or a menu's choice.
+pub fn read(doc: &Document, id: &str, kind: carausius_session::page::InputKind) -> Input {
+    use carausius_session::page::InputKind;
+    let Some(e) = doc.get_element_by_id(id) else {
+        return Input::Text(String::new());
+    };
+    let prop = |name: &str| js_sys::Reflect::get(&e, &name.into()).unwrap_or_default();
+    match kind {
+        InputKind::Slider | InputKind::Number => {
+            Input::Number(prop("valueAsNumber").as_f64().unwrap_or(f64::NAN))
+        }
+        InputKind::Checkbox => Input::Checked(prop("checked").as_bool().unwrap_or(false)),
+        InputKind::Menu => Input::Text(prop("value").as_string().unwrap_or_default()),
     }
 }
 
-pub fn checked(doc: &Document, id: &str) -> bool {
-    input(doc, id).is_none_or(|i| i.checked())
-}
-
-pub fn set_checked(doc: &Document, id: &str, on: bool) {
-    if let Some(i) = input(doc, id) {
-        i.set_checked(on);
-    }
-}
-
-pub fn select_value(doc: &Document, id: &str) -> String {
-    element::<HtmlSelectElement>(doc, id).map_or_else(String::new, |s| s.value())
-}
-
-pub fn set_select(doc: &Document, id: &str, value: &str) {
-    if let Some(s) = element::<HtmlSelectElement>(doc, id) {
-        s.set_value(value);
-    }
-}
-
-pub fn set_text(doc: &Document, id: &str, text: &str) {
-    if let Some(e) = doc.get_element_by_id(id) {
-        e.set_text_content(Some(text));
-    }
-}
-
-pub fn show(doc: &Document, id: &str, visible: bool) {
-    if let Some(e) = element::<HtmlElement>(doc, id) {
-        e.set_hidden(!visible);
-    }
-}
+pub use carausius_session::page::Input;
 
 /// Offers `contents` as a file download named `name`.
 pub fn download(doc: &Document, name: &str, mime: &str, contents: &str) -> Result<(), JsValue> {
@@ -84,18 +94,14 @@ pub fn download_url(doc: &Document, name: &str, url: &str) -> Result<(), JsValue
     Ok(())
 }
 
-/// Shows the figure `svg` in plot `id`, as the plot crate made it (its width floor, its white
-/// ground the page's CSS replaces). The plot element is the image (its role, name and text
-/// alternative are in the page), so the drawing inside it is presentational.
-/// Writes a plot's SVG. A plot wider than its box (a phone) scrolls sideways; drawn first, or
-/// left at its right end, where its time axis ends now, it is kept there.
-pub fn set_plot(doc: &Document, id: &str, svg: &str) {
-    if let Some(e) = doc.get_element_by_id(id) {
-        let first = e.child_element_count() == 0;
-        let at_end = e.scroll_left() + e.client_width() >= e.scroll_width() - 2;
-        e.set_inner_html(svg);
-        if first || at_end {
-            e.set_scroll_left(e.scroll_width());
+/// Appends to element `id` a child `tag` with these attributes and `html`, the page's own
+/// text, as its content.
+pub fn append(doc: &Document, id: &str, tag: &str, attrs: &[(&str, &str)], html: &str) {
+    if let (Some(parent), Ok(e)) = (doc.get_element_by_id(id), doc.create_element(tag)) {
+        for (name, value) in attrs {
+            let _ = e.set_attribute(name, value);
         }
+        e.set_inner_html(html);
+        let _ = parent.append_child(&e);
     }
 }

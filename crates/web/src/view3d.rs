@@ -2,6 +2,7 @@
 //! otherwise, WebGL2 always with `?renderer=webgl`), and the camera the user drives.
 
 use carausius_render::{Camera, Renderer, Scene};
+use carausius_session::page::gesture::CameraMove;
 use web_sys::HtmlCanvasElement;
 
 /// The canvas, its surface and the renderer.
@@ -88,6 +89,16 @@ impl View3d {
             shown: None,
             frames_drawn: 0,
         })
+    }
+
+    /// Moves the camera as a gesture or key asked.
+    pub fn turn(&mut self, m: CameraMove) {
+        let h = self.css_size().y;
+        match m {
+            CameraMove::Orbit(dx, dy) => self.camera.orbit(dx, dy),
+            CameraMove::Pan(dx, dy) => self.camera.pan(dx, dy, h),
+            CameraMove::Zoom(f) => self.camera.zoom(f),
+        }
     }
 
     /// Frames the insect again on the next frame (after a change of view).
