@@ -45,15 +45,14 @@ pub struct ScenarioArgs {
     /// Start from a preset, by its id (fig2, fig3a, …; an unknown id lists them all).
     #[arg(long, value_name = "ID", value_parser = preset)]
     pub preset: Option<Scenario>,
-    /// Walking speed, mm/s (0 to 100: faster, the model's gait breaks down).
-    #[arg(long, value_name = "MM_PER_S", value_parser = speed, allow_negative_numbers = true)]
+    #[arg(long, value_name = "MM_PER_S", value_parser = speed, allow_negative_numbers = true,
+        help = format!("Walking speed, {}", controls::SPEED.allowed()))]
     pub speed: Option<f64>,
-    /// Curvature of the body's path, 1/m: positive turns left, negative right (-5 to 5: a
-    /// circle of 200 mm radius at the most).
-    #[arg(long, value_name = "PER_M", value_parser = turn, allow_negative_numbers = true)]
+    #[arg(long, value_name = "PER_M", value_parser = turn, allow_negative_numbers = true,
+        help = format!("Curvature of the body's path, positive turns left, negative right: {}", controls::TURN.allowed()))]
     pub turn: Option<f64>,
-    /// Simulated time, s (0 to 3600).
-    #[arg(long, value_name = "S", value_parser = duration, allow_negative_numbers = true)]
+    #[arg(long, value_name = "S", value_parser = duration, allow_negative_numbers = true,
+        help = format!("Simulated time, {}", controls::DURATION.allowed()))]
     pub duration: Option<f64>,
     /// Seed of the random start, of the legs' step-to-step variability and of rough ground.
     #[arg(long, value_name = "N")]
@@ -64,8 +63,8 @@ pub struct ScenarioArgs {
     /// Start posture: default, random or contralateral-equal.
     #[arg(long, value_name = "POSTURE", value_parser = start)]
     pub start: Option<StartPosture>,
-    /// Walk with legs lost: one middle leg (R2, L2) or both (L2+R2).
-    #[arg(long, value_name = "LEGS", value_parser = without)]
+    #[arg(long, value_name = "LEGS", value_parser = without,
+        help = format!("Walk with legs lost: {}", Lost::ALLOWED))]
     pub without: Option<Lost>,
     /// Hold a leg: LEG:START_S:DURATION_S, e.g. R2:4.0:0.6 (repeatable).
     #[arg(long, value_name = "LEG:START_S:DURATION_S", value_parser = hold)]

@@ -2,9 +2,9 @@
 //! experiment and a speed sweep.
 
 use carausius_plot::SweepPoint;
-use carausius_sim::Scenario;
 use carausius_sim::sweep::{self, SweepRun};
 use carausius_sim::trace::Fingerprinter;
+use carausius_sim::{GaitMetrics, Scenario};
 
 /// Time steps per frame for the fingerprint (about 2 ms of a frame in the page): a 10 s
 /// fingerprint takes four frames.
@@ -106,7 +106,7 @@ impl SweepJob {
             let chunk = steps.min(1000);
             steps -= chunk;
             if let Some(m) = run.advance(chunk) {
-                self.points.push(crate::sweep_point(speed, &m));
+                self.points.push(sweep_point(speed, &m));
                 self.current = None;
                 self.next += 1;
             }
@@ -124,5 +124,16 @@ impl SweepJob {
 
     pub fn points(&self) -> &[SweepPoint] {
         &self.points
+    }
+}
+
+/// Points of a sweep for its figure.
+fn sweep_point(speed: f64, m: &GaitMetrics) -> SweepPoint {
+    SweepPoint {
+        speed,
+        group: String::new(),
+        swing: m.swing_duration,
+        stance: m.stance_duration,
+        tcs: m.tcs,
     }
 }

@@ -31,7 +31,7 @@ pub mod notes;
 pub mod page;
 pub mod readout;
 
-use carausius_plot::{Figure, PathFrame, SweepPoint};
+use carausius_plot::{Figure, PathFrame};
 use carausius_sim::controls::{self, Control};
 use carausius_sim::coordination::PathId;
 use carausius_sim::presets::{self, PlotHint, ViewHint};
@@ -863,16 +863,5 @@ fn libm_floor(v: f64) -> u64 {
         v as u64
     } else {
         0
-    }
-}
-
-/// Points of a sweep for its figure.
-pub fn sweep_point(speed: f64, m: &GaitMetrics) -> SweepPoint {
-    SweepPoint {
-        speed,
-        group: String::new(),
-        swing: m.swing_duration,
-        stance: m.stance_duration,
-        tcs: m.tcs,
     }
 }

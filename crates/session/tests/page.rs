@@ -263,21 +263,12 @@ fn the_query_keeps_its_keys_and_the_share_link_drops_the_machine_s() {
 #[test]
 fn keys_give_commands_but_not_while_typing_or_pressing_a_button() {
     let p = Page::default();
-    let key = |k: &str, tag: &str| page::key_command(&p, k, tag);
-    assert_eq!(
-        key(" ", "BODY"),
-        Some(PageCommand::Walk(Command::TogglePlay))
-    );
+    let key = |k: &str, tag: &str| page::key_command(p.a(), k, tag);
+    assert_eq!(key(" ", "BODY"), Some(Command::TogglePlay));
     assert_eq!(key(" ", "BUTTON"), None);
     assert_eq!(key("r", "INPUT"), None);
-    assert_eq!(
-        key("ArrowRight", "CANVAS"),
-        Some(PageCommand::Walk(Command::Step))
-    );
-    assert!(matches!(
-        key("a", "DIV"),
-        Some(PageCommand::Walk(Command::SetTurn { turn })) if turn > 0.0
-    ));
+    assert_eq!(key("ArrowRight", "CANVAS"), Some(Command::Step));
+    assert!(matches!(key("a", "DIV"), Some(Command::SetTurn { turn }) if turn > 0.0));
 }
 
 #[test]

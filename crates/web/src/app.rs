@@ -73,15 +73,11 @@ impl App {
         self.show();
     }
 
-    /// An input changed: its command, and the input written again from the state (which may
-    /// have clamped its value).
-    pub fn input(&mut self, id: &str, kind: carausius_session::page::InputKind) {
-        let value = dom::read(&self.doc, id, kind);
+    /// Shows the state after a change of input `id`, that input written again from the state
+    /// (which may have clamped what the user typed).
+    pub fn rewrite(&mut self, id: &str) {
         self.shown.forget(id);
-        self.command(PageCommand::Input {
-            id: id.into(),
-            value,
-        });
+        self.show();
     }
 
     /// One animation frame at `now` (ms).

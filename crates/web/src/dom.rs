@@ -55,24 +55,6 @@ pub fn write(doc: &Document, id: &str, prop: Prop, value: &Value) {
     }
 }
 
-/// What input `id` holds now: a number, a checkbox's state or a menu's choice.
-pub fn read(doc: &Document, id: &str, kind: carausius_session::page::InputKind) -> Input {
-    use carausius_session::page::InputKind;
-    let Some(e) = doc.get_element_by_id(id) else {
-        return Input::Text(String::new());
-    };
-    let prop = |name: &str| js_sys::Reflect::get(&e, &name.into()).unwrap_or_default();
-    match kind {
-        InputKind::Slider | InputKind::Number => {
-            Input::Number(prop("valueAsNumber").as_f64().unwrap_or(f64::NAN))
-        }
-        InputKind::Checkbox => Input::Checked(prop("checked").as_bool().unwrap_or(false)),
-        InputKind::Menu => Input::Text(prop("value").as_string().unwrap_or_default()),
-    }
-}
-
-pub use carausius_session::page::Input;
-
 /// Offers `contents` as a file download named `name`.
 pub fn download(doc: &Document, name: &str, mime: &str, contents: &str) -> Result<(), JsValue> {
     let parts = js_sys::Array::of1(&JsValue::from_str(contents));

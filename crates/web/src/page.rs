@@ -4,7 +4,7 @@
 use std::cell::RefCell;
 use std::rc::Rc;
 
-use carausius_session::page::{self, Page, PageCommand, gesture};
+use carausius_session::page::{self, Input, InputKind, Page, PageCommand, gesture};
 use carausius_sim::coordination::PathId;
 use carausius_sim::{amputation::Lost, presets};
 use wasm_bindgen::JsCast;
@@ -86,21 +86,45 @@ fn fill(doc: &Document) {
     }
 }
 
+/// What input `id` holds now: a number, a checkbox's state or a menu's choice.
+fn read(doc: &Document, id: &str, kind: InputKind) -> Input {
+    let Some(e) = doc.get_element_by_id(id) else {
+        return Input::Text(String::new());
+    };
+    let prop = |name: &str| js_sys::Reflect::get(&e, &name.into()).unwrap_or_default();
+    match kind {
+        InputKind::Slider | InputKind::Number => {
+            Input::Number(prop("valueAsNumber").as_f64().unwrap_or(f64::NAN))
+        }
+        InputKind::Checkbox => Input::Checked(prop("checked").as_bool().unwrap_or(false)),
+        InputKind::Menu => Input::Text(prop("value").as_string().unwrap_or_default()),
+    }
+}
+
+/// Gives the state input `id`'s value whenever it changes (a slider: as it moves).
+fn on_input(app: &Shared, id: &'static str, kind: InputKind) {
+    let event = if kind == InputKind::Slider {
+        "input"
+    } else {
+        "change"
+    };
+    on(app, id, event, move |a| {
+        let value = read(&a.doc, id, kind);
+        a.page.apply(PageCommand::Input {
+            id: id.into(),
+            value,
+        });
+        a.rewrite(id);
+    });
+}
+
 fn wire_controls(app: &Shared) {
     for (id, kind) in page::INPUTS {
-        let event = match kind {
-            page::InputKind::Slider => "input",
-            _ => "change",
-        };
-        on(app, id, event, move |a| a.input(id, kind));
+        on_input(app, id, kind);
     }
     for (on_id, gain) in page::RULE_INPUTS {
-        on(app, on_id, "change", move |a| {
-            a.input(on_id, page::InputKind::Checkbox)
-        });
-        on(app, gain, "change", move |a| {
-            a.input(gain, page::InputKind::Number)
-        });
+        on_input(app, on_id, InputKind::Checkbox);
+        on_input(app, gain, InputKind::Number);
     }
     for (id, command) in page::BUTTONS {
         on(app, id, "click", move |a| a.command(command.clone()));
@@ -239,11 +263,11 @@ fn wire_plots(app: &Shared, doc: &Document) {
             .map(|el| el.tag_name())
             .unwrap_or_default();
         let mut a = app.borrow_mut();
-        if let Some(c) = page::key_command(&a.page, &e.key(), &tag) {
+        if let Some(c) = page::key_command(a.page.a(), &e.key(), &tag) {
             if e.key() == " " {
                 e.prevent_default();
             }
-            a.command(c);
+            a.command(PageCommand::Walk(c));
         }
     });
 }

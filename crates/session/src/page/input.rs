@@ -4,11 +4,11 @@
 
 use carausius_sim::controls::{self, Control};
 use carausius_sim::coordination::{PathId, PerPath};
-use carausius_sim::presets::ViewHint;
-use carausius_sim::{LegId, Terrain};
+use carausius_sim::{LegId, StartPosture, Terrain};
 
-use super::{Page, PageCommand, Prop, Value, start_shown, terrain_with};
-use crate::Command;
+use super::view::{PageView, Prop, Value};
+use crate::compare::Side;
+use crate::{Command, Session};
 
 /// What an input gives.
 #[derive(Clone, Debug, PartialEq)]
@@ -93,51 +93,21 @@ pub const INPUTS: [(&str, InputKind); 19] = [
     ("lesson", InputKind::Menu),
 ];
 
-/// The page's buttons and the command of a click on each.
-pub const BUTTONS: [(&str, PageCommand); 20] = [
-    ("play", PageCommand::Walk(Command::TogglePlay)),
-    ("embed-play", PageCommand::Walk(Command::TogglePlay)),
-    ("step", PageCommand::Walk(Command::Step)),
-    ("reset", PageCommand::Walk(Command::Reset)),
-    ("sweep-run", PageCommand::Walk(Command::ToggleSweep)),
-    ("go-on", PageCommand::Walk(Command::GoOn)),
-    ("back-to-live", PageCommand::Walk(Command::Live)),
-    (
-        "view-orbit",
-        PageCommand::Walk(Command::SetView {
-            view: ViewHint::Orbit,
-        }),
-    ),
-    (
-        "view-side",
-        PageCommand::Walk(Command::SetView {
-            view: ViewHint::Side,
-        }),
-    ),
-    (
-        "view-top",
-        PageCommand::Walk(Command::SetView {
-            view: ViewHint::Top,
-        }),
-    ),
-    ("hold", PageCommand::HoldChosen),
-    ("warning-close", PageCommand::DismissWarnings),
-    ("compare", PageCommand::ToggleCompare),
-    ("lesson-back", PageCommand::LessonStep(-1)),
-    ("lesson-next", PageCommand::LessonStep(1)),
-    ("lesson-close", PageCommand::CloseLesson),
-    ("why-close", PageCommand::CloseWhy),
-    ("readout-close", PageCommand::CloseReadout),
-    ("drawer", PageCommand::ToggleDrawer),
-    ("copy-link", PageCommand::WriteLink),
-];
+/// What an input asks of the page.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Action {
+    Walk(Command),
+    HoldDuration(f64),
+    Side(Side),
+    OpenLesson(String),
+}
 
-/// The command input `id` gives with `value`, if it gives one.
-pub(super) fn command(page: &mut Page, id: &str, value: Input) -> Option<PageCommand> {
-    let walk = |c| Some(PageCommand::Walk(c));
+/// What input `id` asks with `value`, given the insect the controls show, if anything.
+pub fn action(s: &Session, id: &str, value: Input) -> Option<Action> {
+    let walk = |c| Some(Action::Walk(c));
     let on = matches!(value, Input::Checked(true));
     let text = value.text().unwrap_or("").to_string();
-    if let Some((path, gain)) = super::rule_input(id) {
+    if let Some((path, gain)) = rule_input(id) {
         return walk(if gain {
             Command::SetGain {
                 path,
@@ -158,12 +128,8 @@ pub(super) fn command(page: &mut Page, id: &str, value: Input) -> Option<PageCom
                 _ => controls::SEED.default as u64,
             },
         }),
-        "hold-duration" => {
-            page.hold_duration = number;
-            None
-        }
+        "hold-duration" => Some(Action::HoldDuration(number)),
         "terrain" | "terrain-x0" | "terrain-length" | "terrain-size" => {
-            let s = page.controlled();
             let terrain = terrain_with(&s.settings().terrain, id, &value, s.scenario().seed);
             walk(Command::SetTerrain { terrain })
         }
@@ -181,22 +147,19 @@ pub(super) fn command(page: &mut Page, id: &str, value: Input) -> Option<PageCom
             leg: LegId::parse(&text).unwrap_or(LegId::R1),
         }),
         "preset" => walk(Command::ApplyPreset { id: text }),
-        "side" => {
-            page.side = text.parse().unwrap_or_default();
-            None
-        }
-        "lesson" => Some(PageCommand::OpenLesson(text)),
+        "side" => Some(Action::Side(text.parse().unwrap_or_default())),
+        "lesson" => Some(Action::OpenLesson(text)),
         _ => None,
     }
 }
 
-/// Every input set to the settings in force of the insect the controls show.
-pub(super) fn show(page: &Page, v: &mut super::PageView) {
-    let s = page.controlled();
+/// Every input set to the settings in force of `s`, the insect the controls show, and the
+/// hold's duration.
+pub fn show(s: &Session, hold_duration: f64, v: &mut PageView) {
     let now = s.settings();
-    let number = |v: &mut super::PageView, id, x: f64| v.set(id, Prop::Value, Value::Number(x));
-    let flag = |v: &mut super::PageView, id, on: bool| v.set(id, Prop::Checked, Value::Bool(on));
-    let menu = |v: &mut super::PageView, id, t: String| v.set(id, Prop::Value, Value::Text(t));
+    let number = |v: &mut PageView, id, x: f64| v.set(id, Prop::Value, Value::Number(x));
+    let flag = |v: &mut PageView, id, on: bool| v.set(id, Prop::Checked, Value::Bool(on));
+    let menu = |v: &mut PageView, id, t: String| v.set(id, Prop::Value, Value::Text(t));
     for (id, c) in NUMBERS {
         v.attr(id, "min", c.range.0.to_string());
         v.attr(id, "max", c.range.1.to_string());
@@ -257,7 +220,7 @@ pub(super) fn show(page: &Page, v: &mut super::PageView) {
     let view = s.view();
     menu(v, "leg", view.leg.name().into());
     number(v, "rate", s.clock().rate);
-    number(v, "hold-duration", page.hold_duration);
+    number(v, "hold-duration", hold_duration);
     flag(v, "follow", view.follow);
     flag(v, "contacts", view.contacts);
     flag(v, "trails", view.footprints);
@@ -266,12 +229,71 @@ pub(super) fn show(page: &Page, v: &mut super::PageView) {
 /// The page's command for key `key` pressed on an element with tag `tag` (upper case, as the
 /// document names it): none while typing into a field (but Escape), nor for Space and Enter on
 /// a button or summary (they press it, as everywhere else); else the session's
-/// ([`crate::Session::key_command`]).
-pub fn key_command(page: &Page, key: &str, tag: &str) -> Option<PageCommand> {
+/// ([`Session::key_command`]).
+pub fn key_command(s: &Session, key: &str, tag: &str) -> Option<Command> {
     let typing = matches!(tag, "INPUT" | "SELECT" | "TEXTAREA") && key != "Escape";
     let pressing = matches!(tag, "BUTTON" | "SUMMARY") && matches!(key, " " | "Enter");
     if typing || pressing {
         return None;
     }
-    page.a.key_command(key).map(PageCommand::Walk)
+    s.key_command(key)
+}
+
+/// The terrain `now` with one of the page's terrain fields changed: `kind` (flat, obstacle,
+/// hole, rough; fields it has keep their values, the others take their defaults), `x0`,
+/// `length` or `size` (height, depth or amplitude). Out-of-range values are the session's to
+/// clamp; rough ground takes the experiment's seed.
+pub fn terrain_with(now: &Terrain, field: &str, value: &Input, seed: u64) -> Terrain {
+    let (mut kind, mut x0, mut length, mut size) = match *now {
+        Terrain::Flat => ("flat", None, None, None),
+        Terrain::Obstacle { x0, length, height } => {
+            ("obstacle", Some(x0), Some(length), Some(height))
+        }
+        Terrain::Hole { x0, length, depth } => ("hole", Some(x0), Some(length), Some(depth)),
+        Terrain::Rough { amplitude, .. } => ("rough", None, None, Some(amplitude)),
+    };
+    let number = value.number();
+    match field {
+        "terrain" => kind = value.text().unwrap_or("flat"),
+        "terrain-x0" => x0 = Some(number),
+        "terrain-length" => length = Some(number),
+        _ => size = Some(number),
+    }
+    let x0 = x0.unwrap_or(controls::TERRAIN_X0.default);
+    let length = length.unwrap_or(controls::TERRAIN_LENGTH.default);
+    let text = match kind {
+        "obstacle" => format!(
+            "obstacle:{x0}:{length}:{}",
+            size.unwrap_or(controls::OBSTACLE_HEIGHT.default)
+        ),
+        "hole" => format!(
+            "hole:{x0}:{length}:{}",
+            size.unwrap_or(controls::HOLE_DEPTH.default)
+        ),
+        "rough" => format!(
+            "rough:{}:{}:{seed}",
+            size.unwrap_or(controls::ROUGH_AMPLITUDE.default),
+            controls::ROUGH_WAVELENGTH.default
+        ),
+        _ => "flat".into(),
+    };
+    text.parse().unwrap_or(Terrain::Flat)
+}
+
+/// The start posture the controls show (an explicit one is the default's form).
+pub fn start_shown(start: &StartPosture) -> StartPosture {
+    match start {
+        StartPosture::Explicit { .. } => StartPosture::Default,
+        s => s.clone(),
+    }
+}
+
+/// The rule path of a rule input id, and whether it is the gain's.
+pub fn rule_input(id: &str) -> Option<(PathId, bool)> {
+    PathId::ALL.into_iter().find_map(|p| {
+        let (on, gain) = RULE_INPUTS[p.index()];
+        (id == on)
+            .then_some((p, false))
+            .or((id == gain).then_some((p, true)))
+    })
 }

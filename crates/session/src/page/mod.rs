@@ -13,17 +13,19 @@ mod input;
 pub mod report;
 mod view;
 
+use carausius_sim::LegId;
 use carausius_sim::controls;
-use carausius_sim::coordination::PathId;
-use carausius_sim::presets::PlotHint;
-use carausius_sim::{LegId, StartPosture, Terrain};
+use carausius_sim::presets::{PlotHint, ViewHint};
 
 use crate::compare::{self, Side};
 use crate::lesson::{self, Place};
 use crate::notes::{MetricsText, bounded_warnings};
 use crate::{Command, Session};
 
-pub use input::{BUTTONS, INPUTS, Input, InputKind, NUMBERS, RULE_INPUTS, key_command};
+pub use input::{
+    Action, INPUTS, Input, InputKind, NUMBERS, RULE_INPUTS, action, key_command, rule_input,
+    start_shown, terrain_with,
+};
 pub use view::{CameraView, PageView, Prop, Value};
 
 /// Simulated time between two redraws of a plot, s (one plot per redraw, in turn, so that no
@@ -41,6 +43,45 @@ pub const FIRST_HINT: &str = "Try: choose Fig. 4a to see a leg held and the othe
 pub const NOTHING_THERE: &str = "No lift-off or touchdown there: click on one of the small circles, open where a leg lifts off, filled where it touches down.";
 /// The query keys the page writes itself (the lesson's place).
 const OWN_KEYS: [&str; 2] = ["lesson", "step"];
+
+/// The page's buttons and the command of a click on each.
+pub const BUTTONS: [(&str, PageCommand); 20] = [
+    ("play", PageCommand::Walk(Command::TogglePlay)),
+    ("embed-play", PageCommand::Walk(Command::TogglePlay)),
+    ("step", PageCommand::Walk(Command::Step)),
+    ("reset", PageCommand::Walk(Command::Reset)),
+    ("sweep-run", PageCommand::Walk(Command::ToggleSweep)),
+    ("go-on", PageCommand::Walk(Command::GoOn)),
+    ("back-to-live", PageCommand::Walk(Command::Live)),
+    (
+        "view-orbit",
+        PageCommand::Walk(Command::SetView {
+            view: ViewHint::Orbit,
+        }),
+    ),
+    (
+        "view-side",
+        PageCommand::Walk(Command::SetView {
+            view: ViewHint::Side,
+        }),
+    ),
+    (
+        "view-top",
+        PageCommand::Walk(Command::SetView {
+            view: ViewHint::Top,
+        }),
+    ),
+    ("hold", PageCommand::HoldChosen),
+    ("warning-close", PageCommand::DismissWarnings),
+    ("compare", PageCommand::ToggleCompare),
+    ("lesson-back", PageCommand::LessonStep(-1)),
+    ("lesson-next", PageCommand::LessonStep(1)),
+    ("lesson-close", PageCommand::CloseLesson),
+    ("why-close", PageCommand::CloseWhy),
+    ("readout-close", PageCommand::CloseReadout),
+    ("drawer", PageCommand::ToggleDrawer),
+    ("copy-link", PageCommand::WriteLink),
+];
 
 /// The plots, redrawn in turn.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -333,11 +374,13 @@ impl Page {
         self.note = None;
         match c {
             PageCommand::Walk(c) => self.walk(c),
-            PageCommand::Input { id, value } => {
-                if let Some(c) = input::command(self, &id, value) {
-                    self.apply(c);
-                }
-            }
+            PageCommand::Input { id, value } => match action(self.controlled(), &id, value) {
+                Some(Action::Walk(c)) => self.walk(c),
+                Some(Action::HoldDuration(d)) => self.hold_duration = d,
+                Some(Action::Side(side)) => self.side = side,
+                Some(Action::OpenLesson(id)) => self.apply(PageCommand::OpenLesson(id)),
+                None => {}
+            },
             PageCommand::OpenLink(link) => {
                 let (a, b) = compare::split(&link);
                 self.b = None;
@@ -604,7 +647,7 @@ impl Page {
     /// Everything the page shows now.
     pub fn view(&self) -> PageView {
         let mut v = PageView::default();
-        input::show(self, &mut v);
+        input::show(self.controlled(), self.hold_duration, &mut v);
         self.show_walk(&mut v);
         self.show_classroom(&mut v);
         self.show_plots(&mut v);
@@ -836,63 +879,4 @@ fn query(keys: &[String]) -> String {
     } else {
         format!("?{}", keys.join("&"))
     }
-}
-
-/// The terrain `now` with one of the page's terrain fields changed: `kind` (flat, obstacle,
-/// hole, rough; fields it has keep their values, the others take their defaults), `x0`,
-/// `length` or `size` (height, depth or amplitude). Out-of-range values are the session's to
-/// clamp; rough ground takes the experiment's seed.
-pub fn terrain_with(now: &Terrain, field: &str, value: &Input, seed: u64) -> Terrain {
-    let (mut kind, mut x0, mut length, mut size) = match *now {
-        Terrain::Flat => ("flat", None, None, None),
-        Terrain::Obstacle { x0, length, height } => {
-            ("obstacle", Some(x0), Some(length), Some(height))
-        }
-        Terrain::Hole { x0, length, depth } => ("hole", Some(x0), Some(length), Some(depth)),
-        Terrain::Rough { amplitude, .. } => ("rough", None, None, Some(amplitude)),
-    };
-    let number = value.number();
-    match field {
-        "terrain" => kind = value.text().unwrap_or("flat"),
-        "terrain-x0" => x0 = Some(number),
-        "terrain-length" => length = Some(number),
-        _ => size = Some(number),
-    }
-    let x0 = x0.unwrap_or(controls::TERRAIN_X0.default);
-    let length = length.unwrap_or(controls::TERRAIN_LENGTH.default);
-    let text = match kind {
-        "obstacle" => format!(
-            "obstacle:{x0}:{length}:{}",
-            size.unwrap_or(controls::OBSTACLE_HEIGHT.default)
-        ),
-        "hole" => format!(
-            "hole:{x0}:{length}:{}",
-            size.unwrap_or(controls::HOLE_DEPTH.default)
-        ),
-        "rough" => format!(
-            "rough:{}:{}:{seed}",
-            size.unwrap_or(controls::ROUGH_AMPLITUDE.default),
-            controls::ROUGH_WAVELENGTH.default
-        ),
-        _ => "flat".into(),
-    };
-    text.parse().unwrap_or(Terrain::Flat)
-}
-
-/// The start posture the controls show (an explicit one is the default's form).
-pub fn start_shown(start: &StartPosture) -> StartPosture {
-    match start {
-        StartPosture::Explicit { .. } => StartPosture::Default,
-        s => s.clone(),
-    }
-}
-
-/// The rule path of a rule input id, and whether it is the gain's.
-pub fn rule_input(id: &str) -> Option<(PathId, bool)> {
-    PathId::ALL.into_iter().find_map(|p| {
-        let (on, gain) = RULE_INPUTS[p.index()];
-        (id == on)
-            .then_some((p, false))
-            .or((id == gain).then_some((p, true)))
-    })
 }
