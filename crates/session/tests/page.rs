@@ -247,6 +247,13 @@ fn the_query_keeps_its_keys_and_the_share_link_drops_the_machine_s() {
         v.get("body", Prop::Class("embed")),
         Some(&Value::Bool(true))
     );
+    let p = Page::open(base, "?projector", "", false);
+    let projector = p.view().get("body", Prop::Class("projector")).cloned();
+    assert_eq!(projector, Some(Value::Bool(true)));
+    assert!(
+        p.address().starts_with(&format!("{base}?projector#")),
+        "the link keeps it"
+    );
     // A link's experiment wins over the lesson's step (what its sender saw).
     let p = Page::open(base, "?lesson=paper&step=2", "#v2&s=77", false);
     assert_eq!(p.a().sim().speed(), 77.0);

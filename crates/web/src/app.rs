@@ -11,6 +11,7 @@ use carausius_session::page::gesture::Gesture;
 use carausius_session::page::{Page, PageCommand, PageView, Prop, Value};
 use carausius_sim::LegId;
 use carausius_sim::presets::ViewHint;
+use wasm_bindgen::JsCast;
 use web_sys::Document;
 
 use crate::dom;
@@ -40,6 +41,8 @@ pub struct App {
     pub insect_shown: bool,
     /// `performance.now()` when the first frame with the insect was drawn.
     pub first_insect_frame: Option<f64>,
+    /// The simulated times of the touchdowns played as tones (tests count them).
+    pub tones: Vec<f64>,
 }
 
 pub fn now_ms() -> f64 {
@@ -62,6 +65,7 @@ impl App {
             drawn: (0, 0),
             insect_shown: true,
             first_insect_frame: None,
+            tones: Vec::new(),
         };
         app.show();
         app
@@ -86,6 +90,8 @@ impl App {
         let real = self.last_frame.map_or(0.0, |last| (now - last) / 1000.0);
         self.last_frame = Some(now);
         self.page.frame(real);
+        self.play_tones();
+        self.post_messages();
         let t1 = now_ms();
         self.draw_3d();
         let t2 = now_ms();
@@ -97,6 +103,46 @@ impl App {
             .zip([t1 - t0, t2 - t1, t3 - t2, 1.0])
         {
             *part += ms;
+        }
+    }
+
+    /// Posts the messages for the host page (an embed's; see `session::page::host`).
+    fn post_messages(&mut self) {
+        let Some(w) = web_sys::window() else { return };
+        let own = w.location().origin().unwrap_or_default();
+        let (messages, target) = self.page.take_messages(&own);
+        let Some(parent) = w.parent().ok().flatten() else {
+            return;
+        };
+        for m in messages {
+            if let Ok(m) = js_sys::JSON::parse(&m) {
+                let _ = parent.post_message(&m, &target);
+            }
+        }
+    }
+
+    /// Plays the touchdowns heard since the last frame (`web/sound.js`), one tone each.
+    fn play_tones(&mut self) {
+        let tones = self.page.take_tones();
+        if tones.is_empty() {
+            return;
+        }
+        let sound =
+            web_sys::window().and_then(|w| js_sys::Reflect::get(&w, &"carausiusSound".into()).ok());
+        let tone = sound.as_ref().and_then(|s| {
+            js_sys::Reflect::get(s, &"tone".into())
+                .ok()?
+                .dyn_into::<js_sys::Function>()
+                .ok()
+        });
+        let (Some(sound), Some(tone)) = (sound, tone) else {
+            return;
+        };
+        for (leg, t) in tones {
+            let hz = carausius_session::page::announce::PITCHES[leg.index()];
+            if tone.call1(&sound, &hz.into()).is_ok() {
+                self.tones.push(t);
+            }
         }
     }
 

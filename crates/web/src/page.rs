@@ -184,6 +184,22 @@ fn wire_controls(app: &Shared) {
             let _ = dom::download(&a.doc, name, mime, &contents(a.page.a()));
         });
     }
+    // The audio context is made in the click itself (the gesture browsers ask for).
+    on(app, "sound", "click", |a| {
+        if a.page.sound() {
+            let sound = web_sys::window()
+                .and_then(|w| js_sys::Reflect::get(&w, &"carausiusSound".into()).ok());
+            let start = sound
+                .as_ref()
+                .and_then(|s| js_sys::Reflect::get(s, &"start".into()).ok());
+            if let (Some(s), Some(f)) = (
+                sound,
+                start.and_then(|f| f.dyn_into::<js_sys::Function>().ok()),
+            ) {
+                let _ = f.call0(&s);
+            }
+        }
+    });
     on(app, "download-png", "click", |a| {
         // Drawn and read in the same task, while the canvas still holds the frame.
         a.draw_3d();
@@ -423,6 +439,22 @@ pub fn start() -> Result<(), JsValue> {
     APP.with(|a| *a.borrow_mut() = Some(app.clone()));
     wire_controls(&app);
     wire_plots(&app, &doc);
+    // Messages of the page the embed is in (the state hears only its host's).
+    let host = app.clone();
+    listen(&window, "message", move |e: web_sys::MessageEvent| {
+        let data = e.data();
+        let data = data.as_string().or_else(|| {
+            js_sys::JSON::stringify(&data)
+                .ok()
+                .and_then(|s| s.as_string())
+        });
+        let own = web_sys::window().and_then(|w| w.location().origin().ok());
+        if let (Some(data), Some(own)) = (data, own) {
+            let origin = e.origin();
+            host.borrow_mut()
+                .command(PageCommand::Message { origin, own, data });
+        }
+    });
     let changed = app.clone();
     listen(&window, "hashchange", move |_: web_sys::Event| {
         let hash = web_sys::window().and_then(|w| w.location().hash().ok());
@@ -533,4 +565,16 @@ pub fn carausius_bench_step() -> JsValue {
         return JsValue::NULL;
     };
     carausius_sim::bench::time_steps(|| perf.now()).map_or(JsValue::NULL, |t| json(&t))
+}
+
+/// The touchdowns of A's run kept in `[t0, t1)` s, and the tones played for touchdowns in it:
+/// `[touchdowns, tones]` (tests compare the two).
+#[wasm_bindgen]
+pub fn carausius_footfalls(t0: f64, t1: f64) -> JsValue {
+    with_app(|a| {
+        let model = page::announce::touchdowns(a.page.a(), t0, t1).count();
+        let tones = a.tones.iter().filter(|t| (t0..t1).contains(*t)).count();
+        json(&[model, tones])
+    })
+    .unwrap_or(JsValue::NULL)
 }

@@ -8,7 +8,9 @@
 //! the page shows as a [`PageView`], which the page writes to the document where it differs
 //! from the last. So the page's behaviour is tested natively, commands in and views out.
 
+pub mod announce;
 pub mod gesture;
+pub mod host;
 mod input;
 pub mod report;
 mod view;
@@ -45,7 +47,7 @@ pub const NOTHING_THERE: &str = "No lift-off or touchdown there: click on one of
 const OWN_KEYS: [&str; 2] = ["lesson", "step"];
 
 /// The page's buttons and the command of a click on each.
-pub const BUTTONS: [(&str, PageCommand); 20] = [
+pub const BUTTONS: [(&str, PageCommand); 21] = [
     ("play", PageCommand::Walk(Command::TogglePlay)),
     ("embed-play", PageCommand::Walk(Command::TogglePlay)),
     ("step", PageCommand::Walk(Command::Step)),
@@ -81,6 +83,7 @@ pub const BUTTONS: [(&str, PageCommand); 20] = [
     ("readout-close", PageCommand::CloseReadout),
     ("drawer", PageCommand::ToggleDrawer),
     ("copy-link", PageCommand::WriteLink),
+    ("sound", PageCommand::ToggleSound),
 ];
 
 /// The plots, redrawn in turn.
@@ -170,6 +173,17 @@ pub enum PageCommand {
     },
     /// Writes the link now (before it is copied).
     WriteLink,
+    /// Footfalls heard, or not (off to begin with).
+    ToggleSound,
+    /// Shows simulated time `t`: walks on to it, or shows it from the history kept.
+    Seek(f64),
+    /// A message posted to the embed from `origin` (the page's own origin is `own`): heard only
+    /// from its host ([`host::Host::accepts`]).
+    Message {
+        origin: String,
+        own: String,
+        data: String,
+    },
     /// The link was copied to the clipboard, or could not be.
     Copied(bool),
     RendererReady(String),
@@ -185,6 +199,8 @@ pub struct Page {
     side: Side,
     lesson: Option<Place>,
     embed: bool,
+    /// Large text, thick lines, full contrast (`?projector`).
+    projector: bool,
     /// The page's address without query and fragment, and its query keys other than the
     /// lesson's (`embed`, `renderer=webgl`).
     base: String,
@@ -209,6 +225,13 @@ pub struct Page {
     /// Draw what explains the walk (off: the page's drawing before it, to measure its cost).
     explain_drawing: bool,
     plots: Plots,
+    announcer: announce::Announcer,
+    sound: bool,
+    /// The page the embed is embedded in (embedded only).
+    host: Option<host::Host>,
+    /// The touchdowns to be heard, and the simulated time heard up to.
+    tones: Vec<(LegId, f64)>,
+    heard_to: f64,
     /// The link last written, its revision, and the real time since.
     url: String,
     url_revision: Option<u64>,
@@ -243,6 +266,7 @@ impl Page {
             side: Side::Both,
             lesson: None,
             embed: false,
+            projector: false,
             base: base.into(),
             query: Vec::new(),
             warnings_dismissed: false,
@@ -265,7 +289,13 @@ impl Page {
             url: String::new(),
             url_revision: None,
             since_link: LINK_EVERY,
+            announcer: announce::Announcer::default(),
+            sound: false,
+            host: None,
+            tones: Vec::new(),
+            heard_to: 0.0,
         };
+        page.announcer = announce::Announcer::new(&page.a);
         page.draw_all();
         page
     }
@@ -283,6 +313,8 @@ impl Page {
             .map(String::from)
             .collect();
         p.embed = keys.iter().any(|k| k == "embed" || k.starts_with("embed="));
+        p.host = p.embed.then(|| host::Host::new(&keys));
+        p.projector = keys.iter().any(|k| k == "projector");
         p.query = keys.iter().filter(|k| !own_key(k)).cloned().collect();
         p.lesson = Place::from_query(query);
         let fragment = fragment.trim_start_matches('#');
@@ -440,6 +472,23 @@ impl Page {
                 self.pending_scrub = t.or(self.pending_scrub);
             }
             PageCommand::WriteLink => self.write_link(),
+            PageCommand::Seek(t) => {
+                if t < self.a.sim().t {
+                    self.walk(Command::Scrub { t });
+                } else {
+                    self.run_to(t);
+                }
+            }
+            PageCommand::Message { origin, own, data } => {
+                let heard = self.host.as_mut().filter(|h| h.accepts(&origin, &own));
+                if let Some(c) = heard.and_then(|h| h.read(&data)) {
+                    self.apply(c);
+                }
+            }
+            PageCommand::ToggleSound => {
+                self.sound = !self.sound;
+                self.heard_to = self.a.shown_time();
+            }
             PageCommand::Copied(ok) => {
                 self.note = Some(
                     if ok {
@@ -541,6 +590,16 @@ impl Page {
             self.draw_all();
         }
         self.draw_due();
+        self.announcer.frame(&self.a, real_seconds);
+        if let Some(h) = self.host.as_mut() {
+            h.frame(&self.a, real_seconds);
+        }
+        let now = self.a.shown_time();
+        if self.sound && now > self.heard_to {
+            let heard: Vec<_> = announce::touchdowns(&self.a, self.heard_to, now).collect();
+            self.tones.extend(heard);
+        }
+        self.heard_to = now;
         self.since_link += real_seconds.max(0.0);
         if self.url_revision != Some(self.revision()) && self.since_link >= LINK_EVERY {
             self.write_link();
@@ -572,6 +631,25 @@ impl Page {
         p.explain_drawing = explain;
         p.renderer = self.renderer.clone();
         p
+    }
+
+    /// The touchdowns to be heard since this was last asked (none while the sound is off):
+    /// the leg, and the simulated time it touched down.
+    pub fn take_tones(&mut self) -> Vec<(LegId, f64)> {
+        std::mem::take(&mut self.tones)
+    }
+
+    /// The messages for the host since this was last asked, and the origin to send them to
+    /// (`own`: the page's own origin); none outside an embed.
+    pub fn take_messages(&mut self, own: &str) -> (Vec<String>, String) {
+        match self.host.as_mut() {
+            Some(h) => (h.take(), h.target(own).to_string()),
+            None => (Vec::new(), String::new()),
+        }
+    }
+
+    pub fn sound(&self) -> bool {
+        self.sound
     }
 
     fn write_link(&mut self) {
@@ -738,6 +816,17 @@ impl Page {
         let failed = matches!(self.renderer, Renderer::Failed(_));
         v.hidden("view", failed);
         v.hidden("view-tools", failed);
+        v.text("live", self.announcer.said());
+        v.text("view-text", announce::on_ground(s.shown()));
+        v.text(
+            "sound",
+            if self.sound {
+                "Sound: on"
+            } else {
+                "Sound: off"
+            },
+        );
+        v.attr("sound", "aria-pressed", self.sound.to_string());
     }
 
     fn show_classroom(&self, v: &mut PageView) {
@@ -747,6 +836,11 @@ impl Page {
         v.hidden("label-a", !comparing);
         v.set("body", Prop::Class("comparing"), Value::Bool(comparing));
         v.set("body", Prop::Class("embed"), Value::Bool(self.embed));
+        v.set(
+            "body",
+            Prop::Class("projector"),
+            Value::Bool(self.projector),
+        );
         v.set(
             "body",
             Prop::Class("drawer-open"),

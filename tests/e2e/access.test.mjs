@@ -1,0 +1,141 @@
+// End-to-end tests of the page for every classroom: a host page of another origin that drives
+// the embed, footfalls heard, and what a screen reader is told.
+//
+//   (cd tests/e2e && node --test access.test.mjs)      after scripts/build-page.sh
+
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import fs from 'node:fs';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { serve, serveDist } from './serve.mjs';
+import { launch, newPage, ready, frames, patience } from './browser.mjs';
+
+const here = path.dirname(fileURLToPath(import.meta.url));
+const example = fs.readFileSync(path.resolve(here, '../../docs/host-example.html'), 'utf8');
+
+let server, base, browser;
+before(async () => {
+  ({ server, base } = await serveDist());
+  browser = await launch('webgl');
+});
+after(async () => { await browser?.close(); server?.close(); });
+
+const state = (f) => f.evaluate(() => window.wasmBindings.carausius_state());
+
+test('host: a page of another origin drives the embed through every message and hears its reports', async () => {
+  let html = '';
+  const host = await serve(() => html);
+  const origin = `http://127.0.0.1:${host.address().port}`;
+  // docs/host-example.html, its embed at this page's address and allowing the host's origin;
+  // a second embed that does not allow it hears nothing.
+  const allowed = `${base}?embed&renderer=webgl&host=${encodeURIComponent(origin)}#v2&s=40`;
+  html = example
+    .replace('http://127.0.0.1:8080/?embed#v2', allowed)
+    .replace('</body>', `<iframe id="other" src="${base}?embed&renderer=webgl#v2&s=40" width="400" height="300" title="another embed"></iframe>
+      <script>
+        window.received = [];
+        addEventListener('message', (e) => received.push({
+          origin: e.origin, data: e.data,
+          from: e.source === document.getElementById('other').contentWindow ? 'other' : 'embed',
+        }));
+        window.send = (m, id = 'embed') => document.getElementById(id).contentWindow.postMessage({ carausius: 1, ...m }, '*');
+      </script></body>`);
+  const { context, page, errors } = await newPage(browser, { viewport: { width: 1200, height: 1200 } });
+  try {
+    await page.goto(`${origin}/`);
+    const frame = await (await page.waitForSelector('#embed')).contentFrame();
+    const other = await (await page.waitForSelector('#other')).contentFrame();
+    await ready(frame);
+    await ready(other);
+    const send = (m, id) => page.evaluate(([m, id]) => window.send(m, id), [m, id]);
+    const heard = (type) => page.evaluate((type) => received.filter((r) => r.data?.type === type), type);
+    // The embed reports its time and gait to its host.
+    await page.waitForFunction(() => received.some((r) => r.data?.type === 'time') && received.some((r) => r.data?.type === 'gait'));
+    assert.ok((await heard('time')).every((r) => r.origin === new URL(base).origin && Number.isFinite(r.data.t)));
+    // Every message, and what it did.
+    await send({ type: 'pause' });
+    await frame.waitForFunction(() => !window.wasmBindings.carausius_state().playing);
+    await send({ type: 'speed', value: 80 });
+    await frame.waitForFunction(() => window.wasmBindings.carausius_state().link.includes('s=80'));
+    await send({ type: 'rule', path: '1', on: false });
+    await frame.waitForFunction(() => /off=1\b/.test(window.wasmBindings.carausius_state().link));
+    const t = (await state(frame)).t;
+    await send({ type: 'seek', t: t + 2 });
+    await frame.waitForFunction((t) => window.wasmBindings.carausius_state().t >= t + 1.99, t);
+    await send({ type: 'hold', leg: 'R2', duration: 1 });
+    await send({ type: 'subscribe', steps: true });
+    await send({ type: 'play' });
+    await frame.waitForFunction(() => window.wasmBindings.carausius_state().held.includes('R2'));
+    await page.waitForFunction(() => ['lift_off', 'touch_down'].every((k) => received.some((r) => r.data?.type === 'step' && r.data.event === k)));
+    const steps = await heard('step');
+    assert.ok(steps.every((s) => /^[LR][123]$/.test(s.data.leg) && Number.isFinite(s.data.t)), JSON.stringify(steps.slice(0, 3)));
+    await send({ type: 'load', link: 'v2&s=30' });
+    await frame.waitForFunction(() => window.wasmBindings.carausius_state().link === 'v2&s=30');
+    await send({ type: 'fly' });
+    await page.waitForFunction(() => received.some((r) => r.data?.type === 'error'));
+    // The other embed does not allow this origin: it is not driven, and says nothing to it.
+    const before = (await state(other)).link;
+    await send({ type: 'speed', value: 90 }, 'other');
+    await frames(other, 10);
+    assert.equal((await state(other)).link, before, 'a host not allowed is ignored');
+    const from = new Set((await page.evaluate(() => received.map((r) => r.from))));
+    assert.deepEqual([...from], ['embed'], 'only the embed that allows this host reports to it');
+    assert.deepEqual(errors, []);
+  } finally { await context.close(); host.close(); }
+});
+
+test('sound: no audio before the click, then one tone per touchdown of the model', async () => {
+  // Counts the audio contexts made and the oscillators started.
+  const init = () => {
+    window.audit = { contexts: 0, tones: 0 };
+    const Real = window.AudioContext;
+    window.AudioContext = class extends Real {
+      constructor(...a) { super(...a); window.audit.contexts += 1; }
+      createOscillator() { window.audit.tones += 1; return super.createOscillator(); }
+    };
+  };
+  const { context, page, errors } = await newPage(browser, { viewport: { width: 1280, height: 1000 } }, { init });
+  try {
+    await page.goto(base + '?renderer=webgl');
+    await ready(page);
+    assert.equal(await page.textContent('#sound'), 'Sound: off', 'silent by default');
+    await frames(page, 30);
+    assert.equal(await page.evaluate(() => window.audit.contexts), 0, 'no audio context before the click');
+    if ((await state(page)).playing) await page.click('#play');
+    await page.click('#sound');
+    assert.equal(await page.evaluate(() => window.audit.contexts), 1, 'made on the click');
+    assert.equal(await page.getAttribute('#sound', 'aria-pressed'), 'true');
+    const t0 = (await state(page)).t;
+    await page.click('#play');
+    await page.waitForFunction((t0) => window.wasmBindings.carausius_state().t >= t0 + 10, t0, { timeout: 4 * patience });
+    await page.click('#play');
+    const t1 = (await state(page)).t;
+    const [touchdowns, tones] = await page.evaluate(([a, b]) => window.wasmBindings.carausius_footfalls(a, b), [t0, t1]);
+    const played = await page.evaluate(() => window.audit.tones);
+    assert.ok(touchdowns >= 30, `${touchdowns} touchdowns in ${(t1 - t0).toFixed(2)} s`);
+    assert.equal(tones, touchdowns, 'a tone for each touchdown');
+    assert.equal(played, touchdowns, 'each tone an oscillator started');
+    assert.deepEqual(errors, []);
+  } finally { await context.close(); }
+});
+
+test('a screen reader hears what changes, politely, and reads which legs are on the ground', async () => {
+  const { context, page, errors } = await newPage(browser, { viewport: { width: 1280, height: 1000 } });
+  try {
+    await page.goto(base + '?renderer=webgl');
+    await ready(page);
+    assert.equal(await page.getAttribute('#live', 'aria-live'), 'polite');
+    await page.click('#rule2');
+    await page.waitForFunction(() => document.getElementById('live').textContent.includes('Rule 2 off'));
+    await page.selectOption('#leg', 'L2');
+    await page.click('#hold');
+    await page.waitForFunction(() => document.getElementById('live').textContent.includes('L2 held'));
+    const described = await page.getAttribute('#view', 'aria-describedby');
+    const text = await page.textContent(`#${described}`);
+    assert.match(text, /^On the ground: [LR][123](, [LR][123])*\. Swinging: /, text);
+    const named = text.match(/[LR][123]/g);
+    assert.deepEqual([...new Set(named)].sort(), ['L1', 'L2', 'L3', 'R1', 'R2', 'R3'], 'every leg is named');
+    assert.deepEqual(errors, []);
+  } finally { await context.close(); }
+});
