@@ -22,6 +22,8 @@ rm -f dist/webgl/loader.js
 [ -f "dist${webgl_js}" ] && [ -f "dist${webgl_wasm}" ] || { echo "build-page: WebGL2 bundle missing" >&2; exit 1; }
 sed -i "s#\(<script type=\"module\" src=\"[^\"]*loader.js\"\)#\1 data-webgl-js=\"${webgl_js}\" data-webgl-wasm=\"${webgl_wasm}\"#" dist/index.html
 grep -q 'data-webgl-wasm=' dist/index.html || { echo "build-page: loader tag not found in dist/index.html" >&2; exit 1; }
+# The teacher's guide beside the page, from the control table and the lesson files.
+cargo run -q --release --locked -p carausius-session --bin guide > dist/guide.html
 # Minified in place: the names stay those Trunk hashed (from the unminified source), and exports
 # and import names are kept, so the loader and the tests find the same functions.
 for js in dist/*.js dist/webgl/*.js; do

@@ -6,7 +6,7 @@
 //! at build time (see `build.rs`), so a teacher writes a new one without Rust. The fields:
 //!
 //! ```json
-//! { "id": "paper", "title": "…", "steps": [
+//! { "id": "paper", "title": "…", "goal": "…", "minutes": 45, "steps": [
 //!   { "title": "…", "question": "…",
 //!     "preset": "fig3a",            (or "link": "v2&s=100", a link copied from the page)
 //!     "b": "v2&off=1,1c",           (optional: compare with insect B of this link)
@@ -28,6 +28,10 @@ pub struct Lesson {
     /// The lesson's id in links.
     pub id: String,
     pub title: String,
+    /// What the students learn, in a sentence (the teacher's guide says it).
+    pub goal: String,
+    /// How long the lesson takes a class, minutes.
+    pub minutes: u32,
     pub steps: Vec<Step>,
 }
 

@@ -23,6 +23,7 @@ mod clock;
 pub mod compare;
 pub mod describe;
 pub mod explain;
+pub mod guide;
 pub mod history;
 mod jobs;
 pub mod lesson;

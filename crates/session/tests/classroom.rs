@@ -153,17 +153,20 @@ fn a_place_in_a_lesson_travels_in_the_query() {
 fn bad_lesson_files_say_why() {
     for (text, why) in [
         ("{", "EOF"),
-        (r#"{"id":"x","title":"t","steps":[]}"#, "no steps"),
         (
-            r#"{"id":"x","title":"t","steps":[{"title":"a","question":"q","preset":"nope","watch":"w","seen":"s"}]}"#,
+            r#"{"id":"x","title":"t","goal":"g","minutes":5,"steps":[]}"#,
+            "no steps",
+        ),
+        (
+            r#"{"id":"x","title":"t","goal":"g","minutes":5,"steps":[{"title":"a","question":"q","preset":"nope","watch":"w","seen":"s"}]}"#,
             "no preset nope",
         ),
         (
-            r#"{"id":"x","title":"t","steps":[{"title":"a","question":"q","watch":"w","seen":"s"}]}"#,
+            r#"{"id":"x","title":"t","goal":"g","minutes":5,"steps":[{"title":"a","question":"q","watch":"w","seen":"s"}]}"#,
             "either a preset or a link",
         ),
         (
-            r#"{"id":"x","title":"t","steps":[{"title":"a","question":"q","link":"v2","watch_at":-1,"watch":"w","seen":"s"}]}"#,
+            r#"{"id":"x","title":"t","goal":"g","minutes":5,"steps":[{"title":"a","question":"q","link":"v2","watch_at":-1,"watch":"w","seen":"s"}]}"#,
             "watch_at",
         ),
     ] {

@@ -398,8 +398,9 @@ pub const LOAD: Switch = Switch {
 pub const SWITCHES: [&Switch; 1] = [&LOAD];
 
 /// Every control, for lists and tests.
-pub const ALL: [&Control; 16] = [
+pub const ALL: [&Control; 17] = [
     &SPEED,
+    &TURN,
     &VARIABILITY,
     &DURATION,
     &DT,

@@ -86,6 +86,49 @@ pub const BUTTONS: [(&str, PageCommand); 21] = [
     ("sound", PageCommand::ToggleSound),
 ];
 
+/// A parameter of the page's query (after `?`; the teacher's guide lists them).
+pub struct QueryKey {
+    /// The parameter as written.
+    pub form: &'static str,
+    pub does: &'static str,
+    /// A query that uses it.
+    pub example: &'static str,
+}
+
+/// Every parameter the page reads from its query ([`Page::open`]).
+pub const QUERY: [QueryKey; 6] = [
+    QueryKey {
+        form: "embed",
+        does: "the experiment only, sized for another page's <iframe> (the Share panel gives the code)",
+        example: "embed#v2&s=60",
+    },
+    QueryKey {
+        form: "lesson=ID&step=N",
+        does: "opens a lesson at its step N (from 1); an experiment after the # is shown instead of the step's own",
+        example: "lesson=paper&step=2",
+    },
+    QueryKey {
+        form: "preset=ID",
+        does: "opens one of the experiment menu's presets",
+        example: "preset=fig4a",
+    },
+    QueryKey {
+        form: "projector",
+        does: "large text, thick lines and full contrast, for a projector",
+        example: "projector",
+    },
+    QueryKey {
+        form: "renderer=webgl",
+        does: "draws the 3D view with WebGL2 even where the browser has WebGPU",
+        example: "renderer=webgl",
+    },
+    QueryKey {
+        form: "host=ORIGIN",
+        does: "with embed: the page of that origin (percent-encoded) may drive the embed with postMessage (docs/host.md)",
+        example: "embed&host=https%3A%2F%2Fschool.example",
+    },
+];
+
 /// The plots, redrawn in turn.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Plot {
