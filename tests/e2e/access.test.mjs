@@ -9,10 +9,11 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { serve, serveDist } from './serve.mjs';
-import { launch, newPage, ready, frames, patience } from './browser.mjs';
+import { launch, newPage, ready, frames, patience, axe } from './browser.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const example = fs.readFileSync(path.resolve(here, '../../docs/host-example.html'), 'utf8');
+const shots = process.env.SCREENSHOTS;
 
 let server, base, browser;
 before(async () => {
@@ -136,6 +137,58 @@ test('a screen reader hears what changes, politely, and reads which legs are on 
     assert.match(text, /^On the ground: [LR][123](, [LR][123])*\. Swinging: /, text);
     const named = text.match(/[LR][123]/g);
     assert.deepEqual([...new Set(named)].sort(), ['L1', 'L2', 'L3', 'R1', 'R2', 'R3'], 'every leg is named');
+    assert.deepEqual(errors, []);
+  } finally { await context.close(); }
+});
+
+test('the teacher\'s guide: reached from the page, every control listed, a lesson printed as a worksheet', async () => {
+  const { context, page, errors } = await newPage(browser, { viewport: { width: 1280, height: 1000 } });
+  try {
+    await page.goto(base + '?renderer=webgl');
+    await ready(page);
+    await page.click('#guide');
+    await page.waitForSelector('h1');
+    assert.match(await page.title(), /teacher's guide/);
+    const rows = await page.$$eval('#keys ~ table tbody tr', (r) => r.length);
+    assert.ok(rows >= 18, `${rows} link keys`);
+    // Each example link opens the page with its setting and no warning.
+    const href = await page.getAttribute('#keys ~ table a[href*="s=60"]', 'href');
+    await axe(page, 'the guide');
+    if (shots) await page.screenshot({ path: path.join(shots, 'guide.png'), fullPage: false });
+    await page.emulateMedia({ media: 'print' });
+    assert.equal(await page.isVisible('#keys'), false, 'the tables do not print');
+    assert.equal(await page.isVisible('.worksheet .answer'), true, 'the worksheet prints, with room to answer');
+    if (shots) await page.pdf({ path: path.join(shots, 'worksheet.pdf'), format: 'A4' });
+    await page.emulateMedia({ media: 'screen' });
+    await page.goto(new URL(href, page.url()).href);
+    await ready(page);
+    const s = await page.evaluate(() => window.wasmBindings.carausius_state());
+    assert.equal(s.link, 'v2&s=60');
+    assert.equal(await page.isVisible('#warning-box'), false);
+    assert.deepEqual(errors, []);
+  } finally { await context.close(); }
+});
+
+test('?projector: large text, thick lines, full contrast', async () => {
+  const { context, page, errors } = await newPage(browser, { viewport: { width: 1280, height: 1000 } });
+  try {
+    const size = async (query) => {
+      await page.goto(base + '?renderer=webgl' + query);
+      await ready(page);
+      await frames(page, 5);
+      return page.evaluate(() => ({
+        text: parseFloat(getComputedStyle(document.getElementById('step-pattern-text')).fontSize),
+        line: parseFloat(getComputedStyle(document.querySelector('#step-pattern svg polyline, #step-pattern svg path')).strokeWidth),
+        projector: document.body.classList.contains('projector'),
+      }));
+    };
+    const plain = await size('');
+    const big = await size('&projector');
+    assert.ok(big.projector && !plain.projector);
+    assert.ok(big.text >= 1.3 * plain.text, `text ${plain.text} → ${big.text} px`);
+    assert.ok(big.line >= 3, `lines ${plain.line} → ${big.line} px`);
+    if (shots) await page.screenshot({ path: path.join(shots, 'projector.png') });
+    await axe(page, 'the projector mode');
     assert.deepEqual(errors, []);
   } finally { await context.close(); }
 });

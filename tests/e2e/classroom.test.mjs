@@ -11,11 +11,10 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { serve, serveDist } from './serve.mjs';
-import { launch, newPage, ready, frames, patience } from './browser.mjs';
+import { launch, newPage, ready, frames, patience, axe } from './browser.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const lessonsDir = path.resolve(here, '../../lessons');
-const axeSource = fs.readFileSync(path.join(here, 'node_modules/axe-core/axe.min.js'), 'utf8');
 const shots = process.env.SCREENSHOTS;
 
 let server, base, browser;
@@ -40,39 +39,6 @@ const pause = async (page) => {
   const s = await page.evaluate(() => window.wasmBindings.carausius_state());
   if (s.playing) await page.evaluate(() => document.getElementById('play').click());
 };
-
-/// axe-core on the page: no violations, and nothing left to review on the plots. axe cannot
-/// measure text inside an SVG drawing (it reports it for review, "contains an image node"); the
-/// drawings are hidden from assistive technology (the plot element is the named image), so they
-/// are left to axe's other rules and their text's contrast on the plot's white is measured here.
-async function axe(page, what) {
-  await page.evaluate(axeSource);
-  const r = await page.evaluate(() => window.axe.run({ exclude: [['.plot > svg']] }, { resultTypes: ['violations', 'incomplete'] }));
-  const why = (n) => [...n.any, ...n.all, ...n.none].map((c) => c.message).join('; ');
-  const brief = (list) => list.map((v) => `${v.id}: ${v.nodes.slice(0, 3).map((n) => `${n.target.join(' ')} (${why(n)})`).join(', ')}`);
-  assert.deepEqual(brief(r.violations), [], `${what}: axe violations`);
-  const onPlots = await page.evaluate((list) => list
-    .map((v) => ({ id: v.id, nodes: v.nodes.filter((n) => document.querySelector(n.target[0])?.closest('.plot, .plot-text')) }))
-    .filter((v) => v.nodes.length).map((v) => v.id), r.incomplete);
-  assert.deepEqual(onPlots, [], `${what}: axe "needs review" on the plots`);
-  const low = await page.evaluate(() => {
-    const lum = (c) => {
-      const [r, g, b] = c.match(/[\d.]+/g).slice(0, 3).map((v) => { v /= 255; return v <= 0.03928 ? v / 12.92 : ((v + 0.055) / 1.055) ** 2.4; });
-      return 0.2126 * r + 0.7152 * g + 0.0722 * b;
-    };
-    const out = [];
-    let n = 0;
-    for (const t of document.querySelectorAll('.plot > svg text')) {
-      if (!t.getClientRects().length || !t.textContent.trim()) continue;
-      n += 1;
-      const ratio = 1.05 / (lum(getComputedStyle(t).fill) + 0.05);
-      if (ratio < 4.5) out.push(`"${t.textContent}" ${getComputedStyle(t).fill} ${ratio.toFixed(2)}:1`);
-    }
-    return { n, low: [...new Set(out)] };
-  });
-  assert.ok(low.n > 0, `${what}: plot text measured`);
-  assert.deepEqual(low.low, [], `${what}: plot text contrast on white (WCAG AA, 4.5:1)`);
-}
 
 test('compare: rule 1 off on B changes B, not A; the link reopens both', async () => {
   const { context, page, errors } = await open(base);

@@ -121,12 +121,26 @@ impl Step {
     /// Sets the step's experiment up: insect A, and insect B for a comparison (else none);
     /// both start at t = 0 on one clock.
     pub fn set_up(&self, a: &mut Session, b: &mut Option<Session>) {
-        a.apply(self.command());
+        match (self.mystery(), &self.link) {
+            (Some(m), Some(link)) => {
+                let mut d = carausius_sim::link::decode(&crate::mystery::split(link).0);
+                m.hide_in(&mut d.scenario);
+                a.open(d);
+            }
+            _ => a.apply(self.command()),
+        }
         *b = self.b.as_deref().map(|link| {
             let mut s = Session::from_link(link);
             crate::compare::follow_clock(a, &mut s);
             s
         });
+    }
+
+    /// The change the step's link hides, if it is a mystery insect ([`crate::mystery`]).
+    pub fn mystery(&self) -> Option<&'static crate::mystery::Mystery> {
+        self.link
+            .as_deref()
+            .and_then(|l| crate::mystery::split(l).1)
     }
 
     /// Whether the moment to watch has come at simulated time `t`.

@@ -28,6 +28,7 @@ pub mod history;
 mod jobs;
 pub mod lesson;
 pub mod moment;
+pub mod mystery;
 pub mod notes;
 pub mod page;
 pub mod readout;
@@ -393,13 +394,7 @@ impl Session {
                 let s = self.sim().settings_as_start();
                 self.start(s);
             }
-            Command::OpenLink { link } => {
-                let d = carausius_sim::link::decode(&link);
-                self.preset = None;
-                self.view.plot = PlotHint::StepPattern;
-                self.start(d.scenario);
-                self.warnings = d.warnings;
-            }
+            Command::OpenLink { link } => self.open(carausius_sim::link::decode(&link)),
             Command::ApplyPreset { id } => match presets::find(&id) {
                 Some(p) => {
                     self.view.leg = p.leg;
@@ -462,6 +457,15 @@ impl Session {
                 }
             }
         }
+    }
+
+    /// Opens a decoded link: its experiment from t = 0, its warnings shown.
+    pub fn open(&mut self, d: carausius_sim::link::Decoded) {
+        self.status.clear();
+        self.preset = None;
+        self.view.plot = PlotHint::StepPattern;
+        self.start(d.scenario);
+        self.warnings = d.warnings;
     }
 
     /// `v` if `control` allows it; otherwise the nearest allowed value (the default for a

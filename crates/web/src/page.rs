@@ -56,6 +56,15 @@ fn fill(doc: &Document) {
     for l in carausius_session::lesson::lessons() {
         dom::append(doc, "lesson", "option", &[("value", &l.id)], &l.title);
     }
+    for m in &carausius_session::mystery::MYSTERIES {
+        dom::append(
+            doc,
+            "mystery-answer",
+            "option",
+            &[("value", m.id)],
+            m.answer,
+        );
+    }
     for leg in carausius_sim::LegId::ALL {
         dom::append(doc, "leg", "option", &[("value", leg.name())], leg.name());
     }
@@ -184,6 +193,10 @@ fn wire_controls(app: &Shared) {
             let _ = dom::download(&a.doc, name, mime, &contents(a.page.a()));
         });
     }
+    on(app, "mystery-check", "click", |a| {
+        let guess = read(&a.doc, "mystery-answer", InputKind::Menu);
+        a.command(PageCommand::Guess(guess.text().unwrap_or("").into()));
+    });
     // The audio context is made in the click itself (the gesture browsers ask for).
     on(app, "sound", "click", |a| {
         if a.page.sound() {

@@ -4,7 +4,7 @@
 
 use carausius_sim::controls::{self, Control};
 use carausius_sim::coordination::{PathId, PerPath};
-use carausius_sim::{LegId, StartPosture, Terrain};
+use carausius_sim::{LegId, Scenario, StartPosture, Terrain};
 
 use super::view::{PageView, Prop, Value};
 use crate::compare::Side;
@@ -153,10 +153,9 @@ pub fn action(s: &Session, id: &str, value: Input) -> Option<Action> {
     }
 }
 
-/// Every input set to the settings in force of `s`, the insect the controls show, and the
-/// hold's duration.
-pub fn show(s: &Session, hold_duration: f64, v: &mut PageView) {
-    let now = s.settings();
+/// Every input set to `now`, the settings in force of `s` as the controls show them (the
+/// insect the controls show), and the hold's duration.
+pub fn show(s: &Session, now: &Scenario, hold_duration: f64, v: &mut PageView) {
     let number = |v: &mut PageView, id, x: f64| v.set(id, Prop::Value, Value::Number(x));
     let flag = |v: &mut PageView, id, on: bool| v.set(id, Prop::Checked, Value::Bool(on));
     let menu = |v: &mut PageView, id, t: String| v.set(id, Prop::Value, Value::Text(t));

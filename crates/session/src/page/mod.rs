@@ -21,6 +21,7 @@ use carausius_sim::presets::{PlotHint, ViewHint};
 
 use crate::compare::{self, Side};
 use crate::lesson::{self, Place};
+use crate::mystery;
 use crate::notes::{MetricsText, bounded_warnings};
 use crate::{Command, Session};
 
@@ -47,7 +48,7 @@ pub const NOTHING_THERE: &str = "No lift-off or touchdown there: click on one of
 const OWN_KEYS: [&str; 2] = ["lesson", "step"];
 
 /// The page's buttons and the command of a click on each.
-pub const BUTTONS: [(&str, PageCommand); 21] = [
+pub const BUTTONS: [(&str, PageCommand); 22] = [
     ("play", PageCommand::Walk(Command::TogglePlay)),
     ("embed-play", PageCommand::Walk(Command::TogglePlay)),
     ("step", PageCommand::Walk(Command::Step)),
@@ -84,6 +85,7 @@ pub const BUTTONS: [(&str, PageCommand); 21] = [
     ("drawer", PageCommand::ToggleDrawer),
     ("copy-link", PageCommand::WriteLink),
     ("sound", PageCommand::ToggleSound),
+    ("mystery-reveal", PageCommand::Reveal),
 ];
 
 /// A parameter of the page's query (after `?`; the teacher's guide lists them).
@@ -218,6 +220,10 @@ pub enum PageCommand {
     WriteLink,
     /// Footfalls heard, or not (off to begin with).
     ToggleSound,
+    /// The student names the mystery insect's change (a [`mystery::MYSTERIES`] id).
+    Guess(String),
+    /// Shows the mystery insect's change.
+    Reveal,
     /// Shows simulated time `t`: walks on to it, or shows it from the history kept.
     Seek(f64),
     /// A message posted to the embed from `origin` (the page's own origin is `own`): heard only
@@ -272,6 +278,9 @@ pub struct Page {
     sound: bool,
     /// The page the embed is embedded in (embedded only).
     host: Option<host::Host>,
+    /// The change the link hid, whether it is hidden still, and the last verdict.
+    mystery: Option<(&'static mystery::Mystery, bool)>,
+    verdict: Option<mystery::Verdict>,
     /// The touchdowns to be heard, and the simulated time heard up to.
     tones: Vec<(LegId, f64)>,
     heard_to: f64,
@@ -335,6 +344,8 @@ impl Page {
             announcer: announce::Announcer::default(),
             sound: false,
             host: None,
+            mystery: None,
+            verdict: None,
             tones: Vec::new(),
             heard_to: 0.0,
         };
@@ -420,12 +431,22 @@ impl Page {
         }
     }
 
-    /// The link's fragment: A's experiment, or both of a comparison.
+    /// The link's fragment: A's experiment (its hidden change as a token), or both of a
+    /// comparison.
     pub fn fragment(&self) -> String {
-        match self.b.as_ref() {
-            Some(b) => compare::link(&self.a, b),
-            None => self.a.link(),
+        match (self.b.as_ref(), self.hidden()) {
+            (Some(b), _) => compare::link(&self.a, b),
+            (None, Some(m)) => {
+                let plain = carausius_sim::link::encode(&m.undone(self.a.scenario()));
+                format!("{plain}&{}={}", mystery::KEY, m.token())
+            }
+            (None, None) => self.a.link(),
         }
+    }
+
+    /// The mystery insect's change while it is hidden.
+    pub fn hidden(&self) -> Option<&'static mystery::Mystery> {
+        self.mystery.and_then(|(m, hidden)| hidden.then_some(m))
     }
 
     /// The page's whole address now: its query (with the lesson's place) and the fragment.
@@ -458,13 +479,46 @@ impl Page {
             },
             PageCommand::OpenLink(link) => {
                 let (a, b) = compare::split(&link);
+                let (a, hidden) = mystery::split(a.rsplit('#').next().unwrap_or(a));
                 self.b = None;
-                self.walk(Command::OpenLink { link: a.into() });
+                self.mystery = hidden.map(|m| (m, true));
+                self.verdict = None;
+                match hidden {
+                    Some(m) => {
+                        let mut d = carausius_sim::link::decode(&a);
+                        m.hide_in(&mut d.scenario);
+                        self.warnings_dismissed = false;
+                        self.a.open(d);
+                        self.draw_all();
+                    }
+                    None => self.walk(Command::OpenLink { link: a }),
+                }
                 if let Some(b) = b {
                     let mut b = Session::from_link(b);
                     compare::follow_clock(&self.a, &mut b);
                     self.b = Some(b);
                     self.draw_all();
+                }
+            }
+            PageCommand::ToggleCompare if self.hidden().is_some() => {
+                self.note = Some("first name the mystery insect's change, or reveal it".into());
+            }
+            PageCommand::Guess(id) => {
+                if let Some((m, hidden)) = self.mystery.as_mut() {
+                    let right = id == m.id;
+                    *hidden &= !right;
+                    let guess = mystery::Mystery::find(&id).map_or("that", |g| g.answer);
+                    self.verdict = Some(if right {
+                        mystery::Verdict::Right
+                    } else {
+                        mystery::Verdict::Wrong(guess)
+                    });
+                }
+            }
+            PageCommand::Reveal => {
+                if let Some((_, hidden)) = self.mystery.as_mut() {
+                    *hidden = false;
+                    self.verdict = Some(mystery::Verdict::Revealed);
                 }
             }
             PageCommand::ToggleCompare => {
@@ -574,6 +628,9 @@ impl Page {
         ) {
             self.camera_epoch += 1;
         }
+        if matches!(c, Command::ApplyPreset { .. } | Command::OpenLink { .. }) {
+            self.mystery = None;
+        }
         if let Command::ToggleSweep = c {
             self.sweep_stopped = self.a.sweep().is_some_and(|s| !s.done());
         }
@@ -600,6 +657,8 @@ impl Page {
         if let Some(place) = self.lesson.as_ref() {
             let step = place.current().clone();
             step.set_up(&mut self.a, &mut self.b);
+            self.mystery = step.mystery().map(|m| (m, true));
+            self.verdict = None;
             self.camera_epoch += 1;
             self.mark_compared();
             self.draw_all();
@@ -768,7 +827,13 @@ impl Page {
     /// Everything the page shows now.
     pub fn view(&self) -> PageView {
         let mut v = PageView::default();
-        input::show(self.controlled(), self.hold_duration, &mut v);
+        let shown = self.controlled();
+        let settings = match self.hidden() {
+            Some(m) if self.side != Side::B => m.undone(shown.settings()),
+            _ => shown.settings().clone(),
+        };
+        input::show(shown, &settings, self.hold_duration, &mut v);
+        self.show_mystery(&mut v);
         self.show_walk(&mut v);
         self.show_classroom(&mut v);
         self.show_plots(&mut v);
@@ -870,6 +935,31 @@ impl Page {
             },
         );
         v.attr("sound", "aria-pressed", self.sound.to_string());
+    }
+
+    fn show_mystery(&self, v: &mut PageView) {
+        v.hidden("mystery-panel", self.mystery.is_none());
+        let Some((m, _)) = self.mystery else { return };
+        let verdict = match self.verdict {
+            None => String::new(),
+            Some(mystery::Verdict::Right) => format!("Right: {}. {}.", m.answer, capital(m.clue)),
+            Some(mystery::Verdict::Wrong(guess)) => {
+                format!(
+                    "Not {guess}. Watch the step pattern and the 3D view again, and click a lift-off to see what timed it."
+                )
+            }
+            Some(mystery::Verdict::Revealed) => {
+                format!(
+                    "It was: {}. {}. The controls now show it.",
+                    m.answer,
+                    capital(m.clue)
+                )
+            }
+        };
+        v.text("mystery-verdict", verdict);
+        let open = self.hidden().is_some();
+        v.set("mystery-check", Prop::Disabled, Value::Bool(!open));
+        v.set("mystery-reveal", Prop::Disabled, Value::Bool(!open));
     }
 
     fn show_classroom(&self, v: &mut PageView) {
@@ -1001,6 +1091,13 @@ fn watching(c: &Command) -> bool {
             | Command::GoOn
             | Command::Live
     )
+}
+
+/// `s` with its first letter in capitals.
+fn capital(s: &str) -> String {
+    let mut c = s.chars();
+    c.next()
+        .map_or(String::new(), |f| f.to_uppercase().chain(c).collect())
 }
 
 fn own_key(k: &str) -> bool {
