@@ -192,3 +192,38 @@ test('?projector: large text, thick lines, full contrast', async () => {
     assert.deepEqual(errors, []);
   } finally { await context.close(); }
 });
+
+test('a mystery insect: the change is in neither the controls nor the link, a guess is judged, the run is the plain link\'s', async () => {
+  const token = '7977895390'; // rule 1 off (crates/session/src/mystery.rs)
+  const { context, page, errors } = await newPage(browser, { viewport: { width: 1280, height: 1000 } });
+  const fingerprint = async (p) => {
+    await p.waitForFunction(() => /^[0-9a-f]{16}$/.test(document.getElementById('fingerprint').textContent));
+    return p.textContent('#fingerprint');
+  };
+  try {
+    await page.goto(`${base}?renderer=webgl#v2&s=20&mystery=${token}`);
+    await ready(page);
+    assert.equal(await page.isVisible('#mystery-panel'), true);
+    assert.equal(await page.isChecked('#rule1'), true, 'the controls show rule 1 on');
+    await frames(page, 30);
+    const link = await page.inputValue('#link');
+    assert.ok(link.endsWith(`#v2&s=20&mystery=${token}`) && !/off=/.test(link), link);
+    assert.doesNotMatch(page.url(), /off=/);
+    const hidden = await fingerprint(page);
+    await page.selectOption('#mystery-answer', 'rule2');
+    await page.click('#mystery-check');
+    assert.match(await page.textContent('#mystery-verdict'), /^Not rule 2 is off/);
+    assert.equal(await page.isChecked('#rule1'), true, 'still hidden');
+    await axe(page, 'the mystery insect');
+    if (shots) await page.screenshot({ path: path.join(shots, 'mystery.png') });
+    await page.selectOption('#mystery-answer', 'rule1');
+    await page.click('#mystery-check');
+    assert.match(await page.textContent('#mystery-verdict'), /^Right: rule 1 is off/);
+    assert.equal(await page.isChecked('#rule1'), false, 'shown once named');
+    const plain = await context.newPage();
+    await plain.goto(`${base}?renderer=webgl#v2&s=20&off=1`);
+    await ready(plain);
+    assert.equal(await fingerprint(plain), hidden, 'the same run as the plain link, bit for bit');
+    assert.deepEqual(errors, []);
+  } finally { await context.close(); }
+});

@@ -45,7 +45,7 @@ enum Command {
     Run(RunArgs),
     /// Print the link of a scenario (the page opens it; `run --url` runs it).
     Link(LinkArgs),
-    /// Run a grid over walking speed (and one more axis), in parallel; CSV and a figure.
+    /// Run a grid over walking speed (crossed with any further axes), in parallel; CSV and a figure.
     Sweep(sweep::SweepArgs),
     /// Print, as JSON, the run fingerprints of every preset and of N seeded random scenarios
     /// (to compare runs across platforms).

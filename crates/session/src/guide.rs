@@ -134,6 +134,7 @@ pub fn html(page: &str) -> String {
     h.push_str("</section>\n");
     query_table(&mut h, page);
     link_table(&mut h, page);
+    mystery_table(&mut h, page);
     for l in &lessons {
         worksheet(&mut h, l);
     }
@@ -228,6 +229,32 @@ fn link_table(h: &mut String, page: &str) {
         );
     }
     h.push_str("</tbody></table></section>\n");
+}
+
+fn mystery_table(h: &mut String, page: &str) {
+    let _ = write!(
+        h,
+        r#"<section aria-labelledby="mystery"><h2 id="mystery">Mystery insects</h2>
+<p>A link can hide one change from the students: the insect walks with it, but the controls and the page's link do not show it. The students watch the step pattern, the 3D view and the explanations, name the change in the page's mystery panel, and are told whether they are right. Add <code>&amp;{}=TOKEN</code> to any experiment's link:</p>
+<table><thead><tr><th scope="col">the hidden change</th><th scope="col">token</th><th scope="col">on the default walk at 20 mm/s</th></tr></thead><tbody>
+"#,
+        crate::mystery::KEY
+    );
+    for m in &crate::mystery::MYSTERIES {
+        let link = format!("{page}#v2&s=20&{}={}", crate::mystery::KEY, m.token());
+        let _ = writeln!(
+            h,
+            r#"<tr><td>{}</td><td><code>{}</code></td><td><a href="{}">{}</a></td></tr>"#,
+            esc(m.answer),
+            m.token(),
+            esc(&link),
+            esc(&link)
+        );
+    }
+    h.push_str(
+        "</tbody></table></section>
+",
+    );
 }
 
 fn worksheet(h: &mut String, l: &Lesson) {

@@ -6,9 +6,10 @@
 //! takes [`Command`]s (what a user does) and is advanced by elapsed time; whoever shows it (the
 //! page, a test) turns input into commands and the session's state into pixels.
 //!
-//! Every change a user makes to a running walk (speed, a rule path, a gain, the load condition,
-//! a held leg) is an intervention on the experiment's timeline ([`carausius_sim::Change`]);
-//! start posture, seed and terrain restart the walk from the settings in force. So
+//! Every change a user makes to a running walk (speed, curvature, a rule path, a gain, the load
+//! condition, a held leg) is an intervention on the experiment's timeline
+//! ([`carausius_sim::Change`]); start posture, legs lost, seed and terrain restart the walk from
+//! the settings in force. So
 //! [`Session::link`] always describes the run on screen, and a session opened from it replays
 //! that run bit for bit.
 //!

@@ -1,6 +1,6 @@
 //! "Since you changed it": what a rule path switched off (or back on) does, told in the measure
 //! its loss shows in (the table of `tests/rules.rs` and docs/testing.md), over the seconds before the
-//! change and since, beside the step pattern; with the counts of what the step pattern marks
+//! change and since, over the 3D view's lower edge; with the counts of what the step pattern marks
 //! (legs held by their load, support lost) and of ipsilateral neighbours swinging together.
 //! Read off the experiment's timeline, so a link that switches a rule replays its readout too.
 

@@ -476,13 +476,26 @@ fn a_mystery_insect_hides_its_change_from_the_controls_and_the_link_until_named(
     use carausius_session::mystery::{KEY, Mystery};
     let m = Mystery::find("rule1").unwrap();
     let mut p = Page::new("http://127.0.0.1:8080/");
-    p.apply(PageCommand::OpenLink(format!("v2&s=20&{KEY}={}", m.token())));
-    assert!(!p.a().settings().coordination.path(PathId::Rule1).enabled, "it walks with it");
+    p.apply(PageCommand::OpenLink(format!(
+        "v2&s=20&{KEY}={}",
+        m.token()
+    )));
+    assert!(
+        !p.a().settings().coordination.path(PathId::Rule1).enabled,
+        "it walks with it"
+    );
     let v = p.view();
     assert!(!v.is_hidden("mystery-panel"));
-    assert_eq!(v.get("rule1", Prop::Checked), Some(&Value::Bool(true)), "the controls hide it");
+    assert_eq!(
+        v.get("rule1", Prop::Checked),
+        Some(&Value::Bool(true)),
+        "the controls hide it"
+    );
     let address = p.address();
-    assert!(address.ends_with(&format!("#v2&s=20&{KEY}={}", m.token())), "{address}");
+    assert!(
+        address.ends_with(&format!("#v2&s=20&{KEY}={}", m.token())),
+        "{address}"
+    );
     assert!(p.a().warnings().is_empty());
     // The run is the plain link's, bit for bit.
     let mut plain = carausius_session::Session::from_link("v2&s=20&off=1");
@@ -493,17 +506,35 @@ fn a_mystery_insect_hides_its_change_from_the_controls_and_the_link_until_named(
     p.apply(PageCommand::ToggleCompare);
     assert!(p.b().is_none(), "no comparison that would show it");
     p.apply(PageCommand::Guess("rule2".into()));
-    assert!(p.view().text_of("mystery-verdict").starts_with("Not rule 2 is off"));
+    assert!(
+        p.view()
+            .text_of("mystery-verdict")
+            .starts_with("Not rule 2 is off")
+    );
     assert!(p.hidden().is_some());
     p.apply(PageCommand::Guess("rule1".into()));
     let v = p.view();
-    assert!(v.text_of("mystery-verdict").starts_with("Right: rule 1 is off"));
-    assert_eq!(v.get("rule1", Prop::Checked), Some(&Value::Bool(false)), "shown once named");
+    assert!(
+        v.text_of("mystery-verdict")
+            .starts_with("Right: rule 1 is off")
+    );
+    assert_eq!(
+        v.get("rule1", Prop::Checked),
+        Some(&Value::Bool(false)),
+        "shown once named"
+    );
     assert!(p.address().contains("off=1") && !p.address().contains(KEY));
     // Revealed without a guess, too; a new link ends the mystery.
-    p.apply(PageCommand::OpenLink(format!("v2&{KEY}={}", Mystery::find("load").unwrap().token())));
+    p.apply(PageCommand::OpenLink(format!(
+        "v2&{KEY}={}",
+        Mystery::find("load").unwrap().token()
+    )));
     p.apply(PageCommand::Reveal);
-    assert!(p.view().text_of("mystery-verdict").starts_with("It was: the load condition is off"));
+    assert!(
+        p.view()
+            .text_of("mystery-verdict")
+            .starts_with("It was: the load condition is off")
+    );
     p.apply(PageCommand::OpenLink("v2".into()));
     assert!(p.view().is_hidden("mystery-panel"));
 }

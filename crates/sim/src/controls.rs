@@ -125,7 +125,7 @@ pub const TURN_LIMIT_REASON: &str = "tighter, at the fastest walk ipsilateral ne
 /// while it turns over them, so they move on arcs about the turning centre in the body's frame
 /// ([`crate::Simulation`], stage 1). The range ends where the whole speed range walks
 /// normally (on seeds 1–6: at 6 1/m and 100 mm/s one run in six has ipsilateral neighbours
-/// swinging together; below 100 mm/s curves to about 12 1/m do: docs/model.md).
+/// swinging together; below 100 mm/s every run walked normally up to 8 1/m: docs/model.md).
 pub const TURN: Control = Control {
     field: "turn",
     key: "turn",
@@ -291,7 +291,7 @@ pub const OBSTACLE_HEIGHT: Control = Control {
 /// Why trenches end at 3 mm (`tests/footing.rs` walks every depth up to it, over every length
 /// to 40 mm and every speed, with each foot on the surface and no foot faster than its
 /// controller; at 4–8 mm 12 of 70 runs of 40 mm trenches failed).
-pub const HOLE_DEPTH_REASON: &str = "deeper, a leg standing on the trench's floor reaches it     with its height spring stretched past its rest length: it carries nothing, and the body,     left on the legs outside, tips and sinks as they step";
+pub const HOLE_DEPTH_REASON: &str = "deeper, a leg standing on the trench's floor reaches it with its height spring stretched past its rest length: it carries nothing, and the body, left on the legs outside, tips and sinks as they step";
 
 /// Depth of a hole.
 pub const HOLE_DEPTH: Control = Control {

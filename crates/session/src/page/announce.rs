@@ -214,7 +214,11 @@ mod tests {
         s.fast_forward(8.0);
         a.frame(&s, 3.0);
         assert!(a.said().contains("R2 let go"), "{}", a.said());
-        assert!(a.said().to_lowercase().contains("tripod gait"), "{}", a.said());
+        assert!(
+            a.said().to_lowercase().contains("tripod gait"),
+            "{}",
+            a.said()
+        );
     }
 
     #[test]
