@@ -6,9 +6,10 @@
 //! takes [`Command`]s (what a user does) and is advanced by elapsed time; whoever shows it (the
 //! page, a test) turns input into commands and the session's state into pixels.
 //!
-//! Every change a user makes to a running walk (speed, a rule path, a gain, the load condition,
-//! a held leg) is an intervention on the experiment's timeline ([`carausius_sim::Change`]);
-//! start posture, seed and terrain restart the walk from the settings in force. So
+//! Every change a user makes to a running walk (speed, curvature, a rule path, a gain, the load
+//! condition, a held leg) is an intervention on the experiment's timeline
+//! ([`carausius_sim::Change`]); start posture, legs lost, seed and terrain restart the walk from
+//! the settings in force. So
 //! [`Session::link`] always describes the run on screen, and a session opened from it replays
 //! that run bit for bit.
 //!
@@ -23,10 +24,12 @@ mod clock;
 pub mod compare;
 pub mod describe;
 pub mod explain;
+pub mod guide;
 pub mod history;
 mod jobs;
 pub mod lesson;
 pub mod moment;
+pub mod mystery;
 pub mod notes;
 pub mod page;
 pub mod readout;
@@ -392,13 +395,7 @@ impl Session {
                 let s = self.sim().settings_as_start();
                 self.start(s);
             }
-            Command::OpenLink { link } => {
-                let d = carausius_sim::link::decode(&link);
-                self.preset = None;
-                self.view.plot = PlotHint::StepPattern;
-                self.start(d.scenario);
-                self.warnings = d.warnings;
-            }
+            Command::OpenLink { link } => self.open(carausius_sim::link::decode(&link)),
             Command::ApplyPreset { id } => match presets::find(&id) {
                 Some(p) => {
                     self.view.leg = p.leg;
@@ -461,6 +458,15 @@ impl Session {
                 }
             }
         }
+    }
+
+    /// Opens a decoded link: its experiment from t = 0, its warnings shown.
+    pub fn open(&mut self, d: carausius_sim::link::Decoded) {
+        self.status.clear();
+        self.preset = None;
+        self.view.plot = PlotHint::StepPattern;
+        self.start(d.scenario);
+        self.warnings = d.warnings;
     }
 
     /// `v` if `control` allows it; otherwise the nearest allowed value (the default for a

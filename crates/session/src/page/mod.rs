@@ -8,7 +8,9 @@
 //! the page shows as a [`PageView`], which the page writes to the document where it differs
 //! from the last. So the page's behaviour is tested natively, commands in and views out.
 
+pub mod announce;
 pub mod gesture;
+pub mod host;
 mod input;
 pub mod report;
 mod view;
@@ -19,6 +21,7 @@ use carausius_sim::presets::{PlotHint, ViewHint};
 
 use crate::compare::{self, Side};
 use crate::lesson::{self, Place};
+use crate::mystery;
 use crate::notes::{MetricsText, bounded_warnings};
 use crate::{Command, Session};
 
@@ -45,7 +48,7 @@ pub const NOTHING_THERE: &str = "No lift-off or touchdown there: click on one of
 const OWN_KEYS: [&str; 2] = ["lesson", "step"];
 
 /// The page's buttons and the command of a click on each.
-pub const BUTTONS: [(&str, PageCommand); 20] = [
+pub const BUTTONS: [(&str, PageCommand); 22] = [
     ("play", PageCommand::Walk(Command::TogglePlay)),
     ("embed-play", PageCommand::Walk(Command::TogglePlay)),
     ("step", PageCommand::Walk(Command::Step)),
@@ -81,6 +84,51 @@ pub const BUTTONS: [(&str, PageCommand); 20] = [
     ("readout-close", PageCommand::CloseReadout),
     ("drawer", PageCommand::ToggleDrawer),
     ("copy-link", PageCommand::WriteLink),
+    ("sound", PageCommand::ToggleSound),
+    ("mystery-reveal", PageCommand::Reveal),
+];
+
+/// A parameter of the page's query (after `?`; the teacher's guide lists them).
+pub struct QueryKey {
+    /// The parameter as written.
+    pub form: &'static str,
+    pub does: &'static str,
+    /// A query that uses it.
+    pub example: &'static str,
+}
+
+/// Every parameter the page reads from its query ([`Page::open`]).
+pub const QUERY: [QueryKey; 6] = [
+    QueryKey {
+        form: "embed",
+        does: "the experiment only, sized for another page's <iframe> (the Share panel gives the code)",
+        example: "embed#v2&s=60",
+    },
+    QueryKey {
+        form: "lesson=ID&step=N",
+        does: "opens a lesson at its step N (from 1); an experiment after the # is shown instead of the step's own",
+        example: "lesson=paper&step=2",
+    },
+    QueryKey {
+        form: "preset=ID",
+        does: "opens one of the experiment menu's presets",
+        example: "preset=fig4a",
+    },
+    QueryKey {
+        form: "projector",
+        does: "large text, thick lines and full contrast, for a projector",
+        example: "projector",
+    },
+    QueryKey {
+        form: "renderer=webgl",
+        does: "draws the 3D view with WebGL2 even where the browser has WebGPU",
+        example: "renderer=webgl",
+    },
+    QueryKey {
+        form: "host=ORIGIN",
+        does: "with embed: the page of that origin (percent-encoded) may drive the embed with postMessage (docs/host.md)",
+        example: "embed&host=https%3A%2F%2Fschool.example",
+    },
 ];
 
 /// The plots, redrawn in turn.
@@ -170,6 +218,21 @@ pub enum PageCommand {
     },
     /// Writes the link now (before it is copied).
     WriteLink,
+    /// Footfalls heard, or not (off to begin with).
+    ToggleSound,
+    /// The student names the mystery insect's change (a [`mystery::MYSTERIES`] id).
+    Guess(String),
+    /// Shows the mystery insect's change.
+    Reveal,
+    /// Shows simulated time `t`: walks on to it, or shows it from the history kept.
+    Seek(f64),
+    /// A message posted to the embed from `origin` (the page's own origin is `own`): heard only
+    /// from its host ([`host::Host::accepts`]).
+    Message {
+        origin: String,
+        own: String,
+        data: String,
+    },
     /// The link was copied to the clipboard, or could not be.
     Copied(bool),
     RendererReady(String),
@@ -185,6 +248,8 @@ pub struct Page {
     side: Side,
     lesson: Option<Place>,
     embed: bool,
+    /// Large text, thick lines, full contrast (`?projector`).
+    projector: bool,
     /// The page's address without query and fragment, and its query keys other than the
     /// lesson's (`embed`, `renderer=webgl`).
     base: String,
@@ -209,6 +274,16 @@ pub struct Page {
     /// Draw what explains the walk (off: the page's drawing before it, to measure its cost).
     explain_drawing: bool,
     plots: Plots,
+    announcer: announce::Announcer,
+    sound: bool,
+    /// The page the embed is embedded in (embedded only).
+    host: Option<host::Host>,
+    /// The change the link hid, whether it is hidden still, and the last verdict.
+    mystery: Option<(&'static mystery::Mystery, bool)>,
+    verdict: Option<mystery::Verdict>,
+    /// The touchdowns to be heard, and the simulated time heard up to.
+    tones: Vec<(LegId, f64)>,
+    heard_to: f64,
     /// The link last written, its revision, and the real time since.
     url: String,
     url_revision: Option<u64>,
@@ -243,6 +318,7 @@ impl Page {
             side: Side::Both,
             lesson: None,
             embed: false,
+            projector: false,
             base: base.into(),
             query: Vec::new(),
             warnings_dismissed: false,
@@ -265,7 +341,15 @@ impl Page {
             url: String::new(),
             url_revision: None,
             since_link: LINK_EVERY,
+            announcer: announce::Announcer::default(),
+            sound: false,
+            host: None,
+            mystery: None,
+            verdict: None,
+            tones: Vec::new(),
+            heard_to: 0.0,
         };
+        page.announcer = announce::Announcer::new(&page.a);
         page.draw_all();
         page
     }
@@ -283,6 +367,8 @@ impl Page {
             .map(String::from)
             .collect();
         p.embed = keys.iter().any(|k| k == "embed" || k.starts_with("embed="));
+        p.host = p.embed.then(|| host::Host::new(&keys));
+        p.projector = keys.iter().any(|k| k == "projector");
         p.query = keys.iter().filter(|k| !own_key(k)).cloned().collect();
         p.lesson = Place::from_query(query);
         let fragment = fragment.trim_start_matches('#');
@@ -345,12 +431,22 @@ impl Page {
         }
     }
 
-    /// The link's fragment: A's experiment, or both of a comparison.
+    /// The link's fragment: A's experiment (its hidden change as a token), or both of a
+    /// comparison.
     pub fn fragment(&self) -> String {
-        match self.b.as_ref() {
-            Some(b) => compare::link(&self.a, b),
-            None => self.a.link(),
+        match (self.b.as_ref(), self.hidden()) {
+            (Some(b), _) => compare::link(&self.a, b),
+            (None, Some(m)) => {
+                let plain = carausius_sim::link::encode(&m.undone(self.a.scenario()));
+                format!("{plain}&{}={}", mystery::KEY, m.token())
+            }
+            (None, None) => self.a.link(),
         }
+    }
+
+    /// The mystery insect's change while it is hidden.
+    pub fn hidden(&self) -> Option<&'static mystery::Mystery> {
+        self.mystery.and_then(|(m, hidden)| hidden.then_some(m))
     }
 
     /// The page's whole address now: its query (with the lesson's place) and the fragment.
@@ -383,13 +479,46 @@ impl Page {
             },
             PageCommand::OpenLink(link) => {
                 let (a, b) = compare::split(&link);
+                let (a, hidden) = mystery::split(a.rsplit('#').next().unwrap_or(a));
                 self.b = None;
-                self.walk(Command::OpenLink { link: a.into() });
+                self.mystery = hidden.map(|m| (m, true));
+                self.verdict = None;
+                match hidden {
+                    Some(m) => {
+                        let mut d = carausius_sim::link::decode(&a);
+                        m.hide_in(&mut d.scenario);
+                        self.warnings_dismissed = false;
+                        self.a.open(d);
+                        self.draw_all();
+                    }
+                    None => self.walk(Command::OpenLink { link: a }),
+                }
                 if let Some(b) = b {
                     let mut b = Session::from_link(b);
                     compare::follow_clock(&self.a, &mut b);
                     self.b = Some(b);
                     self.draw_all();
+                }
+            }
+            PageCommand::ToggleCompare if self.hidden().is_some() => {
+                self.note = Some("first name the mystery insect's change, or reveal it".into());
+            }
+            PageCommand::Guess(id) => {
+                if let Some((m, hidden)) = self.mystery.as_mut() {
+                    let right = id == m.id;
+                    *hidden &= !right;
+                    let guess = mystery::Mystery::find(&id).map_or("that", |g| g.answer);
+                    self.verdict = Some(if right {
+                        mystery::Verdict::Right
+                    } else {
+                        mystery::Verdict::Wrong(guess)
+                    });
+                }
+            }
+            PageCommand::Reveal => {
+                if let Some((_, hidden)) = self.mystery.as_mut() {
+                    *hidden = false;
+                    self.verdict = Some(mystery::Verdict::Revealed);
                 }
             }
             PageCommand::ToggleCompare => {
@@ -440,6 +569,23 @@ impl Page {
                 self.pending_scrub = t.or(self.pending_scrub);
             }
             PageCommand::WriteLink => self.write_link(),
+            PageCommand::Seek(t) => {
+                if t < self.a.sim().t {
+                    self.walk(Command::Scrub { t });
+                } else {
+                    self.run_to(t);
+                }
+            }
+            PageCommand::Message { origin, own, data } => {
+                let heard = self.host.as_mut().filter(|h| h.accepts(&origin, &own));
+                if let Some(c) = heard.and_then(|h| h.read(&data)) {
+                    self.apply(c);
+                }
+            }
+            PageCommand::ToggleSound => {
+                self.sound = !self.sound;
+                self.heard_to = self.a.shown_time();
+            }
             PageCommand::Copied(ok) => {
                 self.note = Some(
                     if ok {
@@ -482,6 +628,9 @@ impl Page {
         ) {
             self.camera_epoch += 1;
         }
+        if matches!(c, Command::ApplyPreset { .. } | Command::OpenLink { .. }) {
+            self.mystery = None;
+        }
         if let Command::ToggleSweep = c {
             self.sweep_stopped = self.a.sweep().is_some_and(|s| !s.done());
         }
@@ -508,6 +657,8 @@ impl Page {
         if let Some(place) = self.lesson.as_ref() {
             let step = place.current().clone();
             step.set_up(&mut self.a, &mut self.b);
+            self.mystery = step.mystery().map(|m| (m, true));
+            self.verdict = None;
             self.camera_epoch += 1;
             self.mark_compared();
             self.draw_all();
@@ -541,6 +692,16 @@ impl Page {
             self.draw_all();
         }
         self.draw_due();
+        self.announcer.frame(&self.a, real_seconds);
+        if let Some(h) = self.host.as_mut() {
+            h.frame(&self.a, real_seconds);
+        }
+        let now = self.a.shown_time();
+        if self.sound && now > self.heard_to {
+            let heard: Vec<_> = announce::touchdowns(&self.a, self.heard_to, now).collect();
+            self.tones.extend(heard);
+        }
+        self.heard_to = now;
         self.since_link += real_seconds.max(0.0);
         if self.url_revision != Some(self.revision()) && self.since_link >= LINK_EVERY {
             self.write_link();
@@ -572,6 +733,25 @@ impl Page {
         p.explain_drawing = explain;
         p.renderer = self.renderer.clone();
         p
+    }
+
+    /// The touchdowns to be heard since this was last asked (none while the sound is off):
+    /// the leg, and the simulated time it touched down.
+    pub fn take_tones(&mut self) -> Vec<(LegId, f64)> {
+        std::mem::take(&mut self.tones)
+    }
+
+    /// The messages for the host since this was last asked, and the origin to send them to
+    /// (`own`: the page's own origin); none outside an embed.
+    pub fn take_messages(&mut self, own: &str) -> (Vec<String>, String) {
+        match self.host.as_mut() {
+            Some(h) => (h.take(), h.target(own).to_string()),
+            None => (Vec::new(), String::new()),
+        }
+    }
+
+    pub fn sound(&self) -> bool {
+        self.sound
     }
 
     fn write_link(&mut self) {
@@ -647,7 +827,13 @@ impl Page {
     /// Everything the page shows now.
     pub fn view(&self) -> PageView {
         let mut v = PageView::default();
-        input::show(self.controlled(), self.hold_duration, &mut v);
+        let shown = self.controlled();
+        let settings = match self.hidden() {
+            Some(m) if self.side != Side::B => m.undone(shown.settings()),
+            _ => shown.settings().clone(),
+        };
+        input::show(shown, &settings, self.hold_duration, &mut v);
+        self.show_mystery(&mut v);
         self.show_walk(&mut v);
         self.show_classroom(&mut v);
         self.show_plots(&mut v);
@@ -738,6 +924,42 @@ impl Page {
         let failed = matches!(self.renderer, Renderer::Failed(_));
         v.hidden("view", failed);
         v.hidden("view-tools", failed);
+        v.text("live", self.announcer.said());
+        v.text("view-text", announce::on_ground(s.shown()));
+        v.text(
+            "sound",
+            if self.sound {
+                "Sound: on"
+            } else {
+                "Sound: off"
+            },
+        );
+        v.attr("sound", "aria-pressed", self.sound.to_string());
+    }
+
+    fn show_mystery(&self, v: &mut PageView) {
+        v.hidden("mystery-panel", self.mystery.is_none());
+        let Some((m, _)) = self.mystery else { return };
+        let verdict = match self.verdict {
+            None => String::new(),
+            Some(mystery::Verdict::Right) => format!("Right: {}. {}.", m.answer, capital(m.clue)),
+            Some(mystery::Verdict::Wrong(guess)) => {
+                format!(
+                    "Not {guess}. Watch the step pattern and the 3D view again, and click a lift-off to see what timed it."
+                )
+            }
+            Some(mystery::Verdict::Revealed) => {
+                format!(
+                    "It was: {}. {}. The controls now show it.",
+                    m.answer,
+                    capital(m.clue)
+                )
+            }
+        };
+        v.text("mystery-verdict", verdict);
+        let open = self.hidden().is_some();
+        v.set("mystery-check", Prop::Disabled, Value::Bool(!open));
+        v.set("mystery-reveal", Prop::Disabled, Value::Bool(!open));
     }
 
     fn show_classroom(&self, v: &mut PageView) {
@@ -747,6 +969,11 @@ impl Page {
         v.hidden("label-a", !comparing);
         v.set("body", Prop::Class("comparing"), Value::Bool(comparing));
         v.set("body", Prop::Class("embed"), Value::Bool(self.embed));
+        v.set(
+            "body",
+            Prop::Class("projector"),
+            Value::Bool(self.projector),
+        );
         v.set(
             "body",
             Prop::Class("drawer-open"),
@@ -864,6 +1091,13 @@ fn watching(c: &Command) -> bool {
             | Command::GoOn
             | Command::Live
     )
+}
+
+/// `s` with its first letter in capitals.
+fn capital(s: &str) -> String {
+    let mut c = s.chars();
+    c.next()
+        .map_or(String::new(), |f| f.to_uppercase().chain(c).collect())
 }
 
 fn own_key(k: &str) -> bool {
