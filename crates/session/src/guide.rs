@@ -115,6 +115,7 @@ pub fn html(page: &str) -> String {
 <meta charset="utf-8">
 <meta name="viewport" content="width=device-width, initial-scale=1">
 <title>Carausius: a teacher's guide</title>
+<link rel="icon" href="data:,">
 <style>{STYLE}</style>
 </head>
 <body>
@@ -277,12 +278,13 @@ fn worksheet(h: &mut String, l: &Lesson) {
         let _ = write!(
             h,
             r#"<div class="question"><h3>{}. {}</h3><p>{}</p>
-<figure><div class="figure">{}</div><figcaption>The legs on the ground (black) over the last seconds to t = {:.0} s of this step's experiment: {}</figcaption></figure>
-<div class="answer" aria-label="space for the answer"></div></div>
+<figure><div class="figure plot" role="img" aria-label="the step pattern of step {}">{}</div><figcaption>The legs on the ground (black) over the last seconds to t = {:.0} s of this step's experiment.</figcaption></figure>
+<div class="answer"></div></div>
 "#,
             k + 1,
             esc(&step.title),
             esc(&step.question),
+            k + 1,
             carausius_plot::podogram(
                 a.window_samples(),
                 &carausius_plot::Figure::new(
@@ -292,7 +294,6 @@ fn worksheet(h: &mut String, l: &Lesson) {
                 )
             ),
             a.sim().t,
-            esc(&a.step_pattern_text())
         );
     }
     h.push_str("</section>\n");
