@@ -3,6 +3,16 @@
 
 use carausius_sim::GaitMetrics;
 
+/// `s` with its first letter a capital (the page's texts begin in ASCII; the Unicode case
+/// tables would cost the page's bundle kilobytes).
+pub fn capitalised(s: &str) -> String {
+    let mut s = s.to_string();
+    if let Some(first) = s.get_mut(..1) {
+        first.make_ascii_uppercase();
+    }
+    s
+}
+
 /// Most warnings shown at once.
 pub const MAX_WARNINGS: usize = 4;
 /// Longest warning shown, characters (a longer one is cut, with "…").

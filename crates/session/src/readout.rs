@@ -5,6 +5,8 @@
 //! Read off the experiment's timeline, so a link that switches a rule replays its readout too.
 
 use carausius_sim::coordination::{PerPath, path_keys};
+
+use crate::notes::capitalised;
 use carausius_sim::{Change, GaitMetrics, Intervention, Trace};
 
 /// The measure a rule path's loss shows in.
@@ -186,12 +188,6 @@ fn verdict(since: f64, before: f64) -> &'static str {
     } else {
         "about the same"
     }
-}
-
-fn capitalised(s: &str) -> String {
-    let mut c = s.chars();
-    c.next()
-        .map_or(String::new(), |f| f.to_uppercase().chain(c).collect())
 }
 
 fn plural(n: usize, one: &str, many: &str) -> String {

@@ -11,7 +11,6 @@ use carausius_session::page::gesture::Gesture;
 use carausius_session::page::{Page, PageCommand, PageView, Prop, Value};
 use carausius_sim::LegId;
 use carausius_sim::presets::ViewHint;
-use wasm_bindgen::JsCast;
 use web_sys::Document;
 
 use crate::dom;
@@ -123,24 +122,9 @@ impl App {
 
     /// Plays the touchdowns heard since the last frame (`web/sound.js`), one tone each.
     fn play_tones(&mut self) {
-        let tones = self.page.take_tones();
-        if tones.is_empty() {
-            return;
-        }
-        let sound =
-            web_sys::window().and_then(|w| js_sys::Reflect::get(&w, &"carausiusSound".into()).ok());
-        let tone = sound.as_ref().and_then(|s| {
-            js_sys::Reflect::get(s, &"tone".into())
-                .ok()?
-                .dyn_into::<js_sys::Function>()
-                .ok()
-        });
-        let (Some(sound), Some(tone)) = (sound, tone) else {
-            return;
-        };
-        for (leg, t) in tones {
+        for (leg, t) in self.page.take_tones() {
             let hz = carausius_session::page::announce::PITCHES[leg.index()];
-            if tone.call1(&sound, &hz.into()).is_ok() {
+            if dom::sound("tone", &hz.into()) {
                 self.tones.push(t);
             }
         }

@@ -55,6 +55,19 @@ pub fn write(doc: &Document, id: &str, prop: Prop, value: &Value) {
     }
 }
 
+/// Calls `window.carausiusSound[name](arg)` (`web/sound.js`); false where it is missing.
+pub fn sound(name: &str, arg: &JsValue) -> bool {
+    let Some(sound) =
+        web_sys::window().and_then(|w| js_sys::Reflect::get(&w, &"carausiusSound".into()).ok())
+    else {
+        return false;
+    };
+    js_sys::Reflect::get(&sound, &name.into())
+        .ok()
+        .and_then(|f| f.dyn_into::<js_sys::Function>().ok())
+        .is_some_and(|f| f.call1(&sound, arg).is_ok())
+}
+
 /// Offers `contents` as a file download named `name`.
 pub fn download(doc: &Document, name: &str, mime: &str, contents: &str) -> Result<(), JsValue> {
     let parts = js_sys::Array::of1(&JsValue::from_str(contents));

@@ -200,17 +200,7 @@ fn wire_controls(app: &Shared) {
     // The audio context is made in the click itself (the gesture browsers ask for).
     on(app, "sound", "click", |a| {
         if a.page.sound() {
-            let sound = web_sys::window()
-                .and_then(|w| js_sys::Reflect::get(&w, &"carausiusSound".into()).ok());
-            let start = sound
-                .as_ref()
-                .and_then(|s| js_sys::Reflect::get(s, &"start".into()).ok());
-            if let (Some(s), Some(f)) = (
-                sound,
-                start.and_then(|f| f.dyn_into::<js_sys::Function>().ok()),
-            ) {
-                let _ = f.call0(&s);
-            }
+            dom::sound("start", &JsValue::UNDEFINED);
         }
     });
     on(app, "download-png", "click", |a| {
@@ -456,16 +446,26 @@ pub fn start() -> Result<(), JsValue> {
     let host = app.clone();
     listen(&window, "message", move |e: web_sys::MessageEvent| {
         let data = e.data();
-        let data = data.as_string().or_else(|| {
-            js_sys::JSON::stringify(&data)
-                .ok()
-                .and_then(|s| s.as_string())
-        });
-        let own = web_sys::window().and_then(|w| w.location().origin().ok());
-        if let (Some(data), Some(own)) = (data, own) {
+        let field = |name: &str| js_sys::Reflect::get(&data, &name.into()).unwrap_or_default();
+        let message = page::host::Message {
+            version: field("carausius").as_f64(),
+            kind: field("type").as_string(),
+            value: field("value").as_f64(),
+            path: field("path").as_string(),
+            on: field("on").as_bool(),
+            leg: field("leg").as_string(),
+            duration: field("duration").as_f64(),
+            t: field("t").as_f64(),
+            link: field("link").as_string(),
+            steps: field("steps").as_bool(),
+        };
+        if let Some(own) = web_sys::window().and_then(|w| w.location().origin().ok()) {
             let origin = e.origin();
-            host.borrow_mut()
-                .command(PageCommand::Message { origin, own, data });
+            host.borrow_mut().command(PageCommand::Message {
+                origin,
+                own,
+                message,
+            });
         }
     });
     let changed = app.clone();

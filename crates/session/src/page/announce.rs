@@ -132,11 +132,7 @@ fn held_now(sim: &Simulation) -> Vec<LegId> {
 
 /// "Tripod gait; R2 held." from its parts.
 fn sentence(parts: &[String]) -> String {
-    let mut s = parts.join("; ");
-    if let Some(first) = s.get(..1) {
-        s = first.to_uppercase() + &s[1..];
-    }
-    s + "."
+    crate::notes::capitalised(&parts.join("; ")) + "."
 }
 
 /// Which legs are on the ground, which swing, and which are lost, in words (the 3D view's text

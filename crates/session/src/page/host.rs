@@ -5,10 +5,7 @@
 
 use carausius_sim::coordination::PathId;
 use carausius_sim::{EventKind, LegId};
-use serde::Deserialize;
-use serde_json::{Value, json};
 
-use super::PageCommand;
 use crate::{Command, Session};
 
 /// The version of the messages, in the `carausius` field of each.
@@ -16,63 +13,32 @@ pub const VERSION: u64 = 1;
 /// Real time between two reports of the embed's time, s.
 pub const TIME_EVERY: f64 = 0.5;
 
-/// A message from the host.
-#[derive(Clone, Debug, PartialEq, Deserialize)]
-#[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
-enum Message {
-    Play {
-        carausius: u64,
-    },
-    Pause {
-        carausius: u64,
-    },
-    /// Walking speed from now on, mm/s.
-    Speed {
-        carausius: u64,
-        value: f64,
-    },
-    /// A rule path (its key: `1`, `1c`, … `4`) on or off from now on.
-    Rule {
-        carausius: u64,
-        path: String,
-        on: bool,
-    },
-    /// Holds a leg for `duration` s.
-    Hold {
-        carausius: u64,
-        leg: String,
-        duration: f64,
-    },
-    /// Shows simulated time `t`: walks on to it, or shows it from the history kept.
-    Seek {
-        carausius: u64,
-        t: f64,
-    },
-    /// Opens an experiment (a link or its fragment).
-    Load {
-        carausius: u64,
-        link: String,
-    },
-    /// Reports each lift-off and touchdown (`steps: true`) from now on, or stops.
-    Subscribe {
-        carausius: u64,
-        steps: bool,
-    },
+/// A message from the host: its fields as the page reads them off the posted object (a field
+/// missing or of another type is None). `kind` is its `type`: play, pause, speed (`value`,
+/// mm/s), rule (`path`, a rule path's key, and `on`), hold (`leg`, `duration` s), seek (`t` s),
+/// load (`link`), subscribe (`steps`: each lift-off and touchdown reported from now on, or not).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Message {
+    pub version: Option<f64>,
+    pub kind: Option<String>,
+    pub value: Option<f64>,
+    pub path: Option<String>,
+    pub on: Option<bool>,
+    pub leg: Option<String>,
+    pub duration: Option<f64>,
+    pub t: Option<f64>,
+    pub link: Option<String>,
+    pub steps: Option<bool>,
 }
 
-impl Message {
-    fn version(&self) -> u64 {
-        match *self {
-            Message::Play { carausius }
-            | Message::Pause { carausius }
-            | Message::Speed { carausius, .. }
-            | Message::Rule { carausius, .. }
-            | Message::Hold { carausius, .. }
-            | Message::Seek { carausius, .. }
-            | Message::Load { carausius, .. }
-            | Message::Subscribe { carausius, .. } => carausius,
-        }
-    }
+/// What a host's message asks of the page.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Order {
+    Walk(Command),
+    /// Show simulated time `t` (walk on to it, or show it from the history kept).
+    Seek(f64),
+    /// Open this experiment.
+    Load(String),
 }
 
 /// What the embed knows of its host.
@@ -114,60 +80,71 @@ impl Host {
         origin == own || self.allowed.as_deref() == Some(origin)
     }
 
-    /// The command of message `data` (JSON), or an error sent back to the host.
-    pub fn read(&mut self, data: &str) -> Option<PageCommand> {
-        let m: Message = match serde_json::from_str(data) {
-            Ok(m) => m,
-            Err(e) => {
-                self.error(format!("not a message of this embed: {e}"));
-                return None;
-            }
-        };
-        if m.version() != VERSION {
-            self.error(format!(
-                "version {} of the messages is not known (this embed speaks {VERSION})",
-                m.version()
+    /// What message `m` asks, or an error sent back to the host.
+    pub fn read(&mut self, m: &Message) -> Option<Order> {
+        if m.version != Some(VERSION as f64) {
+            self.error(&format!(
+                "not a message of this embed's version (\"carausius\": {VERSION})"
             ));
             return None;
         }
-        let walk = |c| Some(PageCommand::Walk(c));
-        match m {
-            Message::Play { .. } => walk(Command::Play),
-            Message::Pause { .. } => walk(Command::Pause),
-            Message::Speed { value, .. } => walk(Command::SetSpeed { speed: value }),
-            Message::Rule { path, on, .. } => match PathId::parse(&path) {
-                Some(path) => walk(Command::SetRule { path, on }),
-                None => {
-                    self.error(format!(
-                        "no rule path {path:.8} (one of {})",
-                        PathId::keys_text()
-                    ));
-                    None
-                }
-            },
-            Message::Hold { leg, duration, .. } => match LegId::parse(&leg) {
-                Some(leg) => walk(Command::Hold { leg, duration }),
-                None => {
-                    self.error(format!("no leg {leg:.8} (L1 … R3)"));
-                    None
-                }
-            },
-            Message::Seek { t, .. } => Some(PageCommand::Seek(t)),
-            Message::Load { link, .. } => Some(PageCommand::OpenLink(link)),
-            Message::Subscribe { steps, .. } => {
-                self.steps = steps;
-                None
+        let order = match m.kind.as_deref() {
+            Some("play") => Some(Order::Walk(Command::Play)),
+            Some("pause") => Some(Order::Walk(Command::Pause)),
+            Some("speed") => m
+                .value
+                .map(|speed| Order::Walk(Command::SetSpeed { speed })),
+            Some("rule") => m
+                .path
+                .as_deref()
+                .and_then(PathId::parse)
+                .zip(m.on)
+                .map(|(path, on)| Order::Walk(Command::SetRule { path, on })),
+            Some("hold") => m
+                .leg
+                .as_deref()
+                .and_then(LegId::parse)
+                .zip(m.duration)
+                .map(|(leg, duration)| Order::Walk(Command::Hold { leg, duration })),
+            Some("seek") => m.t.map(Order::Seek),
+            Some("load") => m.link.clone().map(Order::Load),
+            Some("subscribe") => {
+                self.steps = m.steps.unwrap_or(false);
+                return None;
             }
+            _ => {
+                self.error("no such message: type is one of play, pause, speed, rule, hold, seek, load, subscribe");
+                return None;
+            }
+        };
+        if order.is_none() {
+            self.error(&format!(
+                "{}: a field is missing or wrong (rule: path {} and on; hold: leg L1 … R3 and duration; speed: value; seek: t; load: link)",
+                m.kind.as_deref().unwrap_or(""),
+                PathId::keys_text()
+            ));
         }
+        order
     }
 
-    fn error(&mut self, message: String) {
-        self.send(json!({"type": "error", "message": message}));
+    fn error(&mut self, message: &str) {
+        let text: String = message
+            .chars()
+            .map(|c| {
+                if c == '"' || c == '\\' || c.is_control() {
+                    '\''
+                } else {
+                    c
+                }
+            })
+            .collect();
+        self.send(&format!(r#""type":"error","message":"{text}""#));
     }
 
-    fn send(&mut self, mut m: Value) {
-        m["carausius"] = json!(VERSION);
-        self.outbox.push(m.to_string());
+    /// Sends a message of these JSON fields (the version added).
+    fn send(&mut self, fields: &str) {
+        self.outbox
+            .push(format!(r#"{{"carausius":{VERSION},{fields}}}"#));
     }
 
     /// After a frame `real` s long: the time every [`TIME_EVERY`], the gait's name when it
@@ -177,15 +154,16 @@ impl Host {
         self.since_time += real.max(0.0);
         if self.since_time >= TIME_EVERY {
             self.since_time = 0.0;
-            self.send(json!({"type": "time", "t": t, "playing": s.clock().playing}));
+            let playing = s.clock().playing;
+            self.send(&format!(r#""type":"time","t":{t},"playing":{playing}"#));
         }
         let gait = s.metrics().map(|m| m.gait.clone());
-        if gait.is_some() && gait != self.gait {
-            self.send(json!({"type": "gait", "gait": gait, "t": t}));
+        if let Some(g) = gait.as_deref().filter(|_| gait != self.gait) {
+            self.send(&format!(r#""type":"gait","gait":"{g}","t":{t}"#));
             self.gait = gait;
         }
         if self.steps && t > self.reported_to {
-            let events: Vec<Value> = s
+            let events: Vec<String> = s
                 .history()
                 .events_since(self.reported_to)
                 .iter()
@@ -196,10 +174,13 @@ impl Host {
                         EventKind::TouchDown => "touch_down",
                         _ => return None,
                     };
-                    Some(json!({"type": "step", "event": kind, "leg": e.leg.name(), "t": e.t}))
+                    let (leg, at) = (e.leg.name(), e.t);
+                    Some(format!(
+                        r#""type":"step","event":"{kind}","leg":"{leg}","t":{at}"#
+                    ))
                 })
                 .collect();
-            events.into_iter().for_each(|e| self.send(e));
+            events.iter().for_each(|e| self.send(e));
         }
         self.reported_to = t;
     }
@@ -253,34 +234,62 @@ mod tests {
         assert_eq!(h.target(own), own, "only a web origin may be allowed");
     }
 
+    fn message(kind: &str) -> Message {
+        Message {
+            version: Some(1.0),
+            kind: Some(kind.into()),
+            ..Message::default()
+        }
+    }
+
     #[test]
     fn messages_become_commands_and_bad_ones_are_answered() {
         let mut h = Host::new(&[]);
-        let c = h.read(r#"{"carausius":1,"type":"speed","value":70}"#);
+        let speed = Message {
+            value: Some(70.0),
+            ..message("speed")
+        };
         assert_eq!(
-            c,
-            Some(PageCommand::Walk(Command::SetSpeed { speed: 70.0 }))
+            h.read(&speed),
+            Some(Order::Walk(Command::SetSpeed { speed: 70.0 }))
         );
-        let c = h.read(r#"{"carausius":1,"type":"rule","path":"1c","on":true}"#);
-        assert_eq!(
-            c,
-            Some(PageCommand::Walk(Command::SetRule {
-                path: PathId::Rule1Contra,
-                on: true
-            }))
-        );
+        let rule = Message {
+            path: Some("1c".into()),
+            on: Some(true),
+            ..message("rule")
+        };
+        let on = Order::Walk(Command::SetRule {
+            path: PathId::Rule1Contra,
+            on: true,
+        });
+        assert_eq!(h.read(&rule), Some(on));
         assert_eq!(h.take(), Vec::<String>::new());
         for bad in [
-            r#"{"carausius":2,"type":"play"}"#,
-            r#"{"carausius":1,"type":"fly"}"#,
-            r#"{"carausius":1,"type":"rule","path":"9","on":true}"#,
-            r#"{"carausius":1,"type":"hold","leg":"X9","duration":1}"#,
-            "not json",
+            Message {
+                version: Some(2.0),
+                ..message("play")
+            },
+            message("fly"),
+            Message {
+                path: Some("9".into()),
+                on: Some(true),
+                ..message("rule")
+            },
+            Message {
+                leg: Some("X9".into()),
+                duration: Some(1.0),
+                ..message("hold")
+            },
+            Message::default(),
         ] {
-            assert_eq!(h.read(bad), None, "{bad}");
+            assert_eq!(h.read(&bad), None, "{bad:?}");
             let out = h.take();
-            assert_eq!(out.len(), 1, "{bad}");
-            assert!(out[0].contains(r#""type":"error""#), "{}", out[0]);
+            assert_eq!(out.len(), 1, "{bad:?}");
+            assert!(
+                out[0].starts_with(r#"{"carausius":1,"type":"error","message":""#),
+                "{}",
+                out[0]
+            );
         }
     }
 
@@ -288,10 +297,11 @@ mod tests {
     fn the_embed_reports_its_time_gait_and_steps() {
         let mut s = Session::new();
         let mut h = Host::new(&[]);
-        assert_eq!(
-            h.read(r#"{"carausius":1,"type":"subscribe","steps":true}"#),
-            None
-        );
+        let subscribe = Message {
+            steps: Some(true),
+            ..message("subscribe")
+        };
+        assert_eq!(h.read(&subscribe), None);
         let mut out = Vec::new();
         for _ in 0..180 {
             s.advance(1.0 / 60.0);

@@ -22,7 +22,7 @@ use carausius_sim::presets::{PlotHint, ViewHint};
 use crate::compare::{self, Side};
 use crate::lesson::{self, Place};
 use crate::mystery;
-use crate::notes::{MetricsText, bounded_warnings};
+use crate::notes::{MetricsText, bounded_warnings, capitalised};
 use crate::{Command, Session};
 
 pub use input::{
@@ -231,7 +231,7 @@ pub enum PageCommand {
     Message {
         origin: String,
         own: String,
-        data: String,
+        message: host::Message,
     },
     /// The link was copied to the clipboard, or could not be.
     Copied(bool),
@@ -576,10 +576,17 @@ impl Page {
                     self.run_to(t);
                 }
             }
-            PageCommand::Message { origin, own, data } => {
+            PageCommand::Message {
+                origin,
+                own,
+                message,
+            } => {
                 let heard = self.host.as_mut().filter(|h| h.accepts(&origin, &own));
-                if let Some(c) = heard.and_then(|h| h.read(&data)) {
-                    self.apply(c);
+                match heard.and_then(|h| h.read(&message)) {
+                    Some(host::Order::Walk(c)) => self.walk(c),
+                    Some(host::Order::Seek(t)) => self.apply(PageCommand::Seek(t)),
+                    Some(host::Order::Load(link)) => self.apply(PageCommand::OpenLink(link)),
+                    None => {}
                 }
             }
             PageCommand::ToggleSound => {
@@ -942,7 +949,9 @@ impl Page {
         let Some((m, _)) = self.mystery else { return };
         let verdict = match self.verdict {
             None => String::new(),
-            Some(mystery::Verdict::Right) => format!("Right: {}. {}.", m.answer, capital(m.clue)),
+            Some(mystery::Verdict::Right) => {
+                format!("Right: {}. {}.", m.answer, capitalised(m.clue))
+            }
             Some(mystery::Verdict::Wrong(guess)) => {
                 format!(
                     "Not {guess}. Watch the step pattern and the 3D view again, and click a lift-off to see what timed it."
@@ -952,7 +961,7 @@ impl Page {
                 format!(
                     "It was: {}. {}. The controls now show it.",
                     m.answer,
-                    capital(m.clue)
+                    capitalised(m.clue)
                 )
             }
         };
@@ -1091,13 +1100,6 @@ fn watching(c: &Command) -> bool {
             | Command::GoOn
             | Command::Live
     )
-}
-
-/// `s` with its first letter in capitals.
-fn capital(s: &str) -> String {
-    let mut c = s.chars();
-    c.next()
-        .map_or(String::new(), |f| f.to_uppercase().chain(c).collect())
 }
 
 fn own_key(k: &str) -> bool {
