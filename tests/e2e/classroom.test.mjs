@@ -148,6 +148,7 @@ test('a lesson: every step sets up its experiment, and the link to step 3 opens 
       assert.match(await page.textContent('#lesson-step'), new RegExp(`step ${k + 1} of ${lesson.steps.length}: `));
       assert.equal(await page.textContent('#lesson-question'), step.question);
       if (step.preset) assert.equal(await page.inputValue('#preset'), step.preset, `step ${k + 1}`);
+      else if (step.link.includes('mystery=')) assert.ok(s.url.endsWith(`#${step.link}`), `step ${k + 1}: the page's link keeps the mystery hidden: ${s.url}`);
       else assert.equal(s.a.link, step.link, `step ${k + 1}`);
       assert.equal(s.b?.link ?? null, step.b ?? null, `step ${k + 1}: B`);
       assert.ok(s.a.t < 1.5, `step ${k + 1} starts from t = 0`);
