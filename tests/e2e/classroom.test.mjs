@@ -281,8 +281,12 @@ test('a phone: the 3D view in the first screen, controls in a drawer, a leg held
     });
     assert.deepEqual(small, [], 'text ≥ 12 px and targets ≥ 24 px');
     await page.tap('#drawer');
+    // One pose for every run, however long the checks above took (a slow machine may have
+    // walked past it): the walk opened afresh, paused, then run to 4 s.
+    await page.evaluate(() => { location.hash = '#v2&s=40'; });
+    await page.waitForFunction(() => window.wasmBindings.carausius_state().t < 2);
     await pause(page);
-    await runTo(page, 4); // one pose for every run
+    await runTo(page, 4);
     await frames(page);
     const [x, y] = await page.evaluate(() => window.wasmBindings.carausius_screen_position('L2'));
     const c = await page.$eval('#view', (e) => e.getBoundingClientRect().toJSON());
