@@ -24,6 +24,15 @@ after(async () => { await browser?.close(); server?.close(); });
 
 const state = (f) => f.evaluate(() => window.wasmBindings.carausius_state());
 
+/// A fresh page (own context) of the page on WebGL2 at 1280 × 1000, started; `init` runs
+/// before the page's own scripts.
+async function open(init = null) {
+  const opened = await newPage(browser, { viewport: { width: 1280, height: 1000 } }, { init });
+  await opened.page.goto(base + '?renderer=webgl');
+  await ready(opened.page);
+  return opened;
+}
+
 test('host: a page of another origin drives the embed through every message and hears its reports', async () => {
   let html = '';
   const host = await serve(() => html);
@@ -96,10 +105,8 @@ test('sound: no audio before the click, then one tone per touchdown of the model
       createOscillator() { window.audit.tones += 1; return super.createOscillator(); }
     };
   };
-  const { context, page, errors } = await newPage(browser, { viewport: { width: 1280, height: 1000 } }, { init });
+  const { context, page, errors } = await open(init);
   try {
-    await page.goto(base + '?renderer=webgl');
-    await ready(page);
     assert.equal(await page.textContent('#sound'), 'Sound: off', 'silent by default');
     await frames(page, 30);
     assert.equal(await page.evaluate(() => window.audit.contexts), 0, 'no audio context before the click');
@@ -122,10 +129,8 @@ test('sound: no audio before the click, then one tone per touchdown of the model
 });
 
 test('a screen reader hears what changes, politely, and reads which legs are on the ground', async () => {
-  const { context, page, errors } = await newPage(browser, { viewport: { width: 1280, height: 1000 } });
+  const { context, page, errors } = await open();
   try {
-    await page.goto(base + '?renderer=webgl');
-    await ready(page);
     assert.equal(await page.getAttribute('#live', 'aria-live'), 'polite');
     await page.click('#rule2');
     await page.waitForFunction(() => document.getElementById('live').textContent.includes('Rule 2 off'));
@@ -142,10 +147,8 @@ test('a screen reader hears what changes, politely, and reads which legs are on 
 });
 
 test('the teacher\'s guide: reached from the page, every control listed, a lesson printed as a worksheet', async () => {
-  const { context, page, errors } = await newPage(browser, { viewport: { width: 1280, height: 1000 } });
+  const { context, page, errors } = await open();
   try {
-    await page.goto(base + '?renderer=webgl');
-    await ready(page);
     await page.click('#guide');
     await page.waitForSelector('h1');
     assert.match(await page.title(), /teacher's guide/);

@@ -89,23 +89,16 @@ pub fn follow_clock(a: &Session, b: &mut Session) {
 /// True for the commands of the shared clock and of the whole page (they go to both insects,
 /// whatever side is chosen).
 fn shared(c: &Command) -> bool {
-    matches!(
-        c,
-        Command::Play
-            | Command::Pause
-            | Command::ReducedMotion
-            | Command::TogglePlay
-            | Command::Step
-            | Command::SetRate { .. }
-            | Command::SelectLeg { .. }
-            | Command::SetView { .. }
-            | Command::SetFollow { .. }
-            | Command::ShowContacts { .. }
-            | Command::ShowFootprints { .. }
-            | Command::Scrub { .. }
-            | Command::GoOn
-            | Command::Live
-    )
+    c.watches()
+        || matches!(
+            c,
+            Command::SetRate { .. }
+                | Command::SelectLeg { .. }
+                | Command::SetView { .. }
+                | Command::SetFollow { .. }
+                | Command::ShowContacts { .. }
+                | Command::ShowFootprints { .. }
+        )
 }
 
 /// Gives `command` to the insects of `side`. Commands of the clock go to both; a restart of

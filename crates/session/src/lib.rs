@@ -174,6 +174,24 @@ pub enum Command {
     Live,
 }
 
+impl Command {
+    /// True for the commands that only watch the walk (the clock, the history): they change
+    /// no experiment.
+    pub fn watches(&self) -> bool {
+        matches!(
+            self,
+            Command::Play
+                | Command::Pause
+                | Command::ReducedMotion
+                | Command::TogglePlay
+                | Command::Step
+                | Command::Scrub { .. }
+                | Command::GoOn
+                | Command::Live
+        )
+    }
+}
+
 /// How the page shows the insect: the page's camera follows these.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct ViewState {

@@ -575,53 +575,10 @@ fn rule2_window(sig: &Signal, delay: f64, end: f64) -> f64 {
 /// rules have now shifted it and `last_pep`, where it lifted off at the end of its last power
 /// stroke (+∞ before its first lift-off: then the thPEP alone).
 ///
-/// Rule 3 reads it: the receiver's shift depends on the position of the sender (the paper,
-/// section 2; Dean 1991b), and its drive reaches the rule's gain as the sender comes to the end
-/// of the power strokes it is actually making: the sender is "close to its stance–swing
-/// transition" (Dürr 2005, rule 3). Two forms were given up for this one:
-/// - **Against the unshifted plan** (the first form): a sender whose steps the rules shorten
-///   never got far into its "progress". At slow walking the middle legs, lifted early by rule
-///   3 from the front legs, stepped about 10 mm of their 16, so their rule 3 drive on the
-///   hind legs stayed weak; the hind legs ran on to their own thPEP and slipped a step against
-///   the others now and then, and no start (not even the default) kept one step pattern below
-///   20 mm/s.
-/// - **Against the thPEP now in force alone** (the form before this one): a forward shift of
-///   the sender's thPEP by *its* neighbours made its progress jump. Rule 3 from a front leg
-///   moves its middle leg's thPEP forward late in the front leg's stance; the middle leg's
-///   progress jumped with it, so did its rule 3 drive on the hind leg, and the hind leg lifted:
-///   a cascade L1 → L2 → L3 down a side within a few time steps. Rule 1 from the swinging hind
-///   leg then held the middle leg back while the front leg reached its own thPEP and lifted
-///   first, a front-to-back sequence (L1 0, L2 0.2–0.3, L3 0.8–0.9 of L1's cycle, against the
-///   default's L1 0, L2 0.75, L3 0.5) that held itself for up to 6 s from some starts.
-///
-/// With the last lift-off as a bound, a shift of the thPEP forward of where the sender's
-/// strokes have been ending no longer moves its progress, while a middle leg that rule 3 lifts
-/// early step after step has its last lift-off there too and still drives its hind leg fully.
-/// Taking the further back of the two, not the last lift-off alone, is what keeps it from
-/// feeding on itself: with the last lift-off alone, a short step made the next step's progress
-/// rise sooner, which lifted the neighbours sooner and shortened their steps, and at 5–25
-/// mm/s the middle and hind legs came to step twice in a front-leg cycle. The memory of one
-/// step is a model choice (the papers give the sender's position, not its scale).
-///
-/// Chosen on the recovery from random and contralateral-equal starts at every 5 mm/s
-/// (`tune_on_other_seeds` in `tests/arbitrary_start.rs`) on the fresh seeds 20000–20059 and
-/// 21000–21059, checked on 22000–22059 and confirmed once on 19000–19059 (per set of 1,200
-/// starts: starts not back to the default pattern in the window, of which abnormal, and the
-/// periods late summed over the starts, each at most 20, an abnormal one 20):
-///
-/// | form | 20000 | 21000 | 22000 | 19000 |
-/// |---|---|---|---|---|
-/// | thPEP now (before) | 5, 2, 47 | 5, 0, 11 | 9, 0, 18 | 4, 0, 13 |
-/// | **further back of thPEP now and last lift-off** | **1, 0, 3** | **1, 0, 1** | **3, 0, 5** | **2, 0, 2** |
-/// | thPEP without rule 3's own share (ipsilateral and contralateral) | 87, 7, 711 | 73, 5, 515 | | |
-/// | thAEP to the last lift-off | 191, 1, 1235 | 186, 0, 1122 | | |
-/// | last touchdown to the last lift-off | 207, 0, 1193 | 189, 1, 1071 | | |
-/// | thPEP now, low-passed over 0.1 s | 5, 0, 8 | 7, 0, 15 | | |
-/// | thPEP now, low-passed over 0.03 s | 3, 1, 41 | 3, 2, 51 | | |
-///
-/// The form without rule 3's share fails as the unshifted plan did, below 20 mm/s; the two
-/// forms on the last lift-off alone fail at 5–25 mm/s (all three are perfect or nearly so
-/// above).
+/// Rule 3 reads it: its drive reaches the rule's gain as the sender comes to the end of the
+/// power strokes it is actually making (the paper, section 2; Dean 1991b; Dürr 2005). The
+/// memory of one step is a model choice; the forms tried and the seeds it was chosen and
+/// checked on are in docs/tuning.md ("Rule 3's progress").
 pub fn stance_progress(x: f64, th_aep: f64, th_pep: f64, last_pep: f64) -> f64 {
     // The further back of the two (`last_pep` is never NaN): a plain select, cheaper than
     // `min`'s NaN test in the hot loop.

@@ -500,7 +500,7 @@ pub fn carausius_state() -> JsValue {
         carausius_sim::order::sort_by(&mut frames, f64::total_cmp);
         let [sim, view, plots, n] = a.frame_parts;
         let n = n.max(1.0);
-        json(&a.page.report(page::report::Figures {
+        json(&page::report::State {
             renderer: a.view.as_ref().map(|v| v.backend.clone()),
             first_insect_frame_ms: a.first_insect_frame,
             frame_ms_p95: frames.get(frames.len() * 95 / 100).copied().unwrap_or(0.0),
@@ -509,7 +509,8 @@ pub fn carausius_state() -> JsValue {
             frame_mean_ms: [sim / n, view / n, plots / n],
             rule_arrows: a.drawn.0,
             support_edges: a.drawn.1,
-        }))
+            ..a.page.report()
+        })
     })
     .unwrap_or(JsValue::NULL)
 }

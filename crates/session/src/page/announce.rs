@@ -68,12 +68,12 @@ impl Announcer {
 
     fn queue_changes(&mut self, s: &Session) {
         let now = s.settings();
-        let gait = s.metrics().map(|m| m.gait.clone());
-        if gait.is_some() && gait != self.gait {
-            let name = gait.clone().unwrap_or_default();
+        if let Some(name) = s.metrics().map(|m| m.gait.as_str())
+            && self.gait.as_deref() != Some(name)
+        {
             self.pending.retain(|p| !p.ends_with(" gait"));
             self.pending.push(format!("{name} gait"));
-            self.gait = gait;
+            self.gait = Some(name.to_string());
         }
         let held = held_now(s.shown());
         for leg in held.iter().filter(|l| !self.held.contains(l)) {

@@ -60,7 +60,7 @@ impl Host {
         let allowed = keys
             .iter()
             .find_map(|k| k.strip_prefix("host="))
-            .map(percent_decoded)
+            .map(carausius_sim::link::unescape)
             .filter(|o| o.starts_with("http://") || o.starts_with("https://"));
         Host {
             allowed,
@@ -157,10 +157,11 @@ impl Host {
             let playing = s.clock().playing;
             self.send(&format!(r#""type":"time","t":{t},"playing":{playing}"#));
         }
-        let gait = s.metrics().map(|m| m.gait.clone());
-        if let Some(g) = gait.as_deref().filter(|_| gait != self.gait) {
+        if let Some(g) = s.metrics().map(|m| m.gait.as_str())
+            && self.gait.as_deref() != Some(g)
+        {
             self.send(&format!(r#""type":"gait","gait":"{g}","t":{t}"#));
-            self.gait = gait;
+            self.gait = Some(g.to_string());
         }
         if self.steps && t > self.reported_to {
             let events: Vec<String> = s
@@ -189,30 +190,6 @@ impl Host {
     pub fn take(&mut self) -> Vec<String> {
         std::mem::take(&mut self.outbox)
     }
-}
-
-/// `text` with its `%XX` escapes decoded (an origin in a query).
-fn percent_decoded(text: &str) -> String {
-    let b = text.as_bytes();
-    let mut out = Vec::with_capacity(b.len());
-    let mut k = 0;
-    while k < b.len() {
-        let hex = b
-            .get(k + 1..k + 3)
-            .and_then(|h| std::str::from_utf8(h).ok())
-            .and_then(|h| u8::from_str_radix(h, 16).ok());
-        match (b[k], hex) {
-            (b'%', Some(v)) => {
-                out.push(v);
-                k += 3;
-            }
-            (c, _) => {
-                out.push(c);
-                k += 1;
-            }
-        }
-    }
-    String::from_utf8_lossy(&out).into_owned()
 }
 
 #[cfg(test)]

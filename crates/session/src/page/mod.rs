@@ -626,7 +626,7 @@ impl Page {
     fn walk(&mut self, c: Command) {
         if matches!(c, Command::OpenLink { .. }) {
             self.warnings_dismissed = false;
-        } else if !watching(&c) {
+        } else if !c.watches() {
             self.warnings_dismissed |= !self.a.warnings().is_empty();
         }
         if matches!(
@@ -835,11 +835,17 @@ impl Page {
     pub fn view(&self) -> PageView {
         let mut v = PageView::default();
         let shown = self.controlled();
+        // The settings as the controls show them: without a mystery's change, which only a
+        // mystery copies them for.
+        let masked;
         let settings = match self.hidden() {
-            Some(m) if self.side != Side::B => m.undone(shown.settings()),
-            _ => shown.settings().clone(),
+            Some(m) if self.side != Side::B => {
+                masked = m.undone(shown.settings());
+                &masked
+            }
+            _ => shown.settings(),
         };
-        input::show(shown, &settings, self.hold_duration, &mut v);
+        input::show(shown, settings, self.hold_duration, &mut v);
         self.show_mystery(&mut v);
         self.show_walk(&mut v);
         self.show_classroom(&mut v);
@@ -1084,22 +1090,6 @@ impl Page {
         v.attr("timeline", "aria-valuetext", text);
         v.text("clock", self.a.clock_text());
     }
-}
-
-/// True for the commands that only watch the walk (the clock, the history): the warnings of a
-/// link stay through them.
-fn watching(c: &Command) -> bool {
-    matches!(
-        c,
-        Command::Play
-            | Command::Pause
-            | Command::ReducedMotion
-            | Command::TogglePlay
-            | Command::Step
-            | Command::Scrub { .. }
-            | Command::GoOn
-            | Command::Live
-    )
 }
 
 fn own_key(k: &str) -> bool {

@@ -6,20 +6,8 @@ use serde::Serialize;
 use super::Page;
 use crate::Session;
 
-/// The page's own figures, which only the document has.
-pub struct Figures {
-    pub renderer: Option<String>,
-    pub first_insect_frame_ms: Option<f64>,
-    pub frame_ms_p95: f64,
-    pub frames: usize,
-    pub frames_drawn: u64,
-    pub frame_mean_ms: [f64; 3],
-    pub rule_arrows: usize,
-    pub support_edges: usize,
-}
-
-/// The walk with the page's own figures.
-#[derive(Serialize)]
+/// The walk, and the page's own figures (only the document has them: the page fills them in).
+#[derive(Default, Serialize)]
 pub struct State {
     pub t: f64,
     pub playing: bool,
@@ -85,8 +73,8 @@ pub struct Classroom {
 }
 
 impl Page {
-    /// The walk's state, with the page's figures.
-    pub fn report(&self, f: Figures) -> State {
+    /// The walk's state; the page's figures are left for the page to fill in.
+    pub fn report(&self) -> State {
         let a = &self.a;
         State {
             t: a.sim().t,
@@ -100,14 +88,7 @@ impl Page {
             scrubbing: a.scrubbing(),
             history: a.history_range(),
             history_bytes: a.history_bytes(),
-            renderer: f.renderer,
-            first_insect_frame_ms: f.first_insect_frame_ms,
-            frame_ms_p95: f.frame_ms_p95,
-            frames: f.frames,
-            frames_drawn: f.frames_drawn,
-            frame_mean_ms: f.frame_mean_ms,
-            rule_arrows: f.rule_arrows,
-            support_edges: f.support_edges,
+            ..State::default()
         }
     }
 
