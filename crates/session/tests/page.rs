@@ -538,3 +538,13 @@ fn a_mystery_insect_hides_its_change_from_the_controls_and_the_link_until_named(
     p.apply(PageCommand::OpenLink("v2".into()));
     assert!(p.view().is_hidden("mystery-panel"));
 }
+
+#[test]
+fn the_live_region_says_nothing_of_what_the_page_opened_with() {
+    let mut p = Page::open("", "", "#v2&s=70", false);
+    p.frame(FRAME);
+    assert_eq!(p.view().text_of("live"), "");
+    p.apply(PageCommand::Walk(Command::Reset));
+    p.frame(FRAME);
+    assert_eq!(p.view().text_of("live"), "The walk starts again.");
+}

@@ -383,6 +383,8 @@ impl Page {
         if reduced_motion {
             p.apply(PageCommand::Walk(Command::ReducedMotion));
         }
+        // What the page opened with is known, not news for the live region.
+        p.announcer = announce::Announcer::new(&p.a);
         p
     }
 
